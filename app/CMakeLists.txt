@@ -1,0 +1,1 @@
+# The app comes with its own issue; until then nothing is built here.

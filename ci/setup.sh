@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs the Debian packages Wingbeat needs, only those that are missing.
+# Non-interactive and idempotent: a second run installs nothing.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libfftw3-dev libfftw3-mpi-dev
+  libopenmpi-dev openmpi-bin
+  libhdf5-openmpi-dev hdf5-tools
+  libeigen3-dev libboost-dev
+  libgtest-dev libbenchmark-dev
+  gcovr
+  python3-numpy python3-matplotlib python3-h5py
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done"

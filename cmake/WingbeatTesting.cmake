@@ -1,0 +1,53 @@
+# Helpers that register Wingbeat's tests with CTest, with the project's labels:
+# unit, mpi, regression, verification, slow. MPI tests run at 1 and at 2 ranks.
+
+# Environment every MPI launch gets: OpenMPI refuses root without these, and CI runs as root.
+set(WINGBEAT_MPI_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    OMPI_MCA_rmaps_base_oversubscribe=1)
+
+# wingbeat_mpi_command(<out-var> <ranks> <exe> [args...]): the mpirun command line.
+function(wingbeat_mpi_command out ranks)
+  set(${out} ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+      ${MPIEXEC_PREFLAGS} ${ARGN} PARENT_SCOPE)
+endfunction()
+
+# wingbeat_add_gtest(NAME <name> SOURCES ... LIBS ... [MPI] [LABELS ...])
+# Builds a GoogleTest program; MPI ones are registered as <name>_np1 and <name>_np2.
+function(wingbeat_add_gtest)
+  cmake_parse_arguments(T "MPI" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} wingbeat_test_main GTest::gtest wingbeat_warnings)
+  if(T_MPI)
+    foreach(ranks 1 2)
+      wingbeat_mpi_command(cmd ${ranks} $<TARGET_FILE:${T_NAME}>)
+      add_test(NAME ${T_NAME}_np${ranks} COMMAND ${cmd})
+      set_tests_properties(${T_NAME}_np${ranks} PROPERTIES
+        LABELS "unit;mpi;${T_LABELS}" PROCESSORS ${ranks}
+        ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+    endforeach()
+  else()
+    add_test(NAME ${T_NAME} COMMAND ${T_NAME})
+    set_tests_properties(${T_NAME} PROPERTIES LABELS "unit;${T_LABELS}"
+      ENVIRONMENT "OMP_NUM_THREADS=1")
+  endif()
+endfunction()
+
+# wingbeat_add_verification(NAME <name> TARGET <exe> RANKS <n> ARGS ... CHECKS ... [LABELS ...])
+# Runs a verification program that writes <name>.json, then asserts each CHECK
+# ("key<=value", "key>=value", or "key=value+-tol") on the measured numbers in that file.
+function(wingbeat_add_verification)
+  cmake_parse_arguments(V "" "NAME;TARGET;RANKS;TIMEOUT" "ARGS;CHECKS;LABELS" ${ARGN})
+  if(NOT V_TIMEOUT)
+    set(V_TIMEOUT 600)
+  endif()
+  set(json ${CMAKE_CURRENT_BINARY_DIR}/${V_NAME}.json)
+  wingbeat_mpi_command(cmd ${V_RANKS} $<TARGET_FILE:${V_TARGET}> ${V_ARGS} --json ${json})
+  add_test(NAME ${V_NAME}_run COMMAND ${cmd})
+  set_tests_properties(${V_NAME}_run PROPERTIES
+    LABELS "verification;mpi;${V_LABELS}" PROCESSORS ${V_RANKS} TIMEOUT ${V_TIMEOUT}
+    FIXTURES_SETUP ${V_NAME} ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+  add_test(NAME ${V_NAME}_check
+    COMMAND $<TARGET_FILE:wingbeat_json_check> ${json} ${V_CHECKS})
+  set_tests_properties(${V_NAME}_check PROPERTIES
+    LABELS "verification;${V_LABELS}" FIXTURES_REQUIRED ${V_NAME})
+endfunction()

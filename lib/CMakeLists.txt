@@ -1,0 +1,23 @@
+# One static library per layer; each links only the layers below it, so an upward include
+# fails to link and the layering stays enforced by the build.
+function(wingbeat_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(wingbeat_${name} STATIC ${L_SOURCES})
+  target_include_directories(wingbeat_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(wingbeat_${name} PUBLIC ${L_DEPS} PRIVATE wingbeat_warnings)
+  add_library(wingbeat::${name} ALIAS wingbeat_${name})
+endfunction()
+
+wingbeat_layer(grid SOURCES grid/grid.cpp DEPS MPI::MPI_CXX FFTW3::fftw3_mpi)
+wingbeat_layer(fft SOURCES fft/runtime.cpp fft/field.cpp fft/transform.cpp
+               DEPS wingbeat::grid FFTW3::fftw3_threads OpenMP::OpenMP_CXX)
+wingbeat_layer(operators SOURCES operators/differential.cpp operators/dealias.cpp
+               operators/diagnostics.cpp DEPS wingbeat::fft)
+wingbeat_layer(time SOURCES time/integrating_factor.cpp time/dt_rule.cpp DEPS wingbeat::operators)
+wingbeat_layer(solver SOURCES solver/navier_stokes.cpp solver/initial_conditions.cpp
+               DEPS wingbeat::time)
+
+# Everything, for programs that use the whole library.
+add_library(wingbeat_all INTERFACE)
+target_link_libraries(wingbeat_all INTERFACE wingbeat::solver)
+add_library(wingbeat::all ALIAS wingbeat_all)

@@ -1,0 +1,127 @@
+#include "operators/diagnostics.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "operators/differential.hpp"
+#include "operators/spectral_loop.hpp"
+
+namespace wingbeat::ops {
+
+namespace {
+
+double global_sum(double local, MPI_Comm comm) {
+  MPI_Allreduce(MPI_IN_PLACE, &local, 1, MPI_DOUBLE, MPI_SUM, comm);
+  return local;
+}
+
+double global_max(double local, MPI_Comm comm) {
+  MPI_Allreduce(MPI_IN_PLACE, &local, 1, MPI_DOUBLE, MPI_MAX, comm);
+  return local;
+}
+
+/// Local Σ over the full spectrum of w(|k|²) |f̂|², from the local half spectrum.
+template <class ModeWeight>
+double weighted_power(const grid::Grid& g, const fft::Field& f, ModeWeight&& w) {
+  const int nk = g.nkx(), nx = g.n(grid::X);
+  const auto& kx2 = g.k2(2);
+  const fft::Complex* s = f.spectral();
+  return sum_over_rows(g, [&](const SpectralRow& r) {
+    double row = 0.0;
+    for (int i = 0; i < nk; ++i)
+      row += half_spectrum_weight(i, nx) * w(kx2[i] + r.ky2 + r.kz2) * std::norm(s[r.offset + i]);
+    return row;
+  });
+}
+
+}  // namespace
+
+std::array<double, 3> kinetic_energy_components(const grid::Grid& g, const fft::VectorField& uhat) {
+  std::array<double, 3> e{};
+  for (int c = 0; c < 3; ++c)
+    e[c] = 0.5 * global_sum(weighted_power(g, uhat[c], [](double) { return 1.0; }), g.comm());
+  return e;
+}
+
+double kinetic_energy(const grid::Grid& g, const fft::VectorField& uhat) {
+  const auto e = kinetic_energy_components(g, uhat);
+  return e[0] + e[1] + e[2];
+}
+
+double dissipation(const grid::Grid& g, const fft::VectorField& uhat, double nu) {
+  double local = 0.0;
+  for (int c = 0; c < 3; ++c) local += weighted_power(g, uhat[c], [](double kk) { return kk; });
+  return nu * global_sum(local, g.comm());  // 2ν Σ |k|² ½|û|²
+}
+
+double enstrophy(const grid::Grid& g, const fft::VectorField& uhat) {
+  const auto& kx = g.k(2);
+  const int nk = g.nkx(), nx = g.n(grid::X);
+  const fft::Complex *ux = uhat[0].spectral(), *uy = uhat[1].spectral(), *uz = uhat[2].spectral();
+  const double local = sum_over_rows(g, [&](const SpectralRow& r) {
+    double row = 0.0;
+    for (int i = 0; i < nk; ++i) {
+      const std::size_t j = r.offset + i;
+      const double wx = std::norm(r.ky * uz[j] - r.kz * uy[j]);
+      const double wy = std::norm(r.kz * ux[j] - kx[i] * uz[j]);
+      const double wz = std::norm(kx[i] * uy[j] - r.ky * ux[j]);
+      row += half_spectrum_weight(i, nx) * (wx + wy + wz);
+    }
+    return row;
+  });
+  return 0.5 * global_sum(local, g.comm());
+}
+
+double max_magnitude(const grid::Grid& g, const fft::VectorField& u) {
+  const double *x = u[0].real(), *y = u[1].real(), *z = u[2].real();
+  const double m2 = reduce_points<Reduce::max>(
+      g, [&](std::size_t p) { return x[p] * x[p] + y[p] * y[p] + z[p] * z[p]; });
+  return std::sqrt(global_max(m2, g.comm()));
+}
+
+double max_divergence(const grid::Grid& g, const fft::Transform& t, const fft::VectorField& uhat,
+                      fft::Field& work) {
+  divergence(g, uhat, work);
+  t.backward(work);
+  const double* d = work.real();
+  return global_max(reduce_points<Reduce::max>(g, [&](std::size_t p) { return std::abs(d[p]); }),
+                    g.comm());
+}
+
+double physical_half_mean_square(const grid::Grid& g, const fft::Field& f) {
+  const double* d = f.real();
+  const double s = reduce_points<Reduce::sum>(g, [&](std::size_t p) { return d[p] * d[p]; });
+  return 0.5 * global_sum(s, g.comm()) / static_cast<double>(g.points());
+}
+
+std::vector<double> energy_spectrum(const grid::Grid& g, const fft::VectorField& uhat) {
+  const double dk = 2.0 * std::numbers::pi /
+                    std::max({g.length(grid::X), g.length(grid::Y), g.length(grid::Z)});
+  double kmax2 = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double k = 2.0 * std::numbers::pi / g.length(grid::Axis(a)) * (g.n(grid::Axis(a)) / 2);
+    kmax2 += k * k;
+  }
+  const auto shells = static_cast<std::size_t>(std::lround(std::sqrt(kmax2) / dk)) + 1;
+  std::vector<double> e(shells, 0.0);
+  const int nk = g.nkx(), nx = g.n(grid::X);
+  const auto& kx2 = g.k2(2);
+  // Serial over rows: a shared histogram would need per-thread copies, and this runs rarely.
+  for (int a = 0; a < g.s0_count(); ++a)
+    for (int b = 0; b < g.s1_count(); ++b) {
+      const SpectralRow r = spectral_row(g, a, b);
+      for (int i = 0; i < nk; ++i) {
+        const auto shell = static_cast<std::size_t>(std::lround(std::sqrt(kx2[i] + r.ky2 + r.kz2) / dk));
+        double p = 0.0;
+        for (int c = 0; c < 3; ++c) p += std::norm(uhat[c].spectral()[r.offset + i]);
+        e[shell] += 0.5 * half_spectrum_weight(i, nx) * p;
+      }
+    }
+  MPI_Allreduce(MPI_IN_PLACE, e.data(), static_cast<int>(e.size()), MPI_DOUBLE, MPI_SUM, g.comm());
+  return e;
+}
+
+}  // namespace wingbeat::ops

@@ -1,0 +1,34 @@
+#pragma once
+/// \file diagnostics.hpp
+/// Global (MPI-reduced) integral quantities of a velocity field. Volume means: E = ½⟨|u|²⟩,
+/// Z = ½⟨|ω|²⟩, ε = 2ν Σ_k |k|² E_k (E_k the modal energy, so ε = 2νZ for smooth fields).
+
+#include <array>
+#include <vector>
+
+#include "fft/field.hpp"
+#include "fft/transform.hpp"
+#include "grid/grid.hpp"
+
+namespace wingbeat::ops {
+
+/// Mean kinetic energy ½⟨u_c²⟩ per component c, from spectral û (Parseval).
+std::array<double, 3> kinetic_energy_components(const grid::Grid& g, const fft::VectorField& uhat);
+double kinetic_energy(const grid::Grid& g, const fft::VectorField& uhat);
+/// Viscous dissipation rate ε = 2ν Σ |k|² E_k.
+double dissipation(const grid::Grid& g, const fft::VectorField& uhat, double nu);
+/// Enstrophy Z = ½⟨|ω|²⟩ with ω̂ = i k × û.
+double enstrophy(const grid::Grid& g, const fft::VectorField& uhat);
+/// max over the box of |u| for a physical vector field.
+double max_magnitude(const grid::Grid& g, const fft::VectorField& u);
+/// max |∇·u| in physical space; work is a scratch field (overwritten).
+double max_divergence(const grid::Grid& g, const fft::Transform& t, const fft::VectorField& uhat,
+                      fft::Field& work);
+/// Mean ½⟨f²⟩ of a physical scalar field (for Parseval checks).
+double physical_half_mean_square(const grid::Grid& g, const fft::Field& f);
+
+/// Shell-summed spectrum E(k), shell index nint(|k|/dk) with dk = min(2π/L) (FLUSI
+/// compute_spectrum); Σ_k E(k) = kinetic_energy. Entry s is the shell of wavenumber s dk.
+std::vector<double> energy_spectrum(const grid::Grid& g, const fft::VectorField& uhat);
+
+}  // namespace wingbeat::ops

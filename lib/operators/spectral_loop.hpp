@@ -1,0 +1,92 @@
+#pragma once
+/// \file spectral_loop.hpp
+/// The one loop over the local spectral modes that every spectral operator uses: rows of
+/// constant (ky, kz) along kx, parallel over rows with OpenMP. Callers write the kx loop
+/// themselves so it vectorizes.
+
+#include <algorithm>
+#include <cstddef>
+
+#include "grid/grid.hpp"
+
+namespace wingbeat::ops {
+
+/// One row of spectral modes: fixed (ky, kz), kx = grid.k(2)[i] for i in [0, nkx).
+struct SpectralRow {
+  std::size_t offset;  ///< spectral index of the mode kx = 0 of this row
+  int a, b;            ///< local indices along spectral dims 0 and 1
+  double ky, kz;       ///< derivative wavenumbers (Nyquist -> 0)
+  double ky2, kz2;     ///< squared wavenumbers (Nyquist kept)
+  int my, mz;          ///< integer mode numbers
+};
+
+/// The row (a, b) of the local spectral slab.
+inline SpectralRow spectral_row(const grid::Grid& g, int a, int b) {
+  SpectralRow r{g.spectral_index(a, b, 0), a, b, 0, 0, 0, 0, 0, 0};
+  const int ya = g.order() == grid::SpectralOrder::transposed ? 0 : 1;  // spectral dim of y
+  const int yi = ya == 0 ? a : b, zi = ya == 0 ? b : a;
+  r.ky = g.k(ya)[yi], r.ky2 = g.k2(ya)[yi], r.my = g.m(ya)[yi];
+  r.kz = g.k(1 - ya)[zi], r.kz2 = g.k2(1 - ya)[zi], r.mz = g.m(1 - ya)[zi];
+  return r;
+}
+
+template <class RowFunction>
+void for_each_row(const grid::Grid& g, RowFunction&& f) {
+  const int n0 = g.s0_count(), n1 = g.s1_count();
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int a = 0; a < n0; ++a)
+    for (int b = 0; b < n1; ++b) f(spectral_row(g, a, b));
+}
+
+/// Σ over rows of f(row) (local to this rank; the caller reduces over MPI).
+template <class RowFunction>
+double sum_over_rows(const grid::Grid& g, RowFunction&& f) {
+  const int n0 = g.s0_count(), n1 = g.s1_count();
+  double total = 0.0;
+#pragma omp parallel for collapse(2) reduction(+ : total) schedule(static)
+  for (int a = 0; a < n0; ++a)
+    for (int b = 0; b < n1; ++b) total += f(spectral_row(g, a, b));
+  return total;
+}
+
+/// Weight of mode kx index i in sums over the full spectrum from the r2c half spectrum:
+/// the planes kx = 0 and kx = nx/2 appear once, every other kx twice (its conjugate).
+inline double half_spectrum_weight(int i, int nx) { return (i == 0 || 2 * i == nx) ? 1.0 : 2.0; }
+
+/// Loop over the local physical points (z_local, y, x < nx), skipping the r2c padding.
+template <class PointFunction>
+void for_each_point(const grid::Grid& g, PointFunction&& f) {
+  const int nz = g.z_count(), ny = g.n(grid::Y), nx = g.n(grid::X);
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y) {
+      const std::size_t row = g.physical_index(z, y, 0);
+      for (int x = 0; x < nx; ++x) f(row + x, x, y, z);
+    }
+}
+
+/// Reduction over the local physical points of f(index) with op (+ or max), local to this rank.
+enum class Reduce { sum, max };
+template <Reduce op, class PointValue>
+double reduce_points(const grid::Grid& g, PointValue&& f) {
+  const int nz = g.z_count(), ny = g.n(grid::Y), nx = g.n(grid::X);
+  double acc = 0.0;
+  if constexpr (op == Reduce::sum) {
+#pragma omp parallel for collapse(2) reduction(+ : acc) schedule(static)
+    for (int z = 0; z < nz; ++z)
+      for (int y = 0; y < ny; ++y) {
+        const std::size_t row = g.physical_index(z, y, 0);
+        for (int x = 0; x < nx; ++x) acc += f(row + x);
+      }
+  } else {
+#pragma omp parallel for collapse(2) reduction(max : acc) schedule(static)
+    for (int z = 0; z < nz; ++z)
+      for (int y = 0; y < ny; ++y) {
+        const std::size_t row = g.physical_index(z, y, 0);
+        for (int x = 0; x < nx; ++x) acc = std::max(acc, f(row + x));
+      }
+  }
+  return acc;
+}
+
+}  // namespace wingbeat::ops

@@ -1,0 +1,154 @@
+#include "solver/navier_stokes.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "operators/differential.hpp"
+#include "operators/spectral_loop.hpp"
+
+namespace wingbeat::solver {
+
+namespace {
+constexpr fft::Complex I{0.0, 1.0};
+}
+
+NavierStokes::NavierStokes(const grid::Grid& g, const fft::Transform& fft, const FluidParameters& p)
+    : g_(g),
+      fft_(fft),
+      p_(p),
+      dealias_(g, p.dealias),
+      factor_now_(g, dealias_, p.nu),
+      factor_prev_(g, dealias_, p.nu),
+      uhat_(fft::make_vector_field(g)),
+      nhat_prev_(fft::make_vector_field(g)),
+      u_(fft::make_vector_field(g)),
+      rhs_(fft::make_vector_field(g)) {}
+
+void NavierStokes::set_velocity(fft::VectorField&& u_physical, double t) {
+  for (int c = 0; c < 3; ++c) {
+    uhat_[c].swap(u_physical[c]);
+    fft_.forward(uhat_[c]);
+    nhat_prev_[c].fill_zero();
+  }
+  ops::project_divergence_free(g_, uhat_);
+  dealias_.apply(uhat_);
+  clock_ = time::Ab2Clock(t, 0, 0.0);
+}
+
+std::vector<std::string> NavierStokes::term_names() const {
+  std::vector<std::string> names{"nonlinear u x omega (rotational form)"};
+  for (const auto& t : terms_) names.push_back(t->name());
+  return names;
+}
+
+void NavierStokes::velocity_now(fft::VectorField& out) const {
+  for (int c = 0; c < 3; ++c) {
+    out[c].copy_from(uhat_[c]);
+    fft_.backward(out[c]);
+  }
+}
+
+void NavierStokes::evaluate_rhs(double t) {
+  // One spectral pass: a copy of û for its backward transform (c2r destroys its input) and
+  // ω̂ = i k × û, then the six backward transforms.
+  {
+    const auto& kx = g_.k(2);
+    const int nk = g_.nkx();
+    const fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
+    fft::Complex *cx = u_[0].spectral(), *cy = u_[1].spectral(), *cz = u_[2].spectral();
+    fft::Complex *wx = rhs_[0].spectral(), *wy = rhs_[1].spectral(), *wz = rhs_[2].spectral();
+    ops::for_each_row(g_, [&](const ops::SpectralRow& r) {
+      for (int i = 0; i < nk; ++i) {
+        const std::size_t j = r.offset + i;
+        cx[j] = ux[j], cy[j] = uy[j], cz[j] = uz[j];
+        wx[j] = I * (r.ky * uz[j] - r.kz * uy[j]);
+        wy[j] = I * (r.kz * ux[j] - kx[i] * uz[j]);
+        wz[j] = I * (kx[i] * uy[j] - r.ky * ux[j]);
+      }
+    });
+  }
+  fft_.backward(u_);
+  fft_.backward(rhs_);
+  for (auto& term : terms_) term->observe_vorticity(u_, rhs_, t);
+
+  // One physical pass: N = (u × ω)/N_points written over ω, and max|u|² for the CFL rule.
+  const double scale = 1.0 / static_cast<double>(g_.points());
+  {
+    const double *ux = u_[0].real(), *uy = u_[1].real(), *uz = u_[2].real();
+    double *nx = rhs_[0].real(), *ny = rhs_[1].real(), *nz = rhs_[2].real();
+    const double umax2 = ops::reduce_points<ops::Reduce::max>(g_, [&](std::size_t p) {
+      const double wx = nx[p], wy = ny[p], wz = nz[p];
+      nx[p] = scale * (uy[p] * wz - uz[p] * wy);
+      ny[p] = scale * (uz[p] * wx - ux[p] * wz);
+      nz[p] = scale * (ux[p] * wy - uy[p] * wx);
+      return ux[p] * ux[p] + uy[p] * uy[p] + uz[p] * uz[p];
+    });
+    double global = umax2;
+    MPI_Allreduce(MPI_IN_PLACE, &global, 1, MPI_DOUBLE, MPI_MAX, g_.comm());
+    umax_ = std::sqrt(global);
+  }
+  PhysicalRhs physical{u_, rhs_, scale, t};
+  for (auto& term : terms_) term->add_physical(physical);
+
+  for (auto& f : rhs_) fft_.forward_unnormalized(f);  // normalized already through `scale`
+  for (auto& term : terms_) term->add_spectral(uhat_, rhs_, t);
+}
+
+void NavierStokes::update(const time::Ab2Weights& w) {
+  // û ← (û + P[b10 N̂ⁿ + b11 E(dt0) N̂ⁿ⁻¹]) E(dt1) in one pass. The history is kept raw and
+  // projected/damped here on the fly (P and E are linear), which saves writing it back.
+  const auto& kx = g_.k(2);
+  const auto& qx = factor_now_.q_x();
+  const auto& ex_now = factor_now_.x_table();
+  const auto& ex_prev = factor_prev_.x_table();
+  const int nk = g_.nkx();
+  fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
+  const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
+  const fft::Complex *px = nhat_prev_[0].spectral(), *py = nhat_prev_[1].spectral(),
+                     *pz = nhat_prev_[2].spectral();
+  const double b10 = w.current;
+  ops::for_each_row(g_, [&](const ops::SpectralRow& r) {
+    const double e_row = factor_now_.row(r.a, r.b);
+    const double b11_row = w.previous * factor_prev_.row(r.a, r.b);
+    const double q_row = factor_now_.row_q(r.a, r.b);
+    const double kyz = r.ky * r.ky + r.kz * r.kz;
+    for (int i = 0; i < nk; ++i) {
+      const std::size_t j = r.offset + i;
+      const double e = ops::DealiasMask::keeps(q_row + qx[i]) ? e_row * ex_now[i] : 0.0;
+      const double b11 = b11_row * ex_prev[i];
+      fft::Complex sx = b10 * nx[j] + b11 * px[j];
+      fft::Complex sy = b10 * ny[j] + b11 * py[j];
+      fft::Complex sz = b10 * nz[j] + b11 * pz[j];
+      const double kk = kx[i] * kx[i] + kyz;
+      if (kk > 0.0) {
+        const fft::Complex kdots = (kx[i] * sx + r.ky * sy + r.kz * sz) / kk;
+        sx -= kx[i] * kdots, sy -= r.ky * kdots, sz -= r.kz * kdots;
+      }
+      ux[j] = (ux[j] + sx) * e;
+      uy[j] = (uy[j] + sy) * e;
+      uz[j] = (uz[j] + sz) * e;
+    }
+  });
+}
+
+StepInfo NavierStokes::step(const time::DtRule& rule) {
+  const double t = clock_.time();
+  evaluate_rhs(t);
+
+  double dt = rule.choose(umax_, g_.min_spacing());
+  for (const auto& term : terms_)
+    if (term->dt_limit() > 0.0) dt = std::min(dt, term->dt_limit());
+
+  factor_now_.set_dt(dt);
+  update(clock_.weights(dt));
+
+  // The new right-hand side becomes the history; its factor is this step's factor.
+  for (int c = 0; c < 3; ++c) nhat_prev_[c].swap(rhs_[c]);
+  std::swap(factor_now_, factor_prev_);
+  clock_.advance(dt);
+  return {dt, umax_, dt * umax_ / g_.min_spacing()};
+}
+
+}  // namespace wingbeat::solver

@@ -1,0 +1,80 @@
+#pragma once
+/// \file navier_stokes.hpp
+/// The incompressible Navier–Stokes equations in rotational form on the periodic box,
+///   ∂t u = u × ω − ∇Π + ν∇²u + (terms),  ∇·u = 0,
+/// Fourier pseudospectral in space, AB2 with the exact viscous integrating factor in time
+/// (MODEL.md §6). One step costs 9 FFTs: 6 backward (u, ω), 3 forward (N).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fft/field.hpp"
+#include "fft/transform.hpp"
+#include "grid/grid.hpp"
+#include "operators/dealias.hpp"
+#include "solver/term.hpp"
+#include "time/ab2.hpp"
+#include "time/dt_rule.hpp"
+#include "time/integrating_factor.hpp"
+
+namespace wingbeat::solver {
+
+struct FluidParameters {
+  double nu = 1e-2;    ///< kinematic viscosity
+  bool dealias = true; ///< 2/3 rule (FLUSI iDealias)
+};
+
+/// What one step reports (for logs and the CFL check).
+struct StepInfo {
+  double dt = 0.0;
+  double umax = 0.0;  ///< max|u| at the start of the step (the one the CFL rule used)
+  double cfl = 0.0;   ///< dt·umax/min(dx)
+};
+
+class NavierStokes {
+ public:
+  NavierStokes(const grid::Grid& g, const fft::Transform& fft, const FluidParameters& p);
+
+  /// Sets û from a physical velocity field (projected, dealiased) and resets the history.
+  void set_velocity(fft::VectorField&& u_physical, double t = 0.0);
+  void add_term(std::unique_ptr<Term> term) { terms_.push_back(std::move(term)); }
+  std::vector<std::string> term_names() const;
+
+  /// Advances by one AB2 step (Euler on the first) with the dt the rule picks.
+  StepInfo step(const time::DtRule& rule);
+
+  const fft::VectorField& velocity_hat() const { return uhat_; }
+  fft::VectorField& velocity_hat() { return uhat_; }
+  /// Physical velocity at the time level of the last right-hand side (start of the last step).
+  const fft::VectorField& velocity_physical() const { return u_; }
+  /// The stored right-hand side N̂^{n−1} (normalized, not yet projected, not yet damped).
+  const fft::VectorField& rhs_history() const { return nhat_prev_; }
+  /// Physical velocity at the current time (costs 3 backward FFTs into out).
+  void velocity_now(fft::VectorField& out) const;
+
+  const time::Ab2Clock& clock() const { return clock_; }
+  double time() const { return clock_.time(); }
+  long step_count() const { return clock_.step(); }
+  const grid::Grid& grid() const { return g_; }
+  const FluidParameters& parameters() const { return p_; }
+
+ private:
+  void evaluate_rhs(double t);                           // fills rhs_ = N̂(û, t), u_, umax_
+  void update(const time::Ab2Weights& w);                // the fused spectral AB2 update
+
+  const grid::Grid& g_;
+  const fft::Transform& fft_;
+  FluidParameters p_;
+  ops::DealiasMask dealias_;
+  time::IntegratingFactor factor_now_, factor_prev_;
+  time::Ab2Clock clock_;
+  fft::VectorField uhat_;       // û, the state
+  fft::VectorField nhat_prev_;  // N̂^{n−1}
+  fft::VectorField u_;          // physical u (after the backward transforms)
+  fft::VectorField rhs_;        // ω̂ -> ω -> N (physical) -> N̂
+  double umax_ = 0.0;
+  std::vector<std::unique_ptr<Term>> terms_;
+};
+
+}  // namespace wingbeat::solver

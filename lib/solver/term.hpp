@@ -1,0 +1,40 @@
+#pragma once
+/// \file term.hpp
+/// A physics term that adds to the right-hand side N of ∂t û = N̂ − ν|k|²û (penalization,
+/// sponge, inlet, forcing ...). The solver calls every term of its list at fixed points of
+/// the step, so adding physics never edits the solver.
+
+#include <string>
+
+#include "fft/field.hpp"
+
+namespace wingbeat::solver {
+
+/// What a term sees in physical space, at the time level t of the right-hand side.
+struct PhysicalRhs {
+  const fft::VectorField& u;  ///< velocity u(t)
+  fft::VectorField& n;        ///< the right-hand side so far (starts as u × ω)
+  /// n is stored pre-multiplied by the forward-FFT normalization 1/N (so the transform lands
+  /// normalized without an extra pass): a term adds scale × its contribution.
+  double scale;
+  double t;
+};
+
+class Term {
+ public:
+  virtual ~Term() = default;
+  /// Shown in the start-up list of active terms.
+  virtual std::string name() const = 0;
+  /// Before u × ω overwrites the vorticity: a term that needs ω copies what it needs here.
+  virtual void observe_vorticity(const fft::VectorField& /*u*/, const fft::VectorField& /*omega*/,
+                                 double /*t*/) {}
+  /// Adds the term in physical space (after u × ω, before the forward transform).
+  virtual void add_physical(PhysicalRhs& /*rhs*/) {}
+  /// Adds the term to the normalized spectral right-hand side, before the Leray projection.
+  virtual void add_spectral(const fft::VectorField& /*uhat*/, fft::VectorField& /*nhat*/,
+                            double /*t*/) {}
+  /// Largest stable step this term allows (e.g. CFL_eta·C_eta); <= 0: no limit.
+  virtual double dt_limit() const { return 0.0; }
+};
+
+}  // namespace wingbeat::solver

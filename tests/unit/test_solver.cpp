@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "fft/transform.hpp"
+#include "operators/dealias.hpp"
+#include "operators/diagnostics.hpp"
+#include "solver/initial_conditions.hpp"
+#include "solver/navier_stokes.hpp"
+#include "test_fields.hpp"
+#include "time/integrating_factor.hpp"
+
+using namespace wingbeat;
+using wingbeat::test_fields::tau;
+
+TEST(IntegratingFactor, EqualsTheExponentialOfEachModeAndZeroWhereDealiased) {
+  grid::Grid g({{16, 8, 12}, {tau, 3.0, 2.0}}, MPI_COMM_WORLD);
+  ops::DealiasMask mask(g);
+  time::IntegratingFactor e(g, mask, 0.03);
+  e.set_dt(0.7);
+  for (int a = 0; a < g.s0_count(); ++a)
+    for (int b = 0; b < g.s1_count(); ++b) {
+      const auto r = ops::spectral_row(g, a, b);
+      for (int i = 0; i < g.nkx(); ++i) {
+        const double expected = std::exp(-0.03 * (g.k2(2)[i] + r.ky2 + r.kz2) * 0.7);
+        const bool kept = ops::DealiasMask::keeps(mask.q(0, a) + mask.q(1, b) + mask.q(2, i));
+        EXPECT_NEAR(e.mode(a, b, i), kept ? expected : 0.0, 1e-15);
+      }
+    }
+}
+
+TEST(NavierStokes, TaylorGreen2dDecaysExactly) {
+  grid::Grid g({{16, 16, 16}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  fft::Transform t(g);
+  const double nu = 0.1;
+  solver::NavierStokes ns(g, t, {nu, true});
+  auto u0 = fft::make_vector_field(g);
+  solver::taylor_green_2d(g, nu, 0.0, u0);
+  ns.set_velocity(std::move(u0));
+  const auto rule = time::DtRule::cfl(0.5);
+  while (ns.time() < 0.3) ns.step(rule);
+  auto u = fft::make_vector_field(g), exact = fft::make_vector_field(g);
+  ns.velocity_now(u);
+  solver::taylor_green_2d(g, nu, ns.time(), exact);
+  EXPECT_LT(solver::max_relative_difference(g, u, exact), 1e-13);
+  EXPECT_NEAR(ops::kinetic_energy(g, ns.velocity_hat()), 0.25 * std::exp(-4 * nu * ns.time()), 1e-14);
+}
+
+namespace {
+// A linear damping −α u in physical space and a counter of the spectral hook, to prove that
+// terms plug in without touching the solver.
+class Damping : public solver::Term {
+ public:
+  explicit Damping(double alpha, int* spectral_calls) : alpha_(alpha), calls_(spectral_calls) {}
+  std::string name() const override { return "test damping"; }
+  void add_physical(solver::PhysicalRhs& rhs) override {
+    const std::size_t n = rhs.u[0].capacity() * 2;
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t p = 0; p < n; ++p) rhs.n[c].real()[p] -= rhs.scale * alpha_ * rhs.u[c].real()[p];
+  }
+  void add_spectral(const fft::VectorField&, fft::VectorField&, double) override { ++*calls_; }
+  double dt_limit() const override { return 0.004; }
+
+ private:
+  double alpha_;
+  int* calls_;
+};
+}  // namespace
+
+TEST(NavierStokes, TermsPlugInThroughTheirHooks) {
+  grid::Grid g({{8, 8, 8}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  fft::Transform t(g);
+  const double nu = 0.05, alpha = 0.8;
+  solver::NavierStokes ns(g, t, {nu, true});
+  int calls = 0;
+  ns.add_term(std::make_unique<Damping>(alpha, &calls));
+  EXPECT_EQ(ns.term_names().size(), 2u);
+  auto u0 = fft::make_vector_field(g);
+  solver::taylor_green_2d(g, nu, 0.0, u0);
+  ns.set_velocity(std::move(u0));
+  solver::StepInfo info;
+  for (int s = 0; s < 50; ++s) info = ns.step(time::DtRule::fixed(0.01));
+  EXPECT_DOUBLE_EQ(info.dt, 0.004);  // the term's limit wins over the fixed 0.01
+  EXPECT_EQ(calls, 50);
+  const double expected = 0.25 * std::exp(-2 * (2 * nu + alpha) * ns.time());
+  EXPECT_NEAR(ops::kinetic_energy(g, ns.velocity_hat()) / expected, 1.0, 1e-5);
+}
