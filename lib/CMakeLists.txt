@@ -21,3 +21,10 @@ wingbeat_layer(solver SOURCES solver/navier_stokes.cpp solver/initial_conditions
 add_library(wingbeat_all INTERFACE)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::solver)
 add_library(wingbeat::all ALIAS wingbeat_all)
+
+wingbeat_layer(rigidbody SOURCES rigidbody/rotation.cpp rigidbody/rigid_body.cpp
+               DEPS wingbeat::time Eigen3::Eigen)
+target_link_libraries(wingbeat_all INTERFACE wingbeat::rigidbody)
+
+wingbeat_layer(io SOURCES io/time_series.cpp)
+target_link_libraries(wingbeat_all INTERFACE wingbeat::io)

@@ -33,12 +33,14 @@ Grid::Grid(const Box& box, MPI_Comm comm, SpectralOrder order) : box_(box), comm
   check_box(box);
   MPI_Comm_rank(comm, &rank_);
   MPI_Comm_size(comm, &ranks_);
+  if (order_ == SpectralOrder::automatic)
+    order_ = ranks_ > 1 ? SpectralOrder::transposed : SpectralOrder::natural;
 
   // FFTW's row-major dims are (n0, n1, n2) = (nz, ny, nx): x is contiguous, z is distributed.
   const ptrdiff_t n0 = box.n[Z], n1 = box.n[Y], nh = box.n[X] / 2 + 1;
   ptrdiff_t local_n0 = 0, local_0_start = 0, local_n1 = 0, local_1_start = 0;
   const ptrdiff_t dims[3] = {n0, n1, nh};
-  if (order == SpectralOrder::transposed) {
+  if (order_ == SpectralOrder::transposed) {
     alloc_complex_ = fftw_mpi_local_size_many_transposed(3, dims, 1, FFTW_MPI_DEFAULT_BLOCK,
                                                          FFTW_MPI_DEFAULT_BLOCK, comm, &local_n0,
                                                          &local_0_start, &local_n1, &local_1_start);
@@ -58,7 +60,7 @@ Grid::Grid(const Box& box, MPI_Comm comm, SpectralOrder order) : box_(box), comm
   if (empty)
     throw std::invalid_argument(
         "the slab decomposition gives a rank no data: " + std::to_string(ranks_) +
-        " ranks need nz >= ranks and " + std::string(order == SpectralOrder::transposed ? "ny" : "nz") +
+        " ranks need nz >= ranks and " + std::string(order_ == SpectralOrder::transposed ? "ny" : "nz") +
         " >= ranks (nx ny nz = " + std::to_string(box.n[X]) + " " + std::to_string(box.n[Y]) + " " +
         std::to_string(box.n[Z]) + "); use at most " +
         std::to_string(std::min(box.n[Y], box.n[Z])) + " ranks, ideally a divisor of ny and nz");

@@ -16,8 +16,10 @@ enum Axis : int { X = 0, Y = 1, Z = 2 };
 /// How the spectral array is laid out. Physical arrays are always [z][y][x] (x contiguous,
 /// slabs of z per rank). The r2c half dimension is x (kx = 0 .. nx/2), as in FLUSI.
 /// Transposed: spectral [y][z][kx], slabs of y (FFTW_MPI_TRANSPOSED_OUT saves one global
-/// transpose per transform). Natural: spectral [z][y][kx], slabs of z.
-enum class SpectralOrder { transposed, natural };
+/// transpose per transform). Natural: spectral [z][y][kx], slabs of z. Automatic picks what
+/// benchmarks/RESULTS.md measured faster: natural on 1 rank (no transpose to skip, and the
+/// local transpose costs ~20 %), transposed on several.
+enum class SpectralOrder { automatic, transposed, natural };
 
 /// A periodic box [0, L) in each direction with n points, x_i = i L/n.
 struct Box {
@@ -30,7 +32,7 @@ class Grid {
  public:
   /// Throws std::invalid_argument when the box or the rank count cannot work
   /// (odd nx, sizes < 4, a rank that would receive no slab).
-  Grid(const Box& box, MPI_Comm comm, SpectralOrder order = SpectralOrder::transposed);
+  Grid(const Box& box, MPI_Comm comm, SpectralOrder order = SpectralOrder::automatic);
 
   const Box& box() const { return box_; }
   int n(Axis a) const { return box_.n[a]; }
@@ -44,6 +46,7 @@ class Grid {
   MPI_Comm comm() const { return comm_; }
   int rank() const { return rank_; }
   int ranks() const { return ranks_; }
+  /// The resolved order (never automatic).
   SpectralOrder order() const { return order_; }
 
   // Physical slab: local z planes [z_begin, z_begin + z_count), each ny rows of padded_nx reals.

@@ -54,7 +54,7 @@ TEST_P(FftTest, ParsevalEnergyAgreesInBothSpaces) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Orders, FftTest,
-                         ::testing::Values(grid::SpectralOrder::transposed, grid::SpectralOrder::natural));
+                         ::testing::Values(grid::SpectralOrder::automatic, grid::SpectralOrder::transposed, grid::SpectralOrder::natural));
 
 TEST(Planner, NamesParseAndBadNamesAreRejected) {
   EXPECT_EQ(fft::parse_planner("measure"), fft::Planner::measure);

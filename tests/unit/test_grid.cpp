@@ -30,7 +30,8 @@ TEST(Grid, SlabsCoverTheBoxExactlyOnce) {
 }
 
 TEST(Grid, WavenumbersFollowFftOrderWithNyquistZeroedForDerivatives) {
-  Grid g({{8, 8, 8}, {6.283185307179586, 3.141592653589793, 6.283185307179586}}, MPI_COMM_WORLD);
+  Grid g({{8, 8, 8}, {6.283185307179586, 3.141592653589793, 6.283185307179586}}, MPI_COMM_WORLD,
+         SpectralOrder::transposed);
   // kx (spectral dim 2) runs 0..nx/2; Nyquist derivative wavenumber is 0, k² keeps it.
   EXPECT_EQ(g.m(2).front(), 0);
   EXPECT_EQ(g.m(2).back(), 4);
@@ -49,4 +50,11 @@ TEST(Grid, RejectsBoxesThatCannotWork) {
   EXPECT_THROW(Grid({{7, 8, 8}, {1, 1, 1}}, MPI_COMM_WORLD), std::invalid_argument);
   EXPECT_THROW(Grid({{8, 8, 2}, {1, 1, 1}}, MPI_COMM_WORLD), std::invalid_argument);
   EXPECT_THROW(Grid({{8, 8, 8}, {1, -1, 1}}, MPI_COMM_WORLD), std::invalid_argument);
+}
+
+TEST(Grid, AutomaticOrderIsNaturalOnOneRankAndTransposedOnSeveral) {
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  Grid g({{8, 8, 8}, {1.0, 1.0, 1.0}}, MPI_COMM_WORLD);
+  EXPECT_EQ(g.order(), ranks > 1 ? SpectralOrder::transposed : SpectralOrder::natural);
 }

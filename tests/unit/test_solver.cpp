@@ -86,3 +86,25 @@ TEST(NavierStokes, TermsPlugInThroughTheirHooks) {
   const double expected = 0.25 * std::exp(-2 * (2 * nu + alpha) * ns.time());
   EXPECT_NEAR(ops::kinetic_energy(g, ns.velocity_hat()) / expected, 1.0, 1e-5);
 }
+
+TEST(NavierStokes, NonlinearTermHasTheRotationalFormAndSign) {
+  // u = (cos y, 0, cos x): ω = (0, sin x, sin y), u × ω = (−½ sin 2x, −½ sin 2y, sin x cos y);
+  // the first two components are a gradient, so P(u × ω) = (0, 0, sin x cos y). One Euler step
+  // with ν = 0 must give u_z = cos x + dt sin x cos y exactly (a wrong sign gives − dt).
+  grid::Grid g({{16, 16, 8}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  fft::Transform t(g);
+  solver::NavierStokes ns(g, t, {0.0, true});
+  auto u = fft::make_vector_field(g);
+  test_fields::fill(g, u[0], [](double, double y, double) { return std::cos(y); });
+  test_fields::fill(g, u[2], [](double x, double, double) { return std::cos(x); });
+  ns.set_velocity(std::move(u));
+  const double dt = 0.01;
+  ns.step(time::DtRule::fixed(dt));
+  auto now = fft::make_vector_field(g);
+  ns.velocity_now(now);
+  EXPECT_LT(test_fields::max_error(g, now[2], [&](double x, double y, double) {
+              return std::cos(x) + dt * std::sin(x) * std::cos(y);
+            }), 1e-14);
+  EXPECT_LT(test_fields::max_error(g, now[0], [](double, double y, double) { return std::cos(y); }), 1e-14);
+  EXPECT_LT(test_fields::max_error(g, now[1], [](double, double, double) { return 0.0; }), 1e-14);
+}

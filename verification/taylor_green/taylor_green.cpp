@@ -3,7 +3,7 @@
 //   ab2      3-D TGV Re = 100, fixed dt, dt/2, dt/4, dt/8 against dt/64: AB2 order
 //   tgv1600  3-D TGV Re = 1600 at the requested sizes: ε(t) against the 512³ reference
 //   ranks    20 steps at 32³ on 1 rank and on all ranks: the difference
-// Usage: taylor_green --case NAME [--n 64,128] [--reference CSV] [--json FILE]
+// Usage: taylor_green --case NAME [--n 64,128] [--cfl 0.25] [--reference CSV] [--json FILE]
 #include <mpi.h>
 
 #include <algorithm>
@@ -19,6 +19,7 @@
 #include "../common/summary.hpp"
 #include "fft/runtime.hpp"
 #include "fft/transform.hpp"
+#include "io/time_series.hpp"
 #include "operators/diagnostics.hpp"
 #include "solver/initial_conditions.hpp"
 #include "solver/navier_stokes.hpp"
@@ -148,12 +149,20 @@ std::pair<double, double> peak(const std::vector<double>& t, const std::vector<d
   return {tp, y1 + a * (tp - x1) * (tp - x1) + (b + 2 * a * x1) * (tp - x1)};
 }
 
-void run_tgv1600(Summary& s, const std::vector<int>& sizes, const std::string& reference_file) {
-  const double nu = 1.0 / 1600.0, tmax = 10.0, cfl = 0.25;
+void run_tgv1600(Summary& s, const std::vector<int>& sizes, const std::string& reference_file,
+                 double cfl) {
+  const double nu = 1.0 / 1600.0, tmax = 10.0;
   const auto reference = read_reference(reference_file);
   if (reference.empty())
     say("  tgv1600: reference '%s' not found: skipping the comparison at fixed times (peak keys "
         "are still measured)\n", reference_file.c_str());
+  // Peak time of the reference: its row of largest ε (8.97 in the 512³ file).
+  double t_ref_peak = NAN;
+  if (!reference.empty())
+    t_ref_peak = std::max_element(reference.begin(), reference.end(), [](auto& a, auto& b) {
+                   return a.eps < b.eps;
+                 })->t;
+  std::vector<double> peak_time_errors;
   for (int n : sizes) {
     grid::Grid g(cube(n), MPI_COMM_WORLD);
     fft::Transform t(g, fft::Planner::measure);
@@ -184,16 +193,15 @@ void run_tgv1600(Summary& s, const std::vector<int>& sizes, const std::string& r
     }
     eps.front() = eps_z.front(), eps.back() = eps_z.back();
     if (world_rank() == 0) {
-      std::ofstream out("tgv1600_" + std::to_string(n) + ".t");
-      out << "% time E eps=-dE/dt 2nuZ\n";
-      for (std::size_t i = 0; i < times.size(); ++i)
-        out << times[i] << ' ' << energy[i] << ' ' << eps[i] << ' ' << eps_z[i] << '\n';
+      io::TimeSeriesFile out("tgv1600_" + std::to_string(n) + ".t", {"time", "E", "eps=-dE/dt", "2nuZ"});
+      for (std::size_t i = 0; i < times.size(); ++i) out.append({times[i], energy[i], eps[i], eps_z[i]});
     }
     const std::string p = "tgv1600_" + std::to_string(n);
     const auto [tp, ep] = peak(times, eps);
     const auto [tz, ez] = peak(times, eps_z);
     s.add(p + "_peak_eps", ep, "-dE/dt; reference 0.012858");
     s.add(p + "_peak_t", tp, "reference 8.97");
+    peak_time_errors.push_back(std::abs(tp - t_ref_peak));
     s.add(p + "_peak_2nuZ", ez);
     s.add(p + "_peak_2nuZ_t", tz);
     s.add(p + "_steps", static_cast<double>(ns.step_count()));
@@ -207,6 +215,10 @@ void run_tgv1600(Summary& s, const std::vector<int>& sizes, const std::string& r
       s.add(k, std::abs(interpolate(times, eps, r.t) - r.eps) / r.eps, "|eps - eps_ref|/eps_ref");
     }
   }
+  // Does the peak time converge towards the reference as the grid is refined?
+  if (peak_time_errors.size() >= 2 && std::isfinite(t_ref_peak))
+    s.add("tgv1600_peak_t_error_ratio", peak_time_errors.back() / peak_time_errors.front(),
+          "|t_peak - t_ref| finest / coarsest grid; < 1 when converging");
 }
 
 // ---- rank invariance --------------------------------------------------------------------------
@@ -259,6 +271,7 @@ int main(int argc, char** argv) {
   fft::Runtime runtime(&argc, &argv);
   std::string which = "all", json, reference = "../shared/data/reference/tgv_re1600_512.csv";
   std::vector<int> sizes{64, 128};
+  double cfl = 0.25;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -269,9 +282,10 @@ int main(int argc, char** argv) {
     else if (a == "--json") json = value();
     else if (a == "--n") sizes = parse_sizes(value());
     else if (a == "--reference") reference = value();
+    else if (a == "--cfl") cfl = std::stod(value());
     else {
       say("unknown option '%s'\nusage: taylor_green --case all|tg2d|ab2|tgv1600|ranks "
-          "[--n 64,128] [--reference CSV] [--json FILE]\n", a.c_str());
+          "[--n 64,128] [--cfl 0.25] [--reference CSV] [--json FILE]\n", a.c_str());
       return 2;
     }
   }
@@ -279,7 +293,7 @@ int main(int argc, char** argv) {
   const bool all = which == "all";
   if (all || which == "tg2d") run_tg2d(summary);
   if (all || which == "ab2") run_ab2(summary);
-  if (all || which == "tgv1600") run_tgv1600(summary, sizes, reference);
+  if (all || which == "tgv1600") run_tgv1600(summary, sizes, reference, cfl);
   if (all || which == "ranks") run_ranks(summary);
   if (world_rank() == 0) {
     summary.print();

@@ -1,0 +1,32 @@
+#pragma once
+/// \file time_series.hpp
+/// FLUSI-style `.t` files: a first line `%` + column names, then whitespace-separated columns
+/// in es15.8 format, so the scripts users already have keep working. Rows are buffered and
+/// written by flush() (and on destruction), not one write per step.
+
+#include <string>
+#include <vector>
+
+namespace wingbeat::io {
+
+class TimeSeriesFile {
+ public:
+  /// Creates (truncates) the file and writes the header. Throws std::runtime_error naming the
+  /// path when it cannot be written.
+  TimeSeriesFile(std::string path, std::vector<std::string> columns);
+  ~TimeSeriesFile();
+  TimeSeriesFile(const TimeSeriesFile&) = delete;
+  TimeSeriesFile& operator=(const TimeSeriesFile&) = delete;
+
+  /// Appends one row; its length must equal the number of columns.
+  void append(const std::vector<double>& row);
+  void flush();
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::size_t columns_;
+  std::string buffer_;
+};
+
+}  // namespace wingbeat::io
