@@ -22,6 +22,7 @@ try:
     ax.plot(ref[:, 0], ref[:, 2], "ko", label="512³ reference")
 except OSError:
     pass
+ax.set_xlim(0, max(np.loadtxt(r, comments="%")[-1, 0] for r in runs) + 0.5)
 ax.set_xlabel("t")
 ax.set_ylabel("ε")
 ax.set_title("Taylor–Green vortex, Re = 1600")

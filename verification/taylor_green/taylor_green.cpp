@@ -191,7 +191,9 @@ void run_tgv1600(Summary& s, const std::vector<int>& sizes, const std::string& r
       eps[i] = -(energy[i + 1] * h0 * h0 - energy[i - 1] * h1 * h1 - energy[i] * (h0 * h0 - h1 * h1)) /
                (h0 * h1 * (h0 + h1));
     }
-    eps.front() = eps_z.front(), eps.back() = eps_z.back();
+    const std::size_t last = times.size() - 1;  // one-sided differences at the two ends
+    eps.front() = -(energy[1] - energy[0]) / (times[1] - times[0]);
+    eps[last] = -(energy[last] - energy[last - 1]) / (times[last] - times[last - 1]);
     if (world_rank() == 0) {
       io::TimeSeriesFile out("tgv1600_" + std::to_string(n) + ".t", {"time", "E", "eps=-dE/dt", "2nuZ"});
       for (std::size_t i = 0; i < times.size(); ++i) out.append({times[i], energy[i], eps[i], eps_z[i]});

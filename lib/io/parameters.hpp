@@ -1,0 +1,66 @@
+#pragma once
+/// \file parameters.hpp
+/// A parameter file checked against the schema: every supported key typed (its value or its
+/// default), every problem collected with file, line, section, key, value and allowed range.
+/// Unknown keys are warnings (errors with strict); FLUSI keys not supported yet are listed,
+/// and refused where their value would switch the feature on.
+
+#include <array>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "io/ini_file.hpp"
+#include "io/schema.hpp"
+
+namespace wingbeat::io {
+
+/// A length given as a number or as "N*dx" (resolved once the grid is known).
+struct Length {
+  double value = 0.0;
+  bool in_dx = false;  ///< value is a multiple of the grid spacing
+  double resolve(double dx) const { return in_dx ? value * dx : value; }
+};
+
+using Value = std::variant<long, double, bool, std::string, std::array<double, 3>, Length>;
+
+class Parameters {
+ public:
+  /// Reads and checks a file. Throws InputError listing every error; warnings are kept.
+  static Parameters load(const std::string& path, bool strict = false);
+  static Parameters from_ini(const IniFile& ini, bool strict = false);
+
+  long integer(const std::string& section, const std::string& key) const;
+  double real(const std::string& section, const std::string& key) const;
+  bool boolean(const std::string& section, const std::string& key) const;
+  const std::string& text(const std::string& section, const std::string& key) const;
+  std::array<double, 3> vector3(const std::string& section, const std::string& key) const;
+  Length length(const std::string& section, const std::string& key) const;
+
+  /// The line of an entry given in the file, for messages about cross-key checks ("" if the
+  /// key took its default).
+  std::string where(const std::string& section, const std::string& key) const;
+
+  const std::string& file() const { return file_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  /// "[Section] key = value (line N)" of each FLUSI key present that is not supported yet.
+  const std::vector<std::string>& not_supported_yet() const { return not_yet_; }
+
+  /// The effective parameters in FLUSI's dialect (for params_used.ini and HDF5 attributes).
+  std::string effective_ini() const;
+
+ private:
+  const Value& get(const std::string& section, const std::string& key) const;
+
+  std::string file_;
+  std::map<std::string, Value> values_;        // "Section/key"
+  std::map<std::string, std::string> text_;    // "Section/key" -> the text given or the default
+  std::map<std::string, int> lines_;           // "Section/key" -> line in the file
+  std::vector<std::string> warnings_, not_yet_;
+};
+
+/// Parses one value of a spec's kind; throws InputError(message without location) when bad.
+Value parse_value(const KeySpec& spec, const std::string& text);
+
+}  // namespace wingbeat::io

@@ -1,0 +1,209 @@
+#include "io/schema.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace wingbeat::io {
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+KeySpec integer(std::string s, std::string k, std::string def, double lo, double hi, std::string doc,
+                bool required = false) {
+  KeySpec spec{std::move(s), std::move(k), Kind::integer, std::move(def), "", lo, hi};
+  spec.doc = std::move(doc), spec.required = required;
+  return spec;
+}
+
+KeySpec real(std::string s, std::string k, std::string def, std::string unit, double lo, bool open,
+             double hi, std::string doc, bool required = false) {
+  KeySpec spec{std::move(s), std::move(k), Kind::real, std::move(def), std::move(unit), lo, hi, open};
+  spec.doc = std::move(doc), spec.required = required;
+  return spec;
+}
+
+KeySpec boolean(std::string s, std::string k, std::string def, std::string doc) {
+  KeySpec spec{std::move(s), std::move(k), Kind::boolean, std::move(def)};
+  spec.doc = std::move(doc);
+  return spec;
+}
+
+KeySpec choice(std::string s, std::string k, std::string def, std::vector<std::string> choices,
+               std::string doc, std::vector<std::string> not_yet_values = {}) {
+  KeySpec spec{std::move(s), std::move(k), Kind::choice, std::move(def)};
+  spec.choices = std::move(choices), spec.doc = std::move(doc);
+  spec.not_yet_values = std::move(not_yet_values);
+  return spec;
+}
+
+KeySpec text(std::string s, std::string k, std::string def, std::string doc) {
+  KeySpec spec{std::move(s), std::move(k), Kind::text, std::move(def)};
+  spec.doc = std::move(doc);
+  return spec;
+}
+
+/// A FLUSI key Wingbeat does not support yet; `inactive` lists the values that request nothing.
+KeySpec not_yet(std::string s, std::string k, std::vector<std::string> inactive, std::string doc) {
+  KeySpec spec{std::move(s), std::move(k), Kind::text, ""};
+  spec.doc = std::move(doc), spec.supported = false, spec.inactive = std::move(inactive);
+  return spec;
+}
+
+std::vector<KeySpec> build() {
+  const std::string two_pi = "6.283185307179586";
+  std::vector<KeySpec> t = {
+      integer("Resolution", "nx", "", 4, 1 << 16, "grid points in x (even)", true),
+      integer("Resolution", "ny", "", 4, 1 << 16, "grid points in y", true),
+      integer("Resolution", "nz", "", 4, 1 << 16, "grid points in z", true),
+      real("Geometry", "xl", two_pi, "R", 0, true, inf, "box length in x"),
+      real("Geometry", "yl", two_pi, "R", 0, true, inf, "box length in y"),
+      real("Geometry", "zl", two_pi, "R", 0, true, inf, "box length in z"),
+      real("Time", "Tmax", "", "1/f", 0, false, inf, "final time", true),
+      integer("Time", "nt", "0", 0, 2e9, "maximum number of steps (0: no limit)"),
+      choice("Time", "iTimeMethodFluid", "AB2", {"AB2"},
+             "time stepper (AB2 with exact viscous integrating factor)",
+             {"RK2", "RK4", "AB2_rigid_solid", "FSI_AB2_iteration", "FSI_AB2_staggered",
+              "FSI_AB2_semiimplicit"}),
+      real("Time", "CFL", "0.1", "", 0, true, 1, "CFL number of the dt rule"),
+      real("Time", "dt_fixed", "0", "1/f", 0, false, inf, "fixed time step (0: use the CFL rule)"),
+      real("Time", "dt_max", "0", "1/f", 0, false, inf, "upper bound on dt (0: none)"),
+      real("Time", "CFL_eta", "0.99", "", 0, true, 1, "dt <= CFL_eta * C_eta (penalization)"),
+      real("ReynoldsNumber", "nu", "1e-2", "R^2 f", 0, false, inf, "kinematic viscosity"),
+      choice("InitialCondition", "inicond", "quiescent",
+             {"quiescent", "MeanFlow", "taylor_green_2d", "taylor_green_3d", "infile"},
+             "initial velocity (MeanFlow: uniform [MeanFlow] ux uy uz; infile: file_ux/uy/uz)",
+             {"turbulence", "turbulence_rogallo", "random-given-spectrum", "VortexRing"}),
+      text("InitialCondition", "file_ux", "none", "HDF5 file of ux (inicond=infile)"),
+      text("InitialCondition", "file_uy", "none", "HDF5 file of uy (inicond=infile)"),
+      text("InitialCondition", "file_uz", "none", "HDF5 file of uz (inicond=infile)"),
+      boolean("Dealiasing", "iDealias", "1", "2/3 ellipsoidal dealiasing"),
+      real("MeanFlow", "ux", "0", "R f", -inf, false, inf, "mean velocity x (inicond=MeanFlow)"),
+      real("MeanFlow", "uy", "0", "R f", -inf, false, inf, "mean velocity y (inicond=MeanFlow)"),
+      real("MeanFlow", "uz", "0", "R f", -inf, false, inf, "mean velocity z (inicond=MeanFlow)"),
+      real("Saving", "tsave", "1", "1/f", 0, true, inf, "interval between field snapshots"),
+      real("Saving", "tsave_first", "0", "1/f", 0, false, inf, "no snapshots before this time"),
+      real("Saving", "tintegral", "0.01", "1/f", 0, true, inf, "interval between .t rows"),
+      real("Saving", "truntime", "1", "h", 0, false, inf, "wall hours between checkpoints (0: off)"),
+      real("Saving", "wtimemax", "100", "h", 0, true, inf, "wall hours, then checkpoint and stop"),
+      choice("Saving", "naming", "time", {"time", "timestep"}, "field file number: nint(1000 t) or step"),
+      choice("Saving", "field_precision", "single", {"single", "double"}, "precision of saved fields"),
+      boolean("Saving", "iDoBackup", "1", "write checkpoints"),
+      boolean("Saving", "iSaveVelocity", "0", "save ux uy uz"),
+      boolean("Saving", "iSaveVorticity", "0", "save vorx vory vorz"),
+      boolean("Saving", "iSaveMagVorticity", "0", "save vorabs = |vorticity|"),
+      boolean("Saving", "iSaveXMF", "1", "write .xmf files for ParaView"),
+      integer("Saving", "it_log", "10", 1, 2e9, "progress line every N steps (Wingbeat)"),
+      integer("Saving", "it_checkpoint", "0", 0, 2e9, "checkpoint every N steps, 0: off (Wingbeat)"),
+      integer("Saving", "it_flush", "50", 1, 2e9, "flush .t files every N steps (Wingbeat)"),
+      choice("FFT", "planner", "measure", {"estimate", "measure", "patient"}, "FFTW planner rigour (Wingbeat)"),
+      text("FFT", "wisdom_file", "", "FFTW wisdom file, read and updated (Wingbeat; empty: none)"),
+      // FLUSI keys not supported yet: reported at start-up; values that request physics are refused.
+      not_yet("Time", "intelligent_dt", {"no", "0"}, "shorten dt to hit output times"),
+      not_yet("InitialCondition", "nu_smoothing", {"*"}, "parameter of inicond=turbulence"),
+      not_yet("InitialCondition", "omega1", {"*"}, "parameter of inicond=turbulence"),
+      not_yet("MeanFlow", "iMeanFlow_x", {"free", "0"}, "mean-flow control in x"),
+      not_yet("MeanFlow", "iMeanFlow_y", {"free", "0"}, "mean-flow control in y"),
+      not_yet("MeanFlow", "iMeanFlow_z", {"free", "0"}, "mean-flow control in z"),
+      not_yet("MeanFlow", "*", {"*"}, "mean-flow forcing parameters"),
+      not_yet("Penalization", "iPenalization", {"0", "no"}, "volume penalization of obstacles"),
+      not_yet("Penalization", "*", {"*"}, "penalization parameters"),
+      not_yet("Geometry", "*", {"*"}, "obstacle position and size (x0 y0 z0 Size alpha)"),
+      not_yet("Insects", "*", {"*"}, "insect model (needs iPenalization=1)"),
+      not_yet("Sponge", "iVorticitySponge", {"no", "0"}, "vorticity sponge"),
+      not_yet("Sponge", "*", {"*"}, "sponge parameters"),
+      not_yet("TurbulentInlet", "use_turbulent_inlet", {"no", "0"}, "turbulent inlet"),
+      not_yet("TurbulentInlet", "*", {"*"}, "turbulent inlet parameters"),
+      not_yet("Forcing", "forcing_type", {"none"}, "HIT forcing"),
+      not_yet("Forcing", "*", {"*"}, "HIT forcing parameters"),
+      not_yet("Saving", "iSavePress", {"0", "no"}, "pressure snapshots"),
+      not_yet("Saving", "iSaveMask", {"0", "no"}, "mask snapshots"),
+      not_yet("Saving", "iSaveSolidVelocity", {"0", "no"}, "solid velocity snapshots"),
+      not_yet("Saving", "save_only_one_period", {"no", "0"}, "keep only one period of snapshots"),
+      not_yet("Saving", "striding", {"1"}, "save every n-th point"),
+      not_yet("Saving", "*", {"*"}, "other saving options (itdrag, itbeam, tsave_period, ...)"),
+      not_yet("Averaging", "*", {"*"}, "time averaging"),
+      not_yet("SaveSlices", "*", {"*"}, "slice output"),
+      not_yet("Dealiasing", "*", {"*"}, "other dealiasing options"),
+  };
+  return t;
+}
+
+}  // namespace
+
+const std::vector<KeySpec>& schema() {
+  static const std::vector<KeySpec> table = build();
+  return table;
+}
+
+const KeySpec* find_spec(const std::string& section, const std::string& key) {
+  const KeySpec* wildcard = nullptr;
+  for (const auto& s : schema()) {
+    if (s.section != section) continue;
+    if (s.key == key) return &s;
+    if (s.key == "*") wildcard = &s;
+  }
+  return wildcard;
+}
+
+std::string kind_name(Kind k) {
+  switch (k) {
+    case Kind::integer: return "integer";
+    case Kind::real: return "real";
+    case Kind::boolean: return "boolean";
+    case Kind::choice: return "choice";
+    case Kind::text: return "text";
+    case Kind::vector3: return "vector of 3 reals";
+    case Kind::length: return "length (real or N*dx)";
+  }
+  return "?";
+}
+
+std::string allowed_text(const KeySpec& s) {
+  std::ostringstream o;
+  o.precision(10);
+  switch (s.kind) {
+    case Kind::boolean: return "yes/no/1/0";
+    case Kind::choice: {
+      for (std::size_t i = 0; i < s.choices.size(); ++i) o << (i ? ", " : "") << s.choices[i];
+      return o.str();
+    }
+    case Kind::integer:
+    case Kind::real:
+    case Kind::vector3:
+    case Kind::length: {
+      const bool lo = std::isfinite(s.min), hi = std::isfinite(s.max);
+      if (lo && hi) o << (s.min_open ? "(" : "[") << s.min << ", " << s.max << "]";
+      else if (lo) o << (s.min_open ? "> " : ">= ") << s.min;
+      else if (hi) o << "<= " << s.max;
+      else o << "any " << kind_name(s.kind);
+      if (s.kind == Kind::integer) o << " (integer)";
+      return o.str();
+    }
+    case Kind::text: return s.supported ? "text" : "not supported yet";
+  }
+  return "";
+}
+
+std::string schema_markdown() {
+  std::ostringstream o;
+  o << "| section | key | type | default | unit | allowed | meaning |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& s : schema()) {
+    if (!s.supported) continue;
+    o << "| " << s.section << " | `" << s.key << "` | " << kind_name(s.kind) << " | "
+      << (s.required ? "(required)" : s.default_value.empty() ? "(empty)" : "`" + s.default_value + "`")
+      << " | " << s.unit << " | " << allowed_text(s) << " | " << s.doc << " |\n";
+  }
+  o << "\nFLUSI keys read but not supported yet (listed at start-up; a value that would switch the\n"
+       "feature on is refused with exit code 2):\n\n| section | key | accepted values | what |\n|---|---|---|---|\n";
+  for (const auto& s : schema()) {
+    if (s.supported) continue;
+    std::string values;
+    for (std::size_t i = 0; i < s.inactive.size(); ++i) values += (i ? ", " : "") + s.inactive[i];
+    o << "| " << s.section << " | `" << s.key << "` | " << (values == "*" ? "any" : values) << " | "
+      << s.doc << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace wingbeat::io

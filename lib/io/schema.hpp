@@ -1,0 +1,48 @@
+#pragma once
+/// \file schema.hpp
+/// The one table of parameter keys: section, key, type, default, unit, allowed range and a
+/// one-line doc. It drives parsing, defaults, validation, `wingbeat check` and the parameter
+/// table of docs/usage.md (generated from it, so the two cannot drift). FLUSI keys that
+/// Wingbeat does not support yet are in the table too, so they are reported, never dropped.
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace wingbeat::io {
+
+enum class Kind { integer, real, boolean, choice, text, vector3, length };
+
+struct KeySpec {
+  std::string section;
+  std::string key;  ///< "*": every key of the section (sections not supported yet)
+  Kind kind = Kind::text;
+  std::string default_value;  ///< text form; empty with required = true: must be given
+  std::string unit;
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_open = false;  ///< min itself not allowed (x > min)
+  std::vector<std::string> choices;
+  std::string doc;
+  bool required = false;
+  bool supported = true;
+  /// For keys not supported yet: values that request nothing (a FLUSI file may carry them);
+  /// "*" = any value (a parameter of an option that is off). Other values are refused.
+  std::vector<std::string> inactive;
+  /// For supported choices: FLUSI's other values, refused as "not supported yet".
+  std::vector<std::string> not_yet_values;
+};
+
+const std::vector<KeySpec>& schema();
+
+/// The spec of section/key (a section wildcard matches any key), or null if unknown.
+const KeySpec* find_spec(const std::string& section, const std::string& key);
+
+/// "allowed: ..." text of a spec (range, choices or type), for messages and docs.
+std::string allowed_text(const KeySpec& spec);
+std::string kind_name(Kind k);
+
+/// The docs/usage.md parameter table (Markdown), generated from the schema.
+std::string schema_markdown();
+
+}  // namespace wingbeat::io
