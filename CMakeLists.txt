@@ -39,6 +39,9 @@ target_compile_options(wingbeat_warnings INTERFACE -Wall -Wextra -Wpedantic
 add_subdirectory(lib)
 add_subdirectory(app)
 
+set(WINGBEAT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+    "The shared/ folder beside the checkout (reference data and FLUSI files, read in place)")
+
 if(WINGBEAT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

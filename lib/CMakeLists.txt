@@ -26,5 +26,8 @@ wingbeat_layer(rigidbody SOURCES rigidbody/rotation.cpp rigidbody/rigid_body.cpp
                DEPS wingbeat::time Eigen3::Eigen)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::rigidbody)
 
-wingbeat_layer(io SOURCES io/time_series.cpp)
+wingbeat_layer(io SOURCES io/time_series.cpp io/ini_file.cpp io/schema.cpp io/parameters.cpp
+               io/hdf5_handle.cpp io/field_file.cpp io/checkpoint.cpp io/xdmf.cpp io/progress.cpp
+               io/run_control.cpp io/run_config.cpp io/run_outputs.cpp
+               DEPS wingbeat::solver wingbeat::rigidbody HDF5::HDF5)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::io)

@@ -11,3 +11,26 @@ wingbeat_add_gtest(NAME test_operators MPI SOURCES unit/test_operators.cpp LIBS 
 wingbeat_add_gtest(NAME test_solver MPI SOURCES unit/test_solver.cpp LIBS wingbeat::solver)
 wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wingbeat::rigidbody)
 wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp LIBS wingbeat::io)
+wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wingbeat::io)
+target_compile_definitions(test_parameters PRIVATE WINGBEAT_SHARED_DIR="${WINGBEAT_SHARED_DIR}")
+
+# Tests of the wingbeat program itself (label app): restart, outputs, stopping, bad input.
+set(WINGBEAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and h5py (Debian's)")
+foreach(ranks 1 2)
+  foreach(script restart fields stop)
+    set(args $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE})
+    if(NOT script STREQUAL "stop")
+      list(APPEND args ${WINGBEAT_PYTHON})
+    endif()
+    add_test(NAME app_${script}_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/${script}_test.sh ${args})
+    set_tests_properties(app_${script}_np${ranks} PROPERTIES LABELS "app;mpi" PROCESSORS ${ranks}
+      ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1" TIMEOUT 300)
+  endforeach()
+endforeach()
+add_test(NAME app_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_corpus.sh
+         $<TARGET_FILE:wingbeat> ${MPIEXEC_EXECUTABLE})
+set_tests_properties(app_bad_inputs PROPERTIES LABELS "app;mpi" PROCESSORS 2
+  ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1" TIMEOUT 300)
+add_test(NAME app_docs_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/docs_schema_test.sh
+         $<TARGET_FILE:wingbeat> ${PROJECT_SOURCE_DIR}/docs/usage.md)
+set_tests_properties(app_docs_schema PROPERTIES LABELS "app")

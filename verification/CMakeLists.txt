@@ -3,8 +3,6 @@
 add_executable(wingbeat_json_check common/json_check.cpp)
 target_link_libraries(wingbeat_json_check PRIVATE wingbeat_warnings)
 
-set(WINGBEAT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
-    "The shared/ folder beside the checkout (reference data, read in place)")
 
 add_executable(taylor_green taylor_green/taylor_green.cpp)
 target_link_libraries(taylor_green PRIVATE wingbeat::all wingbeat_warnings)

@@ -34,7 +34,7 @@ IniFile IniFile::parse(const std::string& text, const std::string& name) {
   while (std::getline(in, raw)) {
     ++line;
     const std::string s = trim(raw);
-    if (s.empty() || s[0] == ';' || s[0] == '#' || s[0] == '!') continue;
+    if (s.empty() || s[0] == ';' || s[0] == '#' || s[0] == '!' || s[0] == '%') continue;
     if (s[0] == '[') {
       const auto close = s.find(']');
       if (close == std::string::npos || close == 1)

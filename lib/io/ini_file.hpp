@@ -1,7 +1,7 @@
 #pragma once
 /// \file ini_file.hpp
 /// FLUSI's INI dialect (MODEL.md §8.1, ECOSYSTEM.md §1): `[Section]`, `key=value;` where the
-/// first `;` ends the value and starts a comment, whole-line comments (`;`, `#`, `!`), values
+/// first `;` ends the value and starts a comment, whole-line comments (`;`, `#`, `!`, `%`), values
 /// kept as text (typing is the schema's job). Every entry remembers its line for messages.
 
 #include <optional>

@@ -9,44 +9,47 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+KeySpec base(std::string s, std::string k, Kind kind, std::string def, std::string doc) {
+  KeySpec spec;
+  spec.section = std::move(s), spec.key = std::move(k), spec.kind = kind;
+  spec.default_value = std::move(def), spec.doc = std::move(doc);
+  return spec;
+}
+
 KeySpec integer(std::string s, std::string k, std::string def, double lo, double hi, std::string doc,
                 bool required = false) {
-  KeySpec spec{std::move(s), std::move(k), Kind::integer, std::move(def), "", lo, hi};
-  spec.doc = std::move(doc), spec.required = required;
+  KeySpec spec = base(std::move(s), std::move(k), Kind::integer, std::move(def), std::move(doc));
+  spec.min = lo, spec.max = hi, spec.required = required;
   return spec;
 }
 
 KeySpec real(std::string s, std::string k, std::string def, std::string unit, double lo, bool open,
              double hi, std::string doc, bool required = false) {
-  KeySpec spec{std::move(s), std::move(k), Kind::real, std::move(def), std::move(unit), lo, hi, open};
-  spec.doc = std::move(doc), spec.required = required;
+  KeySpec spec = base(std::move(s), std::move(k), Kind::real, std::move(def), std::move(doc));
+  spec.unit = std::move(unit), spec.min = lo, spec.min_open = open, spec.max = hi;
+  spec.required = required;
   return spec;
 }
 
 KeySpec boolean(std::string s, std::string k, std::string def, std::string doc) {
-  KeySpec spec{std::move(s), std::move(k), Kind::boolean, std::move(def)};
-  spec.doc = std::move(doc);
-  return spec;
+  return base(std::move(s), std::move(k), Kind::boolean, std::move(def), std::move(doc));
 }
 
 KeySpec choice(std::string s, std::string k, std::string def, std::vector<std::string> choices,
                std::string doc, std::vector<std::string> not_yet_values = {}) {
-  KeySpec spec{std::move(s), std::move(k), Kind::choice, std::move(def)};
-  spec.choices = std::move(choices), spec.doc = std::move(doc);
-  spec.not_yet_values = std::move(not_yet_values);
+  KeySpec spec = base(std::move(s), std::move(k), Kind::choice, std::move(def), std::move(doc));
+  spec.choices = std::move(choices), spec.not_yet_values = std::move(not_yet_values);
   return spec;
 }
 
 KeySpec text(std::string s, std::string k, std::string def, std::string doc) {
-  KeySpec spec{std::move(s), std::move(k), Kind::text, std::move(def)};
-  spec.doc = std::move(doc);
-  return spec;
+  return base(std::move(s), std::move(k), Kind::text, std::move(def), std::move(doc));
 }
 
 /// A FLUSI key Wingbeat does not support yet; `inactive` lists the values that request nothing.
 KeySpec not_yet(std::string s, std::string k, std::vector<std::string> inactive, std::string doc) {
-  KeySpec spec{std::move(s), std::move(k), Kind::text, ""};
-  spec.doc = std::move(doc), spec.supported = false, spec.inactive = std::move(inactive);
+  KeySpec spec = base(std::move(s), std::move(k), Kind::text, "", std::move(doc));
+  spec.supported = false, spec.inactive = std::move(inactive);
   return spec;
 }
 
@@ -105,10 +108,17 @@ std::vector<KeySpec> build() {
       not_yet("MeanFlow", "iMeanFlow_x", {"free", "0"}, "mean-flow control in x"),
       not_yet("MeanFlow", "iMeanFlow_y", {"free", "0"}, "mean-flow control in y"),
       not_yet("MeanFlow", "iMeanFlow_z", {"free", "0"}, "mean-flow control in z"),
-      not_yet("MeanFlow", "*", {"*"}, "mean-flow forcing parameters"),
+      not_yet("MeanFlow", "m_fluid", {"*"}, "fluid mass of the dynamic mean flow"),
+      not_yet("MeanFlow", "iMeanFlowStartupConditioner", {"*"}, "soft start of the mean flow"),
+      not_yet("MeanFlow", "tau_meanflow", {"*"}, "soft start duration"),
+      not_yet("MeanFlow", "T_release_meanflow", {"*"}, "soft start release time"),
       not_yet("Penalization", "iPenalization", {"0", "no"}, "volume penalization of obstacles"),
       not_yet("Penalization", "*", {"*"}, "penalization parameters"),
-      not_yet("Geometry", "*", {"*"}, "obstacle position and size (x0 y0 z0 Size alpha)"),
+      not_yet("Geometry", "x0", {"*"}, "obstacle position (not used for insects)"),
+      not_yet("Geometry", "y0", {"*"}, "obstacle position (not used for insects)"),
+      not_yet("Geometry", "z0", {"*"}, "obstacle position (not used for insects)"),
+      not_yet("Geometry", "Size", {"*"}, "generic obstacle size"),
+      not_yet("Geometry", "alpha", {"*"}, "generic obstacle angle"),
       not_yet("Insects", "*", {"*"}, "insect model (needs iPenalization=1)"),
       not_yet("Sponge", "iVorticitySponge", {"no", "0"}, "vorticity sponge"),
       not_yet("Sponge", "*", {"*"}, "sponge parameters"),
@@ -121,10 +131,11 @@ std::vector<KeySpec> build() {
       not_yet("Saving", "iSaveSolidVelocity", {"0", "no"}, "solid velocity snapshots"),
       not_yet("Saving", "save_only_one_period", {"no", "0"}, "keep only one period of snapshots"),
       not_yet("Saving", "striding", {"1"}, "save every n-th point"),
-      not_yet("Saving", "*", {"*"}, "other saving options (itdrag, itbeam, tsave_period, ...)"),
+      not_yet("Saving", "tsave_period", {"*"}, "period of save_only_one_period"),
+      not_yet("Saving", "itdrag", {"*"}, "forces every N steps (with penalization)"),
+      not_yet("Saving", "itbeam", {"*"}, "beam output every N steps (flexible wings)"),
       not_yet("Averaging", "*", {"*"}, "time averaging"),
       not_yet("SaveSlices", "*", {"*"}, "slice output"),
-      not_yet("Dealiasing", "*", {"*"}, "other dealiasing options"),
   };
   return t;
 }

@@ -1,6 +1,9 @@
 #include "io/time_series.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 
@@ -13,6 +16,32 @@ TimeSeriesFile::TimeSeriesFile(std::string path, std::vector<std::string> column
   out << '%';
   for (const auto& c : columns) out << ' ' << c;
   out << '\n';
+}
+
+TimeSeriesFile::TimeSeriesFile(std::string path, std::vector<std::string> columns, double t_restart)
+    : path_(std::move(path)), columns_(columns.size()) {
+  std::ifstream in(path_);
+  if (!in) {
+    TimeSeriesFile fresh(path_, columns);
+    return;
+  }
+  std::string kept, line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != '%') {
+      // A row belongs to the continued run if its time is not after the checkpoint's.
+      const double t = std::strtod(line.c_str(), nullptr);
+      if (t > t_restart + 1e-12 * std::max(1.0, std::abs(t_restart))) continue;
+    }
+    kept += line + '\n';
+  }
+  in.close();
+  const std::string tmp = path_ + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    if (!(out << kept)) throw std::runtime_error("cannot rewrite time series '" + path_ + "'");
+  }
+  if (std::rename(tmp.c_str(), path_.c_str()) != 0)
+    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path_ + "'");
 }
 
 TimeSeriesFile::~TimeSeriesFile() {

@@ -14,6 +14,10 @@ class TimeSeriesFile {
   /// Creates (truncates) the file and writes the header. Throws std::runtime_error naming the
   /// path when it cannot be written.
   TimeSeriesFile(std::string path, std::vector<std::string> columns);
+  /// Continues an existing file after a restart at time t_restart: rows with time > t_restart
+  /// (written after the checkpoint by the run that died) are dropped, atomically; a missing
+  /// file is created. Rows are then appended.
+  TimeSeriesFile(std::string path, std::vector<std::string> columns, double t_restart);
   ~TimeSeriesFile();
   TimeSeriesFile(const TimeSeriesFile&) = delete;
   TimeSeriesFile& operator=(const TimeSeriesFile&) = delete;

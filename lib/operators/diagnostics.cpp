@@ -51,10 +51,16 @@ double kinetic_energy(const grid::Grid& g, const fft::VectorField& uhat) {
   return e[0] + e[1] + e[2];
 }
 
+std::array<double, 3> dissipation_components(const grid::Grid& g, const fft::VectorField& uhat, double nu) {
+  std::array<double, 3> d{};
+  for (int c = 0; c < 3; ++c)  // 2ν Σ |k|² ½|û_c|²
+    d[c] = nu * global_sum(weighted_power(g, uhat[c], [](double kk) { return kk; }), g.comm());
+  return d;
+}
+
 double dissipation(const grid::Grid& g, const fft::VectorField& uhat, double nu) {
-  double local = 0.0;
-  for (int c = 0; c < 3; ++c) local += weighted_power(g, uhat[c], [](double kk) { return kk; });
-  return nu * global_sum(local, g.comm());  // 2ν Σ |k|² ½|û|²
+  const auto d = dissipation_components(g, uhat, nu);
+  return d[0] + d[1] + d[2];
 }
 
 double enstrophy(const grid::Grid& g, const fft::VectorField& uhat) {

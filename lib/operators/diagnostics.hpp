@@ -15,7 +15,8 @@ namespace wingbeat::ops {
 /// Mean kinetic energy ½⟨u_c²⟩ per component c, from spectral û (Parseval).
 std::array<double, 3> kinetic_energy_components(const grid::Grid& g, const fft::VectorField& uhat);
 double kinetic_energy(const grid::Grid& g, const fft::VectorField& uhat);
-/// Viscous dissipation rate ε = 2ν Σ |k|² E_k.
+/// Viscous dissipation rate ε = 2ν Σ |k|² E_k, per component and in total.
+std::array<double, 3> dissipation_components(const grid::Grid& g, const fft::VectorField& uhat, double nu);
 double dissipation(const grid::Grid& g, const fft::VectorField& uhat, double nu);
 /// Enstrophy Z = ½⟨|ω|²⟩ with ω̂ = i k × û.
 double enstrophy(const grid::Grid& g, const fft::VectorField& uhat);

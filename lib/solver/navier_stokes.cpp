@@ -50,7 +50,8 @@ void NavierStokes::velocity_now(fft::VectorField& out) const {
   }
 }
 
-void NavierStokes::evaluate_rhs(double t) {
+void NavierStokes::evaluate_rhs(double t, StepTimings& timings) {
+  double t0 = MPI_Wtime();
   // One spectral pass: a copy of û for its backward transform (c2r destroys its input) and
   // ω̂ = i k × û, then the six backward transforms.
   {
@@ -69,9 +70,15 @@ void NavierStokes::evaluate_rhs(double t) {
       }
     });
   }
+  double t1 = MPI_Wtime();
+  timings.nonlinear += t1 - t0;
   fft_.backward(u_);
   fft_.backward(rhs_);
+  t0 = MPI_Wtime();
+  timings.fft += t0 - t1;
   for (auto& term : terms_) term->observe_vorticity(u_, rhs_, t);
+  t1 = MPI_Wtime();
+  timings.terms += t1 - t0;
 
   // One physical pass: N = (u × ω)/N_points written over ω, and max|u|² for the CFL rule.
   const double scale = 1.0 / static_cast<double>(g_.points());
@@ -89,14 +96,21 @@ void NavierStokes::evaluate_rhs(double t) {
     MPI_Allreduce(MPI_IN_PLACE, &global, 1, MPI_DOUBLE, MPI_MAX, g_.comm());
     umax_ = std::sqrt(global);
   }
+  t0 = MPI_Wtime();
+  timings.nonlinear += t0 - t1;
   PhysicalRhs physical{u_, rhs_, scale, t};
   for (auto& term : terms_) term->add_physical(physical);
+  t1 = MPI_Wtime();
+  timings.terms += t1 - t0;
 
   for (auto& f : rhs_) fft_.forward_unnormalized(f);  // normalized already through `scale`
+  t0 = MPI_Wtime();
+  timings.fft += t0 - t1;
   for (auto& term : terms_) term->add_spectral(uhat_, rhs_, t);
+  timings.terms += MPI_Wtime() - t0;
 }
 
-void NavierStokes::update(const time::Ab2Weights& w) {
+bool NavierStokes::update(const time::Ab2Weights& w) {
   // û ← (û + P[b10 N̂ⁿ + b11 E(dt0) N̂ⁿ⁻¹]) E(dt1) in one pass. The history is kept raw and
   // projected/damped here on the fly (P and E are linear), which saves writing it back.
   const auto& kx = g_.k(2);
@@ -109,7 +123,10 @@ void NavierStokes::update(const time::Ab2Weights& w) {
   const fft::Complex *px = nhat_prev_[0].spectral(), *py = nhat_prev_[1].spectral(),
                      *pz = nhat_prev_[2].spectral();
   const double b10 = w.current;
-  ops::for_each_row(g_, [&](const ops::SpectralRow& r) {
+  // The sum of |û|² of the result costs no memory traffic and turns NaN/Inf anywhere into a
+  // non-finite total, so a blow-up is caught in the step it happens.
+  const double local = ops::sum_over_rows(g_, [&](const ops::SpectralRow& r) {
+    double row_sum = 0.0;
     const double e_row = factor_now_.row(r.a, r.b);
     const double b11_row = w.previous * factor_prev_.row(r.a, r.b);
     const double q_row = factor_now_.row_q(r.a, r.b);
@@ -129,26 +146,58 @@ void NavierStokes::update(const time::Ab2Weights& w) {
       ux[j] = (ux[j] + sx) * e;
       uy[j] = (uy[j] + sy) * e;
       uz[j] = (uz[j] + sz) * e;
+      row_sum += std::norm(ux[j]) + std::norm(uy[j]) + std::norm(uz[j]);
     }
+    return row_sum;
   });
+  double total = local;
+  MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_DOUBLE, MPI_SUM, g_.comm());
+  return std::isfinite(total);
 }
 
-StepInfo NavierStokes::step(const time::DtRule& rule) {
+StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
+  StepInfo info;
   const double t = clock_.time();
-  evaluate_rhs(t);
+  evaluate_rhs(t, info.timings);
 
   double dt = rule.choose(umax_, g_.min_spacing());
   for (const auto& term : terms_)
     if (term->dt_limit() > 0.0) dt = std::min(dt, term->dt_limit());
+  info.dt = dt, info.umax = umax_, info.cfl = dt * umax_ / g_.min_spacing();
+  if (!std::isfinite(umax_)) {
+    info.status = StepStatus::non_finite;
+    return info;
+  }
+  if (info.cfl > max_cfl) {
+    info.status = StepStatus::cfl_exceeded;
+    return info;
+  }
 
+  const double t0 = MPI_Wtime();
   factor_now_.set_dt(dt);
-  update(clock_.weights(dt));
+  const bool finite = update(clock_.weights(dt));
+  info.timings.update += MPI_Wtime() - t0;
+  if (!finite) {
+    // u_ still holds u(t) of this step's start: rebuild û from it; the history is untouched.
+    for (int c = 0; c < 3; ++c) {
+      uhat_[c].copy_from(u_[c]);
+      fft_.forward(uhat_[c]);
+    }
+    dealias_.apply(uhat_);
+    info.status = StepStatus::non_finite;
+    return info;
+  }
 
   // The new right-hand side becomes the history; its factor is this step's factor.
   for (int c = 0; c < 3; ++c) nhat_prev_[c].swap(rhs_[c]);
   std::swap(factor_now_, factor_prev_);
   clock_.advance(dt);
-  return {dt, umax_, dt * umax_ / g_.min_spacing()};
+  return info;
+}
+
+void NavierStokes::restore(const time::Ab2Clock& clock) {
+  clock_ = clock;
+  if (clock.last_dt() > 0.0) factor_prev_.set_dt(clock.last_dt());
 }
 
 }  // namespace wingbeat::solver

@@ -25,11 +25,24 @@ struct FluidParameters {
   bool dealias = true; ///< 2/3 rule (FLUSI iDealias)
 };
 
+enum class StepStatus {
+  ok,
+  cfl_exceeded,  ///< dt·max|u|/dx above the limit: nothing was advanced
+  non_finite,    ///< the update produced NaN/Inf: the state was put back to the start of the step
+};
+
+/// Wall seconds of the phases of one step (this rank).
+struct StepTimings {
+  double fft = 0.0, nonlinear = 0.0, update = 0.0, terms = 0.0;
+};
+
 /// What one step reports (for logs and the CFL check).
 struct StepInfo {
+  StepStatus status = StepStatus::ok;
   double dt = 0.0;
   double umax = 0.0;  ///< max|u| at the start of the step (the one the CFL rule used)
   double cfl = 0.0;   ///< dt·umax/min(dx)
+  StepTimings timings;
 };
 
 class NavierStokes {
@@ -41,8 +54,15 @@ class NavierStokes {
   void add_term(std::unique_ptr<Term> term) { terms_.push_back(std::move(term)); }
   std::vector<std::string> term_names() const;
 
-  /// Advances by one AB2 step (Euler on the first) with the dt the rule picks.
-  StepInfo step(const time::DtRule& rule);
+  /// Advances by one AB2 step (Euler on the first) with the dt the rule picks. A step whose
+  /// CFL number would exceed max_cfl is not taken; one whose update is not finite is undone
+  /// (û is rebuilt from the physical u of the step's start, exact to round-off).
+  StepInfo step(const time::DtRule& rule, double max_cfl = 1.0);
+
+  /// For restart: the caller has filled velocity_hat() and rhs_history_for_restart() from a
+  /// checkpoint; this restores the clock and the integrating factor of the last step.
+  void restore(const time::Ab2Clock& clock);
+  fft::VectorField& rhs_history_for_restart() { return nhat_prev_; }
 
   const fft::VectorField& velocity_hat() const { return uhat_; }
   fft::VectorField& velocity_hat() { return uhat_; }
@@ -60,8 +80,8 @@ class NavierStokes {
   const FluidParameters& parameters() const { return p_; }
 
  private:
-  void evaluate_rhs(double t);                           // fills rhs_ = N̂(û, t), u_, umax_
-  void update(const time::Ab2Weights& w);                // the fused spectral AB2 update
+  void evaluate_rhs(double t, StepTimings& timings);  // fills rhs_ = N̂(û, t), u_, umax_
+  bool update(const time::Ab2Weights& w);             // the fused AB2 update; false if not finite
 
   const grid::Grid& g_;
   const fft::Transform& fft_;

@@ -108,3 +108,37 @@ TEST(NavierStokes, NonlinearTermHasTheRotationalFormAndSign) {
   EXPECT_LT(test_fields::max_error(g, now[0], [](double, double y, double) { return std::cos(y); }), 1e-14);
   EXPECT_LT(test_fields::max_error(g, now[1], [](double, double, double) { return 0.0; }), 1e-14);
 }
+
+TEST(NavierStokes, AStepAboveTheCflLimitIsNotTaken) {
+  grid::Grid g({{8, 8, 8}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  fft::Transform t(g);
+  solver::NavierStokes ns(g, t, {0.01, true});
+  auto u = fft::make_vector_field(g);
+  solver::taylor_green_3d(g, u);
+  ns.set_velocity(std::move(u));
+  const auto info = ns.step(time::DtRule::fixed(1.0));  // CFL = 1 · 1 / (2π/8) ≈ 1.27
+  EXPECT_EQ(info.status, solver::StepStatus::cfl_exceeded);
+  EXPECT_GT(info.cfl, 1.0);
+  EXPECT_EQ(ns.step_count(), 0);
+  EXPECT_DOUBLE_EQ(ns.time(), 0.0);
+}
+
+TEST(NavierStokes, ANonFiniteUpdateIsUndone) {
+  // Velocities near the overflow limit make u × ω infinite: the step must report it and leave
+  // û as it was at the start of the step (rebuilt from the physical u, to round-off).
+  grid::Grid g({{8, 8, 8}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  fft::Transform t(g);
+  solver::NavierStokes ns(g, t, {0.0, true});
+  auto u = fft::make_vector_field(g);
+  solver::taylor_green_3d(g, u);
+  for (auto& c : u)
+    for (std::size_t p = 0; p < 2 * c.capacity(); ++p) c.real()[p] *= 1e160;
+  ns.set_velocity(std::move(u));
+  auto before = fft::make_vector_field(g), after = fft::make_vector_field(g);
+  ns.velocity_now(before);
+  const auto info = ns.step(time::DtRule::fixed(1e-170), 1e300);
+  EXPECT_EQ(info.status, solver::StepStatus::non_finite);
+  EXPECT_EQ(ns.step_count(), 0);
+  ns.velocity_now(after);
+  EXPECT_LT(solver::max_relative_difference(g, after, before), 1e-14);
+}

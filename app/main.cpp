@@ -1,0 +1,74 @@
+// wingbeat: flapping-insect flow solver (Fourier pseudospectral, penalization, MPI).
+#include <mpi.h>
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "fft/runtime.hpp"
+#include "io/ini_file.hpp"
+#include "io/schema.hpp"
+#include "run.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: wingbeat run PARAMS.ini [--strict] [--restart FILE|auto]\n"
+    "       wingbeat check PARAMS.ini [--strict]     validate and print the effective parameters\n"
+    "       wingbeat schema                          the parameter table (Markdown)\n"
+    "       wingbeat --help | --version\n"
+    "Run with MPI as: mpirun -np N wingbeat run PARAMS.ini\n";
+
+bool root() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r == 0;
+}
+
+int usage_error(const std::string& why) {
+  if (root()) std::fprintf(stderr, "wingbeat: %s\n%s", why.c_str(), kUsage);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  wingbeat::fft::Runtime runtime(&argc, &argv);
+  if (argc < 2) return usage_error("no command given");
+  const std::string command = argv[1];
+  if (command == "--help" || command == "-h") {
+    if (root()) std::printf("%s", kUsage);
+    return 0;
+  }
+  if (command == "--version") {
+    if (root()) std::printf("wingbeat %s\n", WINGBEAT_VERSION);
+    return 0;
+  }
+  if (command == "schema") {
+    if (root()) std::printf("%s", wingbeat::io::schema_markdown().c_str());
+    return 0;
+  }
+  if (command != "run" && command != "check") return usage_error("unknown command '" + command + "'");
+
+  wingbeat::app::RunOptions options;
+  for (int i = 2; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--strict") options.strict = true;
+    else if (a == "--restart" && command == "run" && i + 1 < argc) options.restart = argv[++i];
+    else if (!a.empty() && a[0] != '-' && options.params.empty()) options.params = a;
+    else return usage_error("unexpected argument '" + a + "'");
+  }
+  if (options.params.empty()) return usage_error("no parameter file given");
+
+  try {
+    return command == "run" ? wingbeat::app::run(options) : wingbeat::app::check(options);
+  } catch (const wingbeat::io::InputError& e) {
+    if (root()) std::fprintf(stderr, "wingbeat: error in input:\n%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wingbeat: %s\n", e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  return 1;
+}

@@ -1,0 +1,195 @@
+// The run loop: build the layers from the parameters, then step, write, checkpoint.
+#include "run.hpp"
+
+#include <mpi.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "fft/transform.hpp"
+#include "io/checkpoint.hpp"
+#include "io/parameters.hpp"
+#include "io/progress.hpp"
+#include "io/run_config.hpp"
+#include "io/run_control.hpp"
+#include "io/run_outputs.hpp"
+#include "operators/diagnostics.hpp"
+#include "solver/navier_stokes.hpp"
+
+namespace wingbeat::app {
+
+namespace {
+
+bool root() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r == 0;
+}
+
+void say(const std::string& line) {
+  if (root()) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+  }
+}
+
+/// The start-up report: warnings, keys not supported yet, the grid, the active terms.
+void report_setup(const io::Parameters& p, const grid::Grid& g, const solver::NavierStokes& ns) {
+  for (const auto& w : p.warnings()) say("warning: " + w);
+  if (!p.not_supported_yet().empty()) {
+    say("FLUSI keys not supported yet (read, without effect):");
+    for (const auto& k : p.not_supported_yet()) say("  " + k);
+  }
+  char b[256];
+  std::snprintf(b, sizeof b, "grid %d x %d x %d, box %g x %g x %g, %d ranks x %d threads, nu = %g",
+                g.n(grid::X), g.n(grid::Y), g.n(grid::Z), g.length(grid::X), g.length(grid::Y),
+                g.length(grid::Z), g.ranks(), omp_get_max_threads(), ns.parameters().nu);
+  say(b);
+  say("right-hand side terms:");
+  for (const auto& t : ns.term_names()) say("  " + t);
+}
+
+/// A time is due when t has reached it (to a relative 1e-9 of the interval).
+bool due(double t, double next, double interval) { return t >= next - 1e-9 * interval; }
+
+}  // namespace
+
+int check(const RunOptions& o) {
+  const io::Parameters p = io::Parameters::load(o.params, o.strict);
+  const io::RunConfig c = io::RunConfig::from(p);
+  const grid::Grid g = io::make_grid(c, p, MPI_COMM_WORLD);
+  io::check_initial_condition(c, p, g);
+  for (const auto& w : p.warnings()) say("warning: " + w);
+  for (const auto& k : p.not_supported_yet()) say("not supported yet (no effect): " + k);
+  say(p.effective_ini());
+  say(o.params + ": OK");
+  return 0;
+}
+
+int run(const RunOptions& o) {
+  // Everything that can fail on bad input happens before the first file is written.
+  const io::Parameters p = io::Parameters::load(o.params, o.strict);
+  const io::RunConfig c = io::RunConfig::from(p);
+  const grid::Grid g = io::make_grid(c, p, MPI_COMM_WORLD);
+  io::check_initial_condition(c, p, g);
+  std::string restart = o.restart;
+  if (restart == "auto") {
+    restart = io::newest_checkpoint(io::RunOutputs::checkpoint_names(), MPI_COMM_WORLD);
+    if (restart.empty()) throw io::InputError("--restart auto: no complete checkpoint_0.h5 or checkpoint_1.h5 here");
+  }
+
+  const fft::Transform fft(g, c.planner, c.wisdom_file);
+  solver::NavierStokes ns(g, fft, c.fluid);
+  io::CheckpointContent resumed;
+  if (restart.empty()) {
+    auto u = fft::make_vector_field(g);
+    io::initial_velocity(c, g, u);
+    ns.set_velocity(std::move(u));
+  } else {
+    resumed = io::read_checkpoint(restart, ns);
+    say("restarting from " + restart + " at step " + std::to_string(ns.step_count()) + ", t = " +
+        std::to_string(ns.time()));
+  }
+  report_setup(p, g, ns);
+
+  io::RunOutputs out(c, p.effective_ini(), g, fft, !restart.empty(), ns.time());
+  if (!restart.empty()) {
+    out.schedule() = resumed.schedule;
+    out.continue_after_checkpoint(restart);
+  }
+  io::set_checkpoint_kill_from_environment();
+  io::RunControl control(MPI_COMM_WORLD, c.saving.wtimemax_hours);
+  io::Timers timers;
+  const auto rule = c.dt_rule();
+  const double t0 = ns.time(), wall0 = MPI_Wtime();
+  const long step0 = ns.step_count();
+  double last_checkpoint_wall = wall0, last_step_seconds = 0.0;
+  long last_checkpoint_step = -1;
+  solver::StepInfo last;
+
+  auto write_due_outputs = [&] {
+    const double t1 = MPI_Wtime();
+    auto& s = out.schedule();
+    if (due(ns.time(), s.next_series, c.saving.tintegral)) {
+      out.write_series(ns, last, last_step_seconds);
+      while (due(ns.time(), s.next_series, c.saving.tintegral)) s.next_series += c.saving.tintegral;
+    }
+    if (ns.time() >= c.saving.tsave_first && due(ns.time(), s.next_snapshot, c.saving.tsave)) {
+      out.write_snapshot(ns);
+      while (due(ns.time(), s.next_snapshot, c.saving.tsave)) s.next_snapshot += c.saving.tsave;
+    }
+    if (ns.step_count() % c.saving.it_flush == 0) out.flush();
+    if (ns.step_count() > step0 + 2) timers.add("output", MPI_Wtime() - t1);
+  };
+  auto log_progress = [&] {
+    const double e = ops::kinetic_energy(g, ns.velocity_hat()), div = out.max_divergence(ns);
+    say(io::progress_line({ns.step_count(), ns.time(), last.dt, last.cfl, e, div, MPI_Wtime() - wall0}, t0,
+                          c.tmax, step0, c.nt));
+  };
+  auto checkpoint = [&](const std::string& why) {
+    if (!c.saving.backups) return;
+    const double t1 = MPI_Wtime();
+    const std::string file = out.write_checkpoint(ns);
+    last_checkpoint_wall = MPI_Wtime();
+    last_checkpoint_step = ns.step_count();
+    timers.add("checkpoint", last_checkpoint_wall - t1);
+    say("checkpoint " + file + " (" + why + ") at step " + std::to_string(ns.step_count()) + ", t = " +
+        std::to_string(ns.time()));
+  };
+
+  if (restart.empty()) write_due_outputs();
+  log_progress();
+  int exit_code = 0;
+  while (ns.time() < c.tmax - 1e-12 * std::max(1.0, c.tmax) && (c.nt == 0 || ns.step_count() < c.nt)) {
+    const io::StopReason stop = control.poll();
+    if (stop != io::StopReason::none) {
+      checkpoint("stop requested: " + io::RunControl::describe(stop));
+      if (stop == io::StopReason::control_file) control.acknowledge_control_file();
+      say("stopped cleanly; continue with: wingbeat run " + o.params + " --restart auto");
+      out.flush();
+      return 0;
+    }
+    const double t1 = MPI_Wtime();
+    const solver::StepInfo info = ns.step(rule);
+    last_step_seconds = MPI_Wtime() - t1;
+    if (info.status != solver::StepStatus::ok) {
+      char b[256];
+      std::snprintf(b, sizeof b, "error: %s at step %ld, t = %.9g (dt = %.3e, max|u| = %.6g, CFL = %.3g)",
+                    info.status == solver::StepStatus::cfl_exceeded ? "CFL number above 1" : "non-finite velocity",
+                    ns.step_count() + 1, ns.time(), info.dt, info.umax, info.cfl);
+      say(b);
+      checkpoint("last good state before the failure");
+      exit_code = 3;
+      break;
+    }
+    last = info;
+    if (ns.step_count() > step0 + 2) {  // warm-up excluded
+      timers.add("step", last_step_seconds);
+      timers.add("step/fft", info.timings.fft);
+      timers.add("step/nonlinear", info.timings.nonlinear);
+      timers.add("step/update", info.timings.update);
+      timers.add("step/terms", info.timings.terms);
+    }
+    write_due_outputs();
+    if (ns.step_count() % c.saving.it_log == 0) log_progress();
+    const bool by_steps = c.saving.it_checkpoint > 0 && ns.step_count() % c.saving.it_checkpoint == 0;
+    const bool by_wall = c.saving.truntime_hours > 0 && MPI_Wtime() - last_checkpoint_wall > 3600 * c.saving.truntime_hours;
+    if (by_steps || by_wall) checkpoint(by_steps ? "every it_checkpoint steps" : "every truntime hours");
+  }
+  if (exit_code == 0) {
+    if (ns.step_count() % c.saving.it_log != 0) log_progress();
+    if (last_checkpoint_step != ns.step_count()) checkpoint("end of run");
+  }
+  out.flush();
+  const double loop = MPI_Wtime() - wall0;
+  const std::string table = timers.report(MPI_COMM_WORLD, static_cast<double>(g.points()),
+                                          ns.step_count() - step0, loop, omp_get_max_threads());
+  if (root()) std::printf("%s", table.c_str());
+  say("done: " + std::to_string(ns.step_count() - step0) + " steps in " + io::hms(loop) +
+      "; outputs in the current folder (*.t, *_NNNNNN.h5, fields.xmf, checkpoint_*.h5)");
+  return exit_code;
+}
+
+}  // namespace wingbeat::app

@@ -1,0 +1,38 @@
+#!/usr/bin/python3
+"""Plots kinetic energy and dissipation of a run from its energy.t (FLUSI columns: time,
+E_fluid, ..., diss_fluid at column 6), with −dE/dt from the energy, and the 512³ Taylor–Green
+reference dissipation when its CSV is given. Usage: plot_energy.py RUN_DIR OUT.png [REF.csv]"""
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+run, png = sys.argv[1], sys.argv[2]
+data = np.loadtxt(f"{run}/energy.t", comments="%", ndmin=2)
+t, energy, diss = data[:, 0], data[:, 1], data[:, 5]
+fig, (ax_e, ax_d) = plt.subplots(1, 2, figsize=(10, 4))
+ax_e.plot(t, energy)
+ax_e.set_xlabel("t")
+ax_e.set_ylabel("E = ½⟨|u|²⟩")
+ax_e.set_title("kinetic energy")
+ax_d.plot(t, diss, label="2ν Σ|k|²E_k (energy.t)")
+ax_d.plot(t[1:-1], -(energy[2:] - energy[:-2]) / (t[2:] - t[:-2]), "--", label="−dE/dt")
+if len(sys.argv) > 3:
+    try:
+        ref = np.loadtxt(sys.argv[3], delimiter=",", comments="#", skiprows=5)
+        ax_d.plot(ref[:, 0], ref[:, 2], "ko", label="512³ reference (TGV Re=1600)")
+    except OSError:
+        pass
+ax_d.set_xlim(0, t[-1] * 1.02)
+ax_d.set_xlabel("t")
+ax_d.set_ylabel("ε")
+ax_d.set_title("dissipation")
+ax_d.legend(fontsize=8)
+for ax in (ax_e, ax_d):
+    ax.grid(alpha=0.3)
+fig.tight_layout()
+fig.savefig(png, dpi=110)
+print("wrote", png)

@@ -1,0 +1,49 @@
+#pragma once
+/// \file checkpoint.hpp
+/// One self-describing HDF5 checkpoint holds everything an exact continuation needs: û and the
+/// AB2 history N̂ⁿ⁻¹ (spectral, double, the global spectral array written slab by slab), t,
+/// step, the last dt, the output schedule, the effective parameters, and a group `layers` where
+/// later layers (rigid bodies, inflow) keep their state. Files are written under a temporary
+/// name and renamed, so a crash mid-write never spoils an existing checkpoint; two names
+/// alternate (checkpoint_0.h5, checkpoint_1.h5).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "solver/navier_stokes.hpp"
+
+namespace wingbeat::io {
+
+/// Run bookkeeping that must survive a restart.
+struct RunSchedule {
+  double next_snapshot = 0.0;  ///< time of the next field snapshot
+  double next_series = 0.0;    ///< time of the next .t row
+  long snapshots = 0;          ///< snapshots written so far
+  std::vector<double> snapshot_times;    ///< their times and file numbers (to rebuild the
+  std::vector<double> snapshot_numbers;  ///< series .xmf after a restart)
+};
+
+struct CheckpointContent {
+  RunSchedule schedule;
+  std::string params;  ///< effective parameter file text
+  std::map<std::string, std::vector<double>> layers;  ///< state of later layers, by name
+};
+
+/// Writes `path` (collective): first `path`.tmp, then an atomic rename.
+void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, const CheckpointContent& c);
+
+/// Reads a checkpoint into ns (whose grid must match) and returns the rest (collective).
+/// Throws InputError naming the file when it is unreadable, incomplete or of another grid.
+CheckpointContent read_checkpoint(const std::string& path, solver::NavierStokes& ns);
+
+/// Of the given checkpoint files, the one with the largest step that reads as complete;
+/// "" if none. Used by `--restart auto`.
+std::string newest_checkpoint(const std::vector<std::string>& candidates, MPI_Comm comm);
+
+/// Fault injection for the crash test: if the environment variable
+/// WINGBEAT_TEST_KILL_IN_CHECKPOINT=N is set, the N-th checkpoint write of this process is
+/// killed with SIGKILL after its temporary file is partly written.
+void set_checkpoint_kill_from_environment();
+
+}  // namespace wingbeat::io

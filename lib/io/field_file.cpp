@@ -1,0 +1,137 @@
+#include "io/field_file.hpp"
+
+#include <cstdio>
+#include <vector>
+
+#include "io/hdf5_handle.hpp"
+#include "io/ini_file.hpp"
+
+namespace wingbeat::io {
+
+std::string field_file_name(const std::string& prefix, long number, const std::string& extension) {
+  char digits[32];
+  std::snprintf(digits, sizeof digits, "%06ld", number);
+  return prefix + "_" + digits + extension;
+}
+
+namespace {
+
+std::array<hsize_t, 3> file_dims(const grid::Grid& g) {
+  return {static_cast<hsize_t>(g.n(grid::Z)), static_cast<hsize_t>(g.n(grid::Y)),
+          static_cast<hsize_t>(g.n(grid::X))};
+}
+
+/// The local slab [z_begin, z_begin + z_count) of the (nz, ny, nx) file space.
+h5::Handle slab_selection(const grid::Grid& g) {
+  const auto dims = file_dims(g);
+  h5::Handle space(h5::check_id(H5Screate_simple(3, dims.data(), nullptr), "file space"), H5Sclose);
+  const hsize_t start[3] = {static_cast<hsize_t>(g.z_begin()), 0, 0};
+  const hsize_t count[3] = {static_cast<hsize_t>(g.z_count()), dims[1], dims[2]};
+  h5::check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), "hyperslab");
+  return space;
+}
+
+/// Opens the dataset `name` (or the only one) and checks its dims; throws InputError.
+h5::Handle open_checked(const grid::Grid& g, hid_t file, const std::string& path, std::string name) {
+  if (name.empty()) {
+    H5G_info_t info;
+    h5::check(H5Gget_info(file, &info), "group info of " + path);
+    if (info.nlinks != 1)
+      throw InputError(path + ": expected exactly one dataset (FLUSI field file), found " +
+                       std::to_string(info.nlinks));
+    char buffer[256] = {};
+    H5Lget_name_by_idx(file, ".", H5_INDEX_NAME, H5_ITER_INC, 0, buffer, sizeof buffer, H5P_DEFAULT);
+    name = buffer;
+  }
+  hid_t d = -1;
+  H5E_BEGIN_TRY { d = H5Dopen2(file, name.c_str(), H5P_DEFAULT); }
+  H5E_END_TRY;
+  if (d < 0) throw InputError(path + ": no dataset '" + name + "'");
+  h5::Handle dataset(d, H5Dclose);
+  const auto dims = h5::dataset_dims(dataset);
+  const auto want = file_dims(g);
+  if (dims.size() != 3 || dims[0] != want[0] || dims[1] != want[1] || dims[2] != want[2]) {
+    std::string got;
+    for (auto it = dims.rbegin(); it != dims.rend(); ++it) got += std::to_string(*it) + " ";
+    throw InputError(path + ": dataset '" + name + "' has nxyz = " + got + "but the run has " +
+                     std::to_string(g.n(grid::X)) + " " + std::to_string(g.n(grid::Y)) + " " +
+                     std::to_string(g.n(grid::Z)));
+  }
+  return dataset;
+}
+
+h5::Handle open_input(const std::string& path, MPI_Comm comm) {
+  if (!h5::is_hdf5_file(path)) throw InputError(path + ": missing, unreadable or not an HDF5 file");
+  try {
+    return h5::open_file(path, comm);
+  } catch (const std::runtime_error& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+void write_field(const grid::Grid& g, const fft::Field& f, const std::string& path,
+                 const std::string& name, const FieldAttributes& a, Precision precision) {
+  const int nx = g.n(grid::X), ny = g.n(grid::Y), nz = g.z_count();
+  const std::size_t local = static_cast<std::size_t>(nz) * ny * nx;
+  // Packed without the r2c padding, already in the file precision (no HDF5 type conversion,
+  // which would turn the collective write into an independent one).
+  std::vector<double> packed_d;
+  std::vector<float> packed_f;
+  if (precision == Precision::single) packed_f.resize(local); else packed_d.resize(local);
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        const std::size_t p = (static_cast<std::size_t>(z) * ny + y) * nx + x;
+        const double v = f.real()[g.physical_index(z, y, x)];
+        if (precision == Precision::single) packed_f[p] = static_cast<float>(v); else packed_d[p] = v;
+      }
+  const hid_t type = precision == Precision::single ? H5T_NATIVE_FLOAT : H5T_NATIVE_DOUBLE;
+
+  h5::Handle file = h5::create_file(path, g.comm());
+  const auto dims = file_dims(g);
+  h5::Handle space(h5::check_id(H5Screate_simple(3, dims.data(), nullptr), "file space"), H5Sclose);
+  h5::Handle dataset(h5::check_id(H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT,
+                                             H5P_DEFAULT), "dataset " + name + " in " + path), H5Dclose);
+  h5::Handle selection = slab_selection(g);
+  const hsize_t mem_dims[3] = {static_cast<hsize_t>(nz), dims[1], dims[2]};
+  h5::Handle memory(h5::check_id(H5Screate_simple(3, mem_dims, nullptr), "memory space"), H5Sclose);
+  h5::Handle xfer = h5::collective_transfer();
+  const void* data = precision == Precision::single ? static_cast<const void*>(packed_f.data())
+                                                    : static_cast<const void*>(packed_d.data());
+  h5::check(H5Dwrite(dataset, type, memory, selection, xfer, data), "write " + path);
+
+  h5::write_attribute(dataset, "time", std::vector<double>{a.time});
+  h5::write_attribute(dataset, "viscosity", std::vector<double>{a.viscosity});
+  h5::write_attribute(dataset, "epsi", std::vector<double>{a.epsi});
+  h5::write_attribute(dataset, "domain_size",
+                      std::vector<double>{g.length(grid::X), g.length(grid::Y), g.length(grid::Z)});
+  h5::write_attribute(dataset, "origin", std::vector<double>{0.0, 0.0, 0.0});
+  h5::write_attribute(dataset, "nxyz", std::vector<int>{g.n(grid::X), g.n(grid::Y), g.n(grid::Z)});
+  h5::write_attribute(dataset, "params", a.params);
+}
+
+void check_field_file(const grid::Grid& g, const std::string& path, const std::string& name) {
+  h5::Handle file = open_input(path, g.comm());
+  open_checked(g, file, path, name);
+}
+
+void read_field(const grid::Grid& g, const std::string& path, const std::string& name, fft::Field& f) {
+  h5::Handle file = open_input(path, g.comm());
+  h5::Handle dataset = open_checked(g, file, path, name);
+  const int nx = g.n(grid::X), ny = g.n(grid::Y), nz = g.z_count();
+  std::vector<double> packed(static_cast<std::size_t>(nz) * ny * nx);
+  h5::Handle selection = slab_selection(g);
+  const hsize_t mem_dims[3] = {static_cast<hsize_t>(nz), static_cast<hsize_t>(ny), static_cast<hsize_t>(nx)};
+  h5::Handle memory(h5::check_id(H5Screate_simple(3, mem_dims, nullptr), "memory space"), H5Sclose);
+  h5::Handle xfer = h5::collective_transfer();
+  h5::check(H5Dread(dataset, H5T_NATIVE_DOUBLE, memory, selection, xfer, packed.data()), "read " + path);
+  f.fill_zero();
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x)
+        f.real()[g.physical_index(z, y, x)] = packed[(static_cast<std::size_t>(z) * ny + y) * nx + x];
+}
+
+}  // namespace wingbeat::io

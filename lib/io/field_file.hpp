@@ -1,0 +1,40 @@
+#pragma once
+/// \file field_file.hpp
+/// FLUSI-compatible field files: one HDF5 file per field and snapshot (`ux_000100.h5`, dataset
+/// `ux`), dims (nz, ny, nx) in C order — (nx, ny, nz) as Fortran and FLUSI see them — with the
+/// attributes time, viscosity, epsi, domain_size, origin, nxyz on the dataset, plus `params`
+/// (the effective parameter file). Written collectively with parallel HDF5.
+
+#include <array>
+#include <string>
+
+#include "fft/field.hpp"
+#include "grid/grid.hpp"
+
+namespace wingbeat::io {
+
+struct FieldAttributes {
+  double time = 0.0;
+  double viscosity = 0.0;
+  double epsi = 0.0;  ///< C_eta of penalization (0 without)
+  std::string params; ///< effective parameters (FLUSI INI text)
+};
+
+enum class Precision { single, double_ };
+
+/// FLUSI's file name: prefix + "_" + number zero-padded to 6 digits + extension.
+std::string field_file_name(const std::string& prefix, long number, const std::string& extension = ".h5");
+
+/// Writes the physical field f as dataset `name` of a new file `path` (collective).
+void write_field(const grid::Grid& g, const fft::Field& f, const std::string& path,
+                 const std::string& name, const FieldAttributes& a, Precision precision);
+
+/// Reads a field file into the physical field f (collective). The dataset is `name` if given,
+/// else the file's only dataset. Throws InputError naming the file when it is not HDF5, has no
+/// such dataset, or its nxyz differs from the grid's.
+void read_field(const grid::Grid& g, const std::string& path, const std::string& name, fft::Field& f);
+
+/// The checks of read_field without reading the data (for `wingbeat check`): throws InputError.
+void check_field_file(const grid::Grid& g, const std::string& path, const std::string& name);
+
+}  // namespace wingbeat::io

@@ -1,0 +1,205 @@
+#include "io/parameters.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace wingbeat::io {
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string id(const std::string& section, const std::string& key) { return section + "/" + key; }
+
+/// A Fortran-style real: 1.246d0, 1.0D-3, 2.5e-4, .5 — the whole text, finite.
+double parse_real(const std::string& text) {
+  std::string t = text;
+  for (auto& c : t)
+    if (c == 'd' || c == 'D') c = 'e';
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (t.empty() || end != t.c_str() + t.size())
+    throw InputError("'" + text + "' is not a number");
+  if (!std::isfinite(v)) throw InputError("'" + text + "' is not a finite number");
+  return v;
+}
+
+void check_range(const KeySpec& s, double v, const std::string& text) {
+  const bool low = s.min_open ? !(v > s.min) : !(v >= s.min);
+  if (low || v > s.max) throw InputError("'" + text + "' is out of range (allowed: " + allowed_text(s) + ")");
+}
+
+std::vector<std::string> words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> w;
+  for (std::string x; in >> x;) w.push_back(x);
+  return w;
+}
+
+bool is_inactive(const KeySpec& s, const std::string& value) {
+  for (const auto& v : s.inactive)
+    if (v == "*" || lower(v) == lower(value)) return true;
+  return false;
+}
+
+}  // namespace
+
+Value parse_value(const KeySpec& s, const std::string& text) {
+  switch (s.kind) {
+    case Kind::integer: {
+      char* end = nullptr;
+      const long v = std::strtol(text.c_str(), &end, 10);
+      if (text.empty() || end != text.c_str() + text.size())
+        throw InputError("'" + text + "' is not an integer (allowed: " + allowed_text(s) + ")");
+      check_range(s, static_cast<double>(v), text);
+      return v;
+    }
+    case Kind::real: {
+      const double v = parse_real(text);
+      check_range(s, v, text);
+      return v;
+    }
+    case Kind::boolean: {
+      const std::string t = lower(text);
+      if (t == "yes" || t == "1" || t == "true") return true;
+      if (t == "no" || t == "0" || t == "false") return false;
+      throw InputError("'" + text + "' is not a boolean (allowed: yes/no/1/0)");
+    }
+    case Kind::choice: {
+      for (const auto& c : s.choices)
+        if (lower(c) == lower(text)) return c;
+      for (const auto& c : s.not_yet_values)
+        if (lower(c) == lower(text))
+          throw InputError("'" + text + "' is not supported yet by Wingbeat (allowed: " + allowed_text(s) + ")");
+      throw InputError("'" + text + "' is not one of the allowed values (allowed: " + allowed_text(s) + ")");
+    }
+    case Kind::text: return text;
+    case Kind::vector3: {
+      const auto w = words(text);
+      if (w.size() != 3) throw InputError("'" + text + "' must be 3 numbers separated by spaces");
+      std::array<double, 3> v{};
+      for (int i = 0; i < 3; ++i) {
+        v[i] = parse_real(w[i]);
+        check_range(s, v[i], w[i]);
+      }
+      return v;
+    }
+    case Kind::length: {
+      const auto star = lower(text).find("*dx");
+      if (star != std::string::npos && star + 3 == text.size()) {
+        const double f = parse_real(text.substr(0, star));
+        check_range(s, f, text);
+        return Length{f, true};
+      }
+      const double v = parse_real(text);
+      check_range(s, v, text);
+      return Length{v, false};
+    }
+  }
+  throw InputError("unknown kind");
+}
+
+Parameters Parameters::load(const std::string& path, bool strict) {
+  return from_ini(IniFile::read(path), strict);
+}
+
+Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
+  Parameters p;
+  p.file_ = ini.name();
+  std::vector<std::string> errors;
+  std::map<std::string, const IniEntry*> given;
+  for (const auto& e : ini.entries()) {
+    const KeySpec* spec = find_spec(e.section, e.key);
+    if (spec == nullptr) {
+      std::string hint;
+      for (const auto& s : schema())
+        if (s.section == e.section && lower(s.key) == lower(e.key)) hint = " (did you mean '" + s.key + "'?)";
+      const std::string msg = io::where(p.file_, e) + "unknown key" + hint;
+      (strict ? errors : p.warnings_).push_back(msg);
+      continue;
+    }
+    if (!spec->supported) {
+      if (!e.value.empty() && !is_inactive(*spec, e.value))
+        errors.push_back(io::where(p.file_, e) + "not supported yet by Wingbeat (" + spec->doc +
+                         "); accepted here: " + (spec->inactive.empty() ? "nothing" : spec->inactive[0]));
+      else
+        p.not_yet_.push_back("[" + e.section + "] " + e.key + " = " + e.value + " (line " +
+                             std::to_string(e.line) + ")");
+      continue;
+    }
+    if (given.count(id(e.section, e.key)))
+      p.warnings_.push_back(io::where(p.file_, e) + "given again; this later value is used");
+    given[id(e.section, e.key)] = &e;
+  }
+  for (const auto& s : schema()) {
+    if (!s.supported) continue;
+    const auto it = given.find(id(s.section, s.key));
+    const IniEntry* e = it == given.end() ? nullptr : it->second;
+    const std::string text = (e && !e->value.empty()) ? e->value : s.default_value;
+    if (text.empty() && s.required) {
+      errors.push_back(p.file_ + ": [" + s.section + "] " + s.key + " is required (" + s.doc +
+                       "; allowed: " + allowed_text(s) + ")" +
+                       (ini.has_section(s.section) ? "" : "; the section [" + s.section + "] is missing"));
+      continue;
+    }
+    try {
+      p.values_[id(s.section, s.key)] = parse_value(s, text);
+      p.text_[id(s.section, s.key)] = text;
+      if (e) p.lines_[id(s.section, s.key)] = e->line;
+    } catch (const InputError& err) {
+      errors.push_back((e ? io::where(p.file_, *e) : p.file_ + ": default of [" + s.section + "] " + s.key + ": ") + err.what());
+    }
+  }
+  if (!errors.empty()) {
+    std::string all;
+    for (const auto& m : errors) all += (all.empty() ? "" : "\n") + m;
+    throw InputError(all);
+  }
+  return p;
+}
+
+const Value& Parameters::get(const std::string& section, const std::string& key) const {
+  const auto it = values_.find(id(section, key));
+  if (it == values_.end()) throw std::logic_error("parameter [" + section + "] " + key + " is not in the schema");
+  return it->second;
+}
+
+long Parameters::integer(const std::string& s, const std::string& k) const { return std::get<long>(get(s, k)); }
+double Parameters::real(const std::string& s, const std::string& k) const { return std::get<double>(get(s, k)); }
+bool Parameters::boolean(const std::string& s, const std::string& k) const { return std::get<bool>(get(s, k)); }
+const std::string& Parameters::text(const std::string& s, const std::string& k) const {
+  return std::get<std::string>(get(s, k));
+}
+std::array<double, 3> Parameters::vector3(const std::string& s, const std::string& k) const {
+  return std::get<std::array<double, 3>>(get(s, k));
+}
+Length Parameters::length(const std::string& s, const std::string& k) const { return std::get<Length>(get(s, k)); }
+
+std::string Parameters::where(const std::string& section, const std::string& key) const {
+  const auto it = lines_.find(id(section, key));
+  std::string out = file_;
+  if (it != lines_.end()) out.append(":").append(std::to_string(it->second));  // GCC 12 -Wrestrict false positive on "..." + string&&
+  out += ": [" + section + "] " + key + " = '" + text_.at(id(section, key)) + "': ";
+  return out;
+}
+
+std::string Parameters::effective_ini() const {
+  std::ostringstream o;
+  o << "; Effective parameters of this run (Wingbeat), FLUSI dialect. Source: " << file_ << "\n";
+  std::string section;
+  for (const auto& s : schema()) {
+    if (!s.supported) continue;
+    if (s.section != section) o << (section.empty() ? "" : "\n") << "[" << s.section << "]\n";
+    section = s.section;
+    o << s.key << "=" << text_.at(id(s.section, s.key)) << ";\n";
+  }
+  return o.str();
+}
+
+}  // namespace wingbeat::io

@@ -1,0 +1,96 @@
+#include "io/run_config.hpp"
+
+#include <stdexcept>
+
+#include "solver/initial_conditions.hpp"
+
+namespace wingbeat::io {
+
+time::DtRule RunConfig::dt_rule() const {
+  return dt_fixed > 0.0 ? time::DtRule::fixed(dt_fixed) : time::DtRule::cfl(cfl, dt_max);
+}
+
+RunConfig RunConfig::from(const Parameters& p) {
+  RunConfig c;
+  c.box.n = {static_cast<int>(p.integer("Resolution", "nx")), static_cast<int>(p.integer("Resolution", "ny")),
+             static_cast<int>(p.integer("Resolution", "nz"))};
+  if (c.box.n[0] % 2 != 0)
+    throw InputError(p.where("Resolution", "nx") + "must be even (allowed: even integers >= 4)");
+  c.box.length = {p.real("Geometry", "xl"), p.real("Geometry", "yl"), p.real("Geometry", "zl")};
+  c.fluid.nu = p.real("ReynoldsNumber", "nu");
+  c.fluid.dealias = p.boolean("Dealiasing", "iDealias");
+  c.tmax = p.real("Time", "Tmax");
+  c.nt = p.integer("Time", "nt");
+  c.cfl = p.real("Time", "CFL");
+  c.dt_fixed = p.real("Time", "dt_fixed");
+  c.dt_max = p.real("Time", "dt_max");
+  c.inicond = p.text("InitialCondition", "inicond");
+  const char* files[3] = {"file_ux", "file_uy", "file_uz"};
+  for (int i = 0; i < 3; ++i) {
+    c.infiles[i] = p.text("InitialCondition", files[i]);
+    if (c.inicond == "infile" && (c.infiles[i].empty() || c.infiles[i] == "none"))
+      throw InputError(p.where("InitialCondition", files[i]) +
+                       "inicond=infile needs an HDF5 file here (allowed: a path)");
+  }
+  c.mean_flow = {p.real("MeanFlow", "ux"), p.real("MeanFlow", "uy"), p.real("MeanFlow", "uz")};
+
+  auto& s = c.saving;
+  s.tsave = p.real("Saving", "tsave");
+  s.tsave_first = p.real("Saving", "tsave_first");
+  s.tintegral = p.real("Saving", "tintegral");
+  s.truntime_hours = p.real("Saving", "truntime");
+  s.wtimemax_hours = p.real("Saving", "wtimemax");
+  s.naming_by_time = p.text("Saving", "naming") == "time";
+  s.precision = p.text("Saving", "field_precision") == "double" ? Precision::double_ : Precision::single;
+  s.backups = p.boolean("Saving", "iDoBackup");
+  s.velocity = p.boolean("Saving", "iSaveVelocity");
+  s.vorticity = p.boolean("Saving", "iSaveVorticity");
+  s.vorticity_magnitude = p.boolean("Saving", "iSaveMagVorticity");
+  s.xmf = p.boolean("Saving", "iSaveXMF");
+  s.it_log = p.integer("Saving", "it_log");
+  s.it_checkpoint = p.integer("Saving", "it_checkpoint");
+  s.it_flush = p.integer("Saving", "it_flush");
+  c.planner = fft::parse_planner(p.text("FFT", "planner"));
+  c.wisdom_file = p.text("FFT", "wisdom_file");
+  return c;
+}
+
+grid::Grid make_grid(const RunConfig& c, const Parameters& p, MPI_Comm comm) {
+  try {
+    return grid::Grid(c.box, comm);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(p.file() + ": [Resolution] nx ny nz = " + std::to_string(c.box.n[0]) + " " +
+                     std::to_string(c.box.n[1]) + " " + std::to_string(c.box.n[2]) + ": " + e.what());
+  }
+}
+
+void check_initial_condition(const RunConfig& c, const Parameters& p, const grid::Grid& g) {
+  if (c.inicond != "infile") return;
+  const char* keys[3] = {"file_ux", "file_uy", "file_uz"};
+  for (int i = 0; i < 3; ++i) {
+    try {
+      check_field_file(g, c.infiles[i], "");
+    } catch (const InputError& e) {
+      throw InputError(p.where("InitialCondition", keys[i]) + e.what());
+    }
+  }
+}
+
+void initial_velocity(const RunConfig& c, const grid::Grid& g, fft::VectorField& u) {
+  for (auto& f : u) f.fill_zero();
+  if (c.inicond == "quiescent") return;
+  if (c.inicond == "MeanFlow") {
+    for (int i = 0; i < 3; ++i)
+      for (std::size_t p = 0; p < 2 * u[i].capacity(); ++p) u[i].real()[p] = c.mean_flow[i];
+    return;
+  }
+  if (c.inicond == "taylor_green_2d") return solver::taylor_green_2d(g, c.fluid.nu, 0.0, u);
+  if (c.inicond == "taylor_green_3d") return solver::taylor_green_3d(g, u);
+  if (c.inicond == "infile") {
+    for (int i = 0; i < 3; ++i) read_field(g, c.infiles[i], "", u[i]);
+    return;
+  }
+  throw std::logic_error("initial condition '" + c.inicond + "' passed the schema but has no code");
+}
+
+}  // namespace wingbeat::io

@@ -1,0 +1,53 @@
+#pragma once
+/// \file run_config.hpp
+/// The typed configuration of a run, read from checked Parameters, with the checks that span
+/// several keys (every failure an InputError naming file, line, key and value).
+
+#include <array>
+#include <string>
+
+#include "fft/transform.hpp"
+#include "grid/grid.hpp"
+#include "io/field_file.hpp"
+#include "io/parameters.hpp"
+#include "solver/navier_stokes.hpp"
+#include "time/dt_rule.hpp"
+
+namespace wingbeat::io {
+
+struct SavingConfig {
+  double tsave = 1.0, tsave_first = 0.0, tintegral = 0.01;
+  double truntime_hours = 1.0, wtimemax_hours = 100.0;
+  bool naming_by_time = true;
+  Precision precision = Precision::single;
+  bool backups = true, velocity = false, vorticity = false, vorticity_magnitude = false, xmf = true;
+  long it_log = 10, it_checkpoint = 0, it_flush = 50;
+};
+
+struct RunConfig {
+  grid::Box box;
+  solver::FluidParameters fluid;
+  double tmax = 0.0;
+  long nt = 0;  ///< 0: no step limit
+  double cfl = 0.1, dt_fixed = 0.0, dt_max = 0.0;
+  std::string inicond;
+  std::array<std::string, 3> infiles;
+  std::array<double, 3> mean_flow{};
+  SavingConfig saving;
+  fft::Planner planner = fft::Planner::measure;
+  std::string wisdom_file;
+
+  time::DtRule dt_rule() const;
+  static RunConfig from(const Parameters& p);
+};
+
+/// The grid of a run on comm; a box the decomposition cannot take becomes an InputError naming
+/// [Resolution] and the file.
+grid::Grid make_grid(const RunConfig& c, const Parameters& p, MPI_Comm comm);
+
+/// Checks what the initial condition reads (infile: the three HDF5 files) without reading it.
+void check_initial_condition(const RunConfig& c, const Parameters& p, const grid::Grid& g);
+/// Fills u (physical) with the initial condition of the run.
+void initial_velocity(const RunConfig& c, const grid::Grid& g, fft::VectorField& u);
+
+}  // namespace wingbeat::io

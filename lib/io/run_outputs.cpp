@@ -1,0 +1,128 @@
+#include "io/run_outputs.hpp"
+
+#include <cmath>
+#include <fstream>
+
+#include "operators/diagnostics.hpp"
+#include "operators/differential.hpp"
+
+namespace wingbeat::io {
+
+namespace {
+
+std::unique_ptr<TimeSeriesFile> open_series(const std::string& path, std::vector<std::string> columns,
+                                            bool restarted, double t_restart, int rank) {
+  if (rank != 0) return nullptr;  // rank 0 writes the .t files
+  if (restarted) return std::make_unique<TimeSeriesFile>(path, std::move(columns), t_restart);
+  return std::make_unique<TimeSeriesFile>(path, std::move(columns));
+}
+
+}  // namespace
+
+RunOutputs::RunOutputs(const RunConfig& c, const std::string& effective_params, const grid::Grid& g,
+                       const fft::Transform& fft, bool restarted, double t_restart)
+    : c_(c), params_(effective_params), g_(g), fft_(fft), work_(g) {
+  const int r = g.rank();
+  ekin_ = open_series("ekin.t", {"time", "E_kin"}, restarted, t_restart, r);
+  energy_ = open_series("energy.t",
+                        {"time", "E_fluid", "E_fluid_x", "E_fluid_y", "E_fluid_z", "diss_fluid", "diss_fluid_x",
+                         "diss_fluid_y", "diss_fluid_z", "E_total", "E_total_x", "E_total_y", "E_total_z",
+                         "diss_total", "diss_total_x", "diss_total_y", "diss_total_z", "penal_power",
+                         "penal_power_x", "penal_power_y", "penal_power_z"},
+                        restarted, t_restart, r);
+  dt_ = open_series("dt.t", {"time", "dt", "CFL", "dt*nu/dx^2", "dt/C_eta"}, restarted, t_restart, r);
+  divu_ = open_series("divu.t", {"time", "max_div", "max_div_fluid"}, restarted, t_restart, r);
+  steps_ = open_series("timesteps_info.t", {"time", "sec_per_step", "step", "dt", "ncpu"}, restarted, t_restart, r);
+  if (r == 0) std::ofstream("params_used.ini") << params_;
+  schedule_.next_snapshot = c.saving.tsave_first;
+  schedule_.next_series = 0.0;
+}
+
+double RunOutputs::max_divergence(const solver::NavierStokes& ns) {
+  return ops::max_divergence(g_, fft_, ns.velocity_hat(), work_);
+}
+
+void RunOutputs::write_series(const solver::NavierStokes& ns, const solver::StepInfo& last,
+                              double seconds_per_step) {
+  const auto& uhat = ns.velocity_hat();
+  const auto e = ops::kinetic_energy_components(g_, uhat);
+  const auto d = ops::dissipation_components(g_, uhat, ns.parameters().nu);
+  const double div = max_divergence(ns);
+  const double t = ns.time(), et = e[0] + e[1] + e[2], dtot = d[0] + d[1] + d[2];
+  if (g_.rank() != 0) return;
+  const double dx = g_.min_spacing();
+  ekin_->append({t, et});
+  // Without solids the fluid is the whole box: fluid and total columns coincide, no penalization power.
+  energy_->append({t, et, e[0], e[1], e[2], dtot, d[0], d[1], d[2], et, e[0], e[1], e[2], dtot, d[0], d[1], d[2],
+                   0.0, 0.0, 0.0, 0.0});
+  dt_->append({t, last.dt, last.cfl, last.dt * ns.parameters().nu / (dx * dx), 0.0});
+  divu_->append({t, div, div});
+  int ranks = 1;
+  MPI_Comm_size(g_.comm(), &ranks);
+  steps_->append({t, seconds_per_step, static_cast<double>(ns.step_count()), last.dt, static_cast<double>(ranks)});
+}
+
+void RunOutputs::write_snapshot(const solver::NavierStokes& ns) {
+  const double t = ns.time();
+  const long number = c_.saving.naming_by_time ? std::lround(1000.0 * t) : ns.step_count();
+  const FieldAttributes attributes{t, ns.parameters().nu, 0.0, params_};
+  XdmfSnapshot snapshot{t, {}};
+  auto save = [&](const fft::Field& f, const std::string& name) {
+    const std::string file = field_file_name(name, number);
+    write_field(g_, f, file, name, attributes, c_.saving.precision);
+    snapshot.fields.push_back({name, file, name});
+  };
+  auto u = fft::make_vector_field(g_);
+  if (c_.saving.velocity) {
+    ns.velocity_now(u);
+    save(u[0], "ux"), save(u[1], "uy"), save(u[2], "uz");
+  }
+  if (c_.saving.vorticity || c_.saving.vorticity_magnitude) {
+    ops::curl(g_, ns.velocity_hat(), u);
+    fft_.backward(u);
+    if (c_.saving.vorticity) save(u[0], "vorx"), save(u[1], "vory"), save(u[2], "vorz");
+    if (c_.saving.vorticity_magnitude) {
+      for (std::size_t p = 0; p < 2 * work_.capacity(); ++p)
+        work_.real()[p] = std::sqrt(u[0].real()[p] * u[0].real()[p] + u[1].real()[p] * u[1].real()[p] +
+                                    u[2].real()[p] * u[2].real()[p]);
+      save(work_, "vorabs");
+    }
+  }
+  ++schedule_.snapshots;
+  schedule_.snapshot_times.push_back(t);
+  schedule_.snapshot_numbers.push_back(static_cast<double>(number));
+  if (!c_.saving.xmf || snapshot.fields.empty()) return;
+  const int bytes = c_.saving.precision == Precision::single ? 4 : 8;
+  write_snapshot_xmf(field_file_name("fields", number, ".xmf"), g_.box(), snapshot, bytes, g_.rank());
+  // The series: every snapshot so far, with this snapshot's set of fields.
+  std::vector<XdmfSnapshot> series;
+  for (std::size_t k = 0; k < schedule_.snapshot_times.size(); ++k) {
+    XdmfSnapshot s{schedule_.snapshot_times[k], {}};
+    for (const auto& f : snapshot.fields)
+      s.fields.push_back({f.name, field_file_name(f.name, std::lround(schedule_.snapshot_numbers[k])), f.dataset});
+    series.push_back(std::move(s));
+  }
+  write_series_xmf("fields.xmf", g_.box(), series, bytes, g_.rank());
+}
+
+void RunOutputs::flush() {
+  for (auto* f : {ekin_.get(), energy_.get(), dt_.get(), divu_.get(), steps_.get()})
+    if (f) f->flush();
+}
+
+void RunOutputs::continue_after_checkpoint(const std::string& file) {
+  const auto names = checkpoint_names();
+  const auto slash = file.find_last_of('/');
+  const std::string base = slash == std::string::npos ? file : file.substr(slash + 1);
+  next_checkpoint_ = base == names[0] ? 1 : 0;
+}
+
+std::string RunOutputs::write_checkpoint(const solver::NavierStokes& ns) {
+  flush();
+  const std::string path = checkpoint_names()[next_checkpoint_];
+  next_checkpoint_ = 1 - next_checkpoint_;
+  io::write_checkpoint(path, ns, {schedule_, params_, {}});
+  return path;
+}
+
+}  // namespace wingbeat::io

@@ -1,0 +1,56 @@
+#pragma once
+/// \file run_outputs.hpp
+/// Everything a run writes, behind one object the run loop calls: the FLUSI `.t` files (ekin,
+/// energy, dt, divu, timesteps_info), field snapshots with their XDMF, params_used.ini, and
+/// the two alternating checkpoints. The solver never opens a file.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/checkpoint.hpp"
+#include "io/run_config.hpp"
+#include "io/time_series.hpp"
+#include "io/xdmf.hpp"
+#include "solver/navier_stokes.hpp"
+
+namespace wingbeat::io {
+
+class RunOutputs {
+ public:
+  /// Opens the .t files: fresh, or continued after a restart at t_restart (rows after it are
+  /// dropped). Writes params_used.ini. Collective.
+  RunOutputs(const RunConfig& c, const std::string& effective_params, const grid::Grid& g,
+             const fft::Transform& fft, bool restarted, double t_restart);
+
+  /// The schedule (next snapshot and .t row times), restored from a checkpoint or fresh.
+  RunSchedule& schedule() { return schedule_; }
+
+  /// One row of every .t file for the current state; dt/cfl from the last step (0 at start).
+  void write_series(const solver::NavierStokes& ns, const solver::StepInfo& last, double seconds_per_step);
+  /// Fields of the current state as selected by iSave*, plus the XDMF. Collective.
+  void write_snapshot(const solver::NavierStokes& ns);
+  /// Writes the next of the two checkpoint files (and flushes the .t files first).
+  std::string write_checkpoint(const solver::NavierStokes& ns);
+  void flush();
+
+  /// max|∇·u| of the current state (one backward FFT), also used by the progress line.
+  double max_divergence(const solver::NavierStokes& ns);
+
+  static std::vector<std::string> checkpoint_names() { return {"checkpoint_0.h5", "checkpoint_1.h5"}; }
+  /// After a restart from `file`: the next checkpoint goes to the other name, so the state the
+  /// run restarted from survives until a newer one is complete.
+  void continue_after_checkpoint(const std::string& file);
+
+ private:
+  const RunConfig& c_;
+  std::string params_;
+  const grid::Grid& g_;
+  const fft::Transform& fft_;
+  RunSchedule schedule_;
+  std::unique_ptr<TimeSeriesFile> ekin_, energy_, dt_, divu_, steps_;
+  fft::Field work_;
+  int next_checkpoint_ = 0;
+};
+
+}  // namespace wingbeat::io

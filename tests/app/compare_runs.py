@@ -1,0 +1,29 @@
+#!/usr/bin/python3
+"""Asserts that two runs ended in the same state bit for bit: the checkpoints' û, AB2 history,
+time and step, and the .t files (except timesteps_info.t, which holds wall times).
+Usage: compare_runs.py CHECKPOINT_A CHECKPOINT_B RUN_DIR_A RUN_DIR_B"""
+import sys
+
+import h5py
+import numpy as np
+
+a, b, dir_a, dir_b = sys.argv[1:5]
+failures = []
+with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+    for name in ["uhat_x", "uhat_y", "uhat_z", "nhat_prev_x", "nhat_prev_y", "nhat_prev_z"]:
+        if not np.array_equal(fa[name][...], fb[name][...]):
+            diff = np.max(np.abs(fa[name][...] - fb[name][...]))
+            failures.append(f"{name} differs (max |diff| {diff:.3e})")
+    for attr in ["time", "step", "last_dt"]:
+        if fa.attrs[attr][0] != fb.attrs[attr][0]:
+            failures.append(f"{attr}: {fa.attrs[attr][0]!r} vs {fb.attrs[attr][0]!r}")
+for series in ["ekin.t", "energy.t", "dt.t", "divu.t"]:
+    with open(f"{dir_a}/{series}") as fa, open(f"{dir_b}/{series}") as fb:
+        la, lb = fa.read().splitlines(), fb.read().splitlines()
+    if la != lb:
+        failures.append(f"{series}: {len(la)} vs {len(lb)} lines, first difference at line "
+                        f"{next((i for i, (x, y) in enumerate(zip(la, lb)) if x != y), min(len(la), len(lb)))}")
+for f in failures:
+    print("FAIL:", f)
+print(f"compare {a} vs {b}: {'identical' if not failures else 'DIFFERENT'}")
+sys.exit(1 if failures else 0)

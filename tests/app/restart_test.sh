@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Restart tests of `wingbeat run` (issue: checkpoint/restart), at RANKS ranks:
+#  1. 20 steps in one go  ==  10 steps + restart + 10 steps, bit for bit (û, history, .t files);
+#  2. a run killed by SIGKILL while writing its 2nd checkpoint restarts from the other file
+#     (--restart auto) and still ends bit for bit equal to the uninterrupted run.
+# Usage: restart_test.sh WINGBEAT RANKS MPIEXEC PYTHON
+set -euo pipefail
+exe=$1 ranks=$2 mpiexec=$3 python=$4
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+run() { "$mpiexec" -np "$ranks" --oversubscribe "$exe" run "$@"; }
+with_nt() { sed "s/^nt=20;/nt=$1;/; s/^it_checkpoint=0;/it_checkpoint=${2:-0};/" "$here/restart_case.ini"; }
+
+mkdir -p "$work/full" "$work/split" "$work/killed"
+cp "$here/restart_case.ini" "$work/full/case.ini"
+(cd "$work/full" && run case.ini > log)
+
+(cd "$work/split" && with_nt 10 > case.ini && run case.ini > log1 &&
+ cp "$here/restart_case.ini" case.ini && run case.ini --restart auto > log2)
+grep -q "restarting from checkpoint_0.h5 at step 10" "$work/split/log2"
+
+# Checkpoints every 5 steps; the 2nd write (step 10) dies half-way: checkpoint_0 (step 5) stays.
+set +e
+(cd "$work/killed" && with_nt 20 5 > case.ini && WINGBEAT_TEST_KILL_IN_CHECKPOINT=2 run case.ini > log1 2>&1)
+killed=$?
+set -e
+[ "$killed" -ne 0 ] || { echo "FAIL: the run with the kill hook did not die"; exit 1; }
+ls "$work/killed"/checkpoint_1.h5.tmp >/dev/null
+(cd "$work/killed" && run case.ini --restart auto > log2)
+grep -q "restarting from checkpoint_0.h5 at step 5" "$work/killed/log2"
+
+# The final checkpoint of each continued run is its last write: compare with the full run's.
+final() { ls -t "$1"/checkpoint_?.h5 | head -n 1; }
+"$python" "$here/compare_runs.py" "$(final "$work/full")" "$(final "$work/split")" "$work/full" "$work/split"
+"$python" "$here/compare_runs.py" "$(final "$work/full")" "$(final "$work/killed")" "$work/full" "$work/killed"
+echo "restart test at $ranks ranks: 2 passed, 0 failed"

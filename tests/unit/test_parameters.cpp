@@ -1,0 +1,148 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "io/ini_file.hpp"
+#include "io/parameters.hpp"
+#include "io/run_config.hpp"
+#include "io/schema.hpp"
+
+using namespace wingbeat::io;
+
+namespace {
+
+const char* kMinimal =
+    "; a comment line\n"
+    "[Resolution]\nnx=32;\nny=16; trailing comment\nnz = 8 ;\n"
+    "[Time]\nTmax=1.5d0;\nCFL=;  empty value: the default\n"
+    "[ReynoldsNumber]\nnu=1.0D-3;\n"
+    "[Dealiasing]\niDealias=no;\n";
+
+Parameters parse(const std::string& text, bool strict = false) {
+  return Parameters::from_ini(IniFile::parse(text, "test.ini"), strict);
+}
+
+std::string error_of(const std::string& text, bool strict = false) {
+  try {
+    parse(text, strict);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(IniFile, ReadsFlusiDialect) {
+  const IniFile f = IniFile::parse(kMinimal, "test.ini");
+  ASSERT_NE(f.find("Resolution", "ny"), nullptr);
+  EXPECT_EQ(f.find("Resolution", "ny")->value, "16");
+  EXPECT_EQ(f.find("Resolution", "nz")->value, "8");
+  EXPECT_EQ(f.find("Resolution", "nz")->line, 5);
+  EXPECT_EQ(f.find("Time", "CFL")->value, "");
+  EXPECT_TRUE(f.has_section("Dealiasing"));
+  EXPECT_THROW(IniFile::parse("nx=3;\n", "x.ini"), InputError);          // key before a section
+  EXPECT_THROW(IniFile::parse("[Resolution\nnx=3;\n", "x.ini"), InputError);
+  EXPECT_THROW(IniFile::parse("[A]\njust words\n", "x.ini"), InputError);
+}
+
+TEST(Parameters, TypesDefaultsFortranRealsAndBooleans) {
+  const Parameters p = parse(kMinimal);
+  EXPECT_EQ(p.integer("Resolution", "nx"), 32);
+  EXPECT_DOUBLE_EQ(p.real("Time", "Tmax"), 1.5);
+  EXPECT_DOUBLE_EQ(p.real("ReynoldsNumber", "nu"), 1e-3);
+  EXPECT_DOUBLE_EQ(p.real("Time", "CFL"), 0.1);  // empty value took the default
+  EXPECT_FALSE(p.boolean("Dealiasing", "iDealias"));
+  EXPECT_DOUBLE_EQ(p.real("Geometry", "xl"), 6.283185307179586);
+  EXPECT_EQ(p.text("InitialCondition", "inicond"), "quiescent");
+  EXPECT_NE(p.effective_ini().find("nu=1.0D-3;"), std::string::npos);
+}
+
+TEST(Parameters, VectorsAndLengthsInGridSpacings) {
+  KeySpec vec;
+  vec.kind = Kind::vector3;
+  const auto v = std::get<std::array<double, 3>>(parse_value(vec, "0.05 -0.3165 0.0"));
+  EXPECT_DOUBLE_EQ(v[1], -0.3165);
+  EXPECT_THROW(parse_value(vec, "1 2"), InputError);
+  KeySpec len;
+  len.kind = Kind::length;
+  const auto l = std::get<Length>(parse_value(len, "4.0*dx"));
+  EXPECT_TRUE(l.in_dx);
+  EXPECT_DOUBLE_EQ(l.resolve(0.25), 1.0);
+  EXPECT_DOUBLE_EQ(std::get<Length>(parse_value(len, "0.02")).resolve(0.25), 0.02);
+}
+
+TEST(Parameters, ErrorsNameFileLineSectionKeyValueAndRange) {
+  const std::string e = error_of(std::string(kMinimal) + "[ReynoldsNumber]\nnu=-1;\n");
+  EXPECT_NE(e.find("test.ini:14: [ReynoldsNumber] nu = '-1'"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed: >= 0"), std::string::npos) << e;
+  EXPECT_NE(error_of("[Resolution]\nnx=32;\nny=32;\n[Time]\nTmax=1;\n").find("[Resolution] nz is required"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "[Time]\nCFL=nan;\n").find("not a finite number"), std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "[Time]\niTimeMethodFluid=RK4;\n").find("not supported yet"),
+            std::string::npos);
+}
+
+TEST(Parameters, UnknownKeysWarnOrFailWhenStrict) {
+  const std::string text = std::string(kMinimal) + "[Time]\ncfl=0.2;\n";
+  const Parameters p = parse(text);
+  ASSERT_EQ(p.warnings().size(), 1u);
+  EXPECT_NE(p.warnings()[0].find("did you mean 'CFL'"), std::string::npos);
+  EXPECT_NE(error_of(text, true).find("unknown key"), std::string::npos);
+}
+
+TEST(Parameters, FlusiKeysNotSupportedYetAreListedOrRefused) {
+  const Parameters p = parse(std::string(kMinimal) + "[Penalization]\niPenalization=0;\neps=1e-3;\n");
+  EXPECT_EQ(p.not_supported_yet().size(), 2u);
+  const std::string e = error_of(std::string(kMinimal) + "[Penalization]\niPenalization=1;\n");
+  EXPECT_NE(e.find("not supported yet by Wingbeat"), std::string::npos) << e;
+}
+
+TEST(Parameters, RunConfigChecksKeysTogether) {
+  const Parameters odd = parse("[Resolution]\nnx=31;\nny=16;\nnz=8;\n[Time]\nTmax=1;\n");
+  try {
+    RunConfig::from(odd);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("nx = '31': must be even"), std::string::npos) << e.what();
+  }
+  const Parameters infile = parse(std::string(kMinimal) + "[InitialCondition]\ninicond=infile;\n");
+  EXPECT_THROW(RunConfig::from(infile), InputError);
+}
+
+TEST(Schema, EverySupportedKeyHasADocAndAValidDefault) {
+  for (const auto& s : schema()) {
+    EXPECT_FALSE(s.doc.empty()) << s.section << "/" << s.key;
+    if (s.supported && !s.required && !s.default_value.empty()) {
+      EXPECT_NO_THROW(parse_value(s, s.default_value)) << s.section << "/" << s.key;
+    }
+  }
+  EXPECT_NE(schema_markdown().find("| Time | `CFL` |"), std::string::npos);
+}
+
+// FLUSI's own files must read unchanged (ECOSYSTEM.md §1). They live in ../shared, read in place.
+TEST(FlusiFiles, EveryIniUnderSharedBumblebeeParses) {
+  const std::filesystem::path root = std::filesystem::path(WINGBEAT_SHARED_DIR) / "data" / "bumblebee";
+  if (!std::filesystem::exists(root)) GTEST_SKIP() << "no " << root << ": shared data absent, test skipped";
+  int files = 0, parameter_files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    if (entry.path().extension() != ".ini") continue;
+    ++files;
+    SCOPED_TRACE(entry.path().string());
+    const IniFile ini = IniFile::read(entry.path().string());  // the dialect: must not throw
+    if (!ini.has_section("Resolution")) continue;             // kinematics / geometry tables
+    ++parameter_files;
+    // A parameter file either loads, or fails only because it asks for physics not there yet.
+    try {
+      Parameters::from_ini(ini);
+    } catch (const InputError& e) {
+      std::string text = e.what(), line;
+      std::istringstream lines(text);
+      while (std::getline(lines, line)) EXPECT_NE(line.find("not supported yet"), std::string::npos) << line;
+    }
+  }
+  EXPECT_GE(files, 8);
+  EXPECT_GE(parameter_files, 5);
+}
