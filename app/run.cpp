@@ -16,6 +16,7 @@
 #include "io/run_control.hpp"
 #include "io/run_outputs.hpp"
 #include "operators/diagnostics.hpp"
+#include "physics.hpp"
 #include "solver/navier_stokes.hpp"
 
 namespace wingbeat::app {
@@ -82,6 +83,7 @@ int run(const RunOptions& o) {
 
   const fft::Transform fft(g, c.planner, c.wisdom_file);
   solver::NavierStokes ns(g, fft, c.fluid);
+  const Physics physics = add_physics(c, g, fft, ns);
   io::CheckpointContent resumed;
   if (restart.empty()) {
     auto u = fft::make_vector_field(g);
@@ -93,8 +95,18 @@ int run(const RunOptions& o) {
         std::to_string(ns.time()));
   }
   report_setup(p, g, ns);
+  if (physics.mask) {
+    double held[2] = {0.0, static_cast<double>(physics.mask->bytes())};
+    for (const auto& r : physics.mask->regions()) held[0] += static_cast<double>(r.size());
+    MPI_Allreduce(MPI_IN_PLACE, held, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    char b[200];
+    std::snprintf(b, sizeof b, "mask store: %zu region(s), %.0f points, %.2f MB (full chi + u_s arrays: %.2f MB)",
+                  physics.mask->regions().size(), held[0], held[1] / 1e6, 4.0 * 8.0 * static_cast<double>(g.points()) / 1e6);
+    say(b);
+  }
 
-  io::RunOutputs out(c, p.effective_ini(), g, fft, !restart.empty(), ns.time());
+  io::RunOutputs out(c, p.effective_ini(), g, fft, !restart.empty(), ns.time(), physics.mask.get(),
+                     physics.penalization);
   if (!restart.empty()) {
     out.schedule() = resumed.schedule;
     out.continue_after_checkpoint(restart);
@@ -172,6 +184,7 @@ int run(const RunOptions& o) {
       timers.add("step/update", info.timings.update);
       timers.add("step/terms", info.timings.terms);
     }
+    if (physics.penalization && ns.step_count() % c.saving.itdrag == 0) out.write_loads();
     write_due_outputs();
     if (ns.step_count() % c.saving.it_log == 0) log_progress();
     const bool by_steps = c.saving.it_checkpoint > 0 && ns.step_count() % c.saving.it_checkpoint == 0;

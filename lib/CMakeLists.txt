@@ -22,6 +22,11 @@ add_library(wingbeat_all INTERFACE)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::solver)
 add_library(wingbeat::all ALIAS wingbeat_all)
 
+wingbeat_layer(penalization SOURCES penalization/mask_store.cpp penalization/penalty_term.cpp
+               penalization/shapes.cpp penalization/mean_flow.cpp DEPS wingbeat::solver)
+wingbeat_layer(sponge SOURCES sponge/vorticity_sponge.cpp DEPS wingbeat::penalization)
+target_link_libraries(wingbeat_all INTERFACE wingbeat::sponge)
+
 wingbeat_layer(rigidbody SOURCES rigidbody/rotation.cpp rigidbody/rigid_body.cpp
                DEPS wingbeat::time Eigen3::Eigen)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::rigidbody)
@@ -29,5 +34,5 @@ target_link_libraries(wingbeat_all INTERFACE wingbeat::rigidbody)
 wingbeat_layer(io SOURCES io/time_series.cpp io/ini_file.cpp io/schema.cpp io/parameters.cpp
                io/hdf5_handle.cpp io/field_file.cpp io/checkpoint.cpp io/xdmf.cpp io/progress.cpp
                io/run_control.cpp io/run_config.cpp io/run_outputs.cpp
-               DEPS wingbeat::solver wingbeat::rigidbody HDF5::HDF5)
+               DEPS wingbeat::sponge wingbeat::rigidbody HDF5::HDF5)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::io)

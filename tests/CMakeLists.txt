@@ -9,6 +9,7 @@ wingbeat_add_gtest(NAME test_grid_fft MPI SOURCES unit/test_grid.cpp unit/test_f
                    LIBS wingbeat::operators)
 wingbeat_add_gtest(NAME test_operators MPI SOURCES unit/test_operators.cpp LIBS wingbeat::operators)
 wingbeat_add_gtest(NAME test_solver MPI SOURCES unit/test_solver.cpp LIBS wingbeat::solver)
+wingbeat_add_gtest(NAME test_penalization MPI SOURCES unit/test_penalization.cpp LIBS wingbeat::sponge)
 wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wingbeat::rigidbody)
 wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp LIBS wingbeat::io)
 wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wingbeat::io)
@@ -17,7 +18,7 @@ target_compile_definitions(test_parameters PRIVATE WINGBEAT_SHARED_DIR="${WINGBE
 # Tests of the wingbeat program itself (label app): restart, outputs, stopping, bad input.
 set(WINGBEAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and h5py (Debian's)")
 foreach(ranks 1 2)
-  foreach(script restart fields stop)
+  foreach(script restart fields stop penalization)
     set(args $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE})
     if(NOT script STREQUAL "stop")
       list(APPEND args ${WINGBEAT_PYTHON})

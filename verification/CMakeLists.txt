@@ -30,3 +30,12 @@ wingbeat_add_verification(NAME rigid_body TARGET rigid_body RANKS 1 ARGS
          "forced_ab2_order_max=2.0+-0.1" "free_fall_error<=1e-12"
          "free_fall_ab2_error_vs_euler_start<=1e-12" "dof_mask<=0" "dof_mask_moving>=1e-6"
          "top_jacobi_vs_given<=1e-11")
+
+add_executable(poiseuille poiseuille/poiseuille.cpp)
+target_link_libraries(poiseuille PRIVATE wingbeat::all wingbeat_warnings)
+wingbeat_add_verification(NAME poiseuille_penalized TARGET poiseuille RANKS 1 ARGS --study penalized
+  --data poiseuille_penalized.dat CHECKS "penalized_order>=1.8")
+wingbeat_add_verification(NAME poiseuille_dx TARGET poiseuille RANKS 1 ARGS --study dx
+  --data poiseuille_dx.dat CHECKS "noslip_order_dx=1.0+-0.15")
+wingbeat_add_verification(NAME poiseuille_ceta TARGET poiseuille RANKS 1 ARGS --study ceta
+  --data poiseuille_ceta.dat CHECKS "noslip_order_ceta=0.5+-0.1")

@@ -19,6 +19,8 @@ RunConfig RunConfig::from(const Parameters& p) {
   c.box.length = {p.real("Geometry", "xl"), p.real("Geometry", "yl"), p.real("Geometry", "zl")};
   c.fluid.nu = p.real("ReynoldsNumber", "nu");
   c.fluid.dealias = p.boolean("Dealiasing", "iDealias");
+  c.fluid.scheme = p.text("Time", "iTimeMethodFluid") == "AB2_ETD" ? solver::TimeScheme::etd
+                                                                   : solver::TimeScheme::integrating_factor;
   c.tmax = p.real("Time", "Tmax");
   c.nt = p.integer("Time", "nt");
   c.cfl = p.real("Time", "CFL");
@@ -50,6 +52,48 @@ RunConfig RunConfig::from(const Parameters& p) {
   s.it_log = p.integer("Saving", "it_log");
   s.it_checkpoint = p.integer("Saving", "it_checkpoint");
   s.it_flush = p.integer("Saving", "it_flush");
+  s.pressure = p.boolean("Saving", "iSavePress");
+  s.mask = p.boolean("Saving", "iSaveMask");
+  s.solid_velocity = p.boolean("Saving", "iSaveSolidVelocity");
+  s.itdrag = p.integer("Saving", "itdrag");
+
+  auto& ph = c.physics;
+  ph.penalization = p.boolean("Penalization", "iPenalization");
+  ph.mask = p.text("Penalization", "iMask");
+  ph.c_eta = p.real("Penalization", "eps");
+  ph.cfl_eta = p.real("Time", "CFL_eta");
+  ph.smoothing_dx = p.real("Penalization", "smoothing");
+  ph.forces = p.boolean("Penalization", "compute_forces");
+  ph.unsteady_corrections = p.boolean("Penalization", "unst_corrections");
+  ph.channel = p.text("Penalization", "iChannel");
+  ph.thick_wall = p.real("Penalization", "thick_wall");
+  ph.pos_wall = p.real("Penalization", "pos_wall");
+  ph.centre = {p.real("Geometry", "x0"), p.real("Geometry", "y0"), p.real("Geometry", "z0")};
+  ph.size = p.real("Geometry", "Size");
+  ph.mean_flow_modes = {p.text("MeanFlow", "iMeanFlow_x"), p.text("MeanFlow", "iMeanFlow_y"),
+                        p.text("MeanFlow", "iMeanFlow_z")};
+  ph.m_fluid = p.real("MeanFlow", "m_fluid");
+  ph.sponge = p.boolean("Sponge", "iVorticitySponge");
+  ph.sponge_type = p.text("Sponge", "iSpongeType");
+  ph.c_sponge = p.real("Sponge", "eps_sponge");
+  ph.sponge_thickness = static_cast<int>(p.integer("Sponge", "sponge_thickness"));
+  ph.laminar_inlet = p.boolean("TurbulentInlet", "laminar_inlet");
+  ph.inlet_thickness = static_cast<int>(p.integer("TurbulentInlet", "inlet_thickness"));
+  const bool solids = ph.mask != "none" || ph.channel != "no" || ph.laminar_inlet;
+  if (solids && !ph.penalization)
+    throw InputError(p.where("Penalization", "iPenalization") +
+                     "iMask, iChannel or laminar_inlet need iPenalization=1 (allowed: 1 with a solid)");
+  for (int i = 0; i < 3; ++i)
+    if (ph.mean_flow_modes[i] == "dynamic" && !ph.penalization)
+      throw InputError(p.where("MeanFlow", std::string("iMeanFlow_") + "xyz"[i]) +
+                       "dynamic mean flow reacts to the penalization force: needs iPenalization=1");
+  if (ph.sponge && ph.sponge_thickness > c.box.n[0])
+    throw InputError(p.where("Sponge", "sponge_thickness") + "thicker than nx = " + std::to_string(c.box.n[0]));
+  if (ph.laminar_inlet && ph.inlet_thickness > c.box.n[0])
+    throw InputError(p.where("TurbulentInlet", "inlet_thickness") + "thicker than nx = " + std::to_string(c.box.n[0]));
+  if (s.solid_velocity && !ph.penalization)
+    throw InputError(p.where("Saving", "iSaveSolidVelocity") + "there is no solid without iPenalization=1");
+
   c.planner = fft::parse_planner(p.text("FFT", "planner"));
   c.wisdom_file = p.text("FFT", "wisdom_file");
   return c;

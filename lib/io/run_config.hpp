@@ -21,7 +21,27 @@ struct SavingConfig {
   bool naming_by_time = true;
   Precision precision = Precision::single;
   bool backups = true, velocity = false, vorticity = false, vorticity_magnitude = false, xmf = true;
-  long it_log = 10, it_checkpoint = 0, it_flush = 50;
+  bool pressure = false, mask = false, solid_velocity = false;
+  long it_log = 10, it_checkpoint = 0, it_flush = 50, itdrag = 1;
+};
+
+struct PhysicsConfig {
+  bool penalization = false;
+  std::string mask = "none";  ///< none | sphere | cylinder
+  double c_eta = 1e-2, cfl_eta = 0.99, smoothing_dx = 1.5;
+  bool forces = true, unsteady_corrections = false;
+  std::string channel = "no";  ///< no | xz | xy
+  double thick_wall = 0.2, pos_wall = 0.3;
+  std::array<double, 3> centre{};
+  double size = 1.0;
+  std::array<std::string, 3> mean_flow_modes{"free", "free", "free"};
+  double m_fluid = 1.0;
+  bool sponge = false;
+  std::string sponge_type = "xmin_xmax";
+  double c_sponge = 0.1;
+  int sponge_thickness = 32;
+  bool laminar_inlet = false;
+  int inlet_thickness = 48;
 };
 
 struct RunConfig {
@@ -34,6 +54,7 @@ struct RunConfig {
   std::array<std::string, 3> infiles;
   std::array<double, 3> mean_flow{};
   SavingConfig saving;
+  PhysicsConfig physics;
   fft::Planner planner = fft::Planner::measure;
   std::string wisdom_file;
 

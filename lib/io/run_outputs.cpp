@@ -1,5 +1,6 @@
 #include "io/run_outputs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -20,8 +21,9 @@ std::unique_ptr<TimeSeriesFile> open_series(const std::string& path, std::vector
 }  // namespace
 
 RunOutputs::RunOutputs(const RunConfig& c, const std::string& effective_params, const grid::Grid& g,
-                       const fft::Transform& fft, bool restarted, double t_restart)
-    : c_(c), params_(effective_params), g_(g), fft_(fft), work_(g) {
+                       const fft::Transform& fft, bool restarted, double t_restart,
+                       const penal::MaskStore* mask, const penal::Penalization* penalization)
+    : c_(c), params_(effective_params), g_(g), fft_(fft), mask_(mask), penalization_(penalization), work_(g) {
   const int r = g.rank();
   ekin_ = open_series("ekin.t", {"time", "E_kin"}, restarted, t_restart, r);
   energy_ = open_series("energy.t",
@@ -34,6 +36,24 @@ RunOutputs::RunOutputs(const RunConfig& c, const std::string& effective_params, 
   divu_ = open_series("divu.t", {"time", "max_div", "max_div_fluid"}, restarted, t_restart, r);
   steps_ = open_series("timesteps_info.t", {"time", "sec_per_step", "step", "dt", "ncpu"}, restarted, t_restart, r);
   if (r == 0) std::ofstream("params_used.ini") << params_;
+  if (penalization_ && c.physics.forces) {
+    const std::vector<std::string> columns{"time", "Fx", "Fy", "Fz", "Fx_unst", "Fy_unst", "Fz_unst", "Mx", "My",
+                                           "Mz", "Mx_unst", "My_unst", "Mz_unst", "Aero_Power", "Inert_power"};
+    forces_ = open_series("forces.t", columns, restarted, t_restart, r);
+    // One part file per solid colour present (1 body, 2 and 3 wings, ...).
+    int colours = 0;
+    for (const auto& region : mask_->regions())
+      for (std::size_t k = 0; k < region.size(); ++k) colours = std::max(colours, region.colour(k));
+    MPI_Allreduce(MPI_IN_PLACE, &colours, 1, MPI_INT, MPI_MAX, g.comm());
+    for (int part = 1; part <= colours; ++part)
+      parts_.push_back(open_series("forces_part" + std::to_string(part) + ".t", columns, restarted, t_restart, r));
+  }
+  if (penalization_) {
+    residual_ = open_series("u_residual.t", {"time", "colour0", "colour1", "colour2", "colour3", "colour4", "colour5"},
+                            restarted, t_restart, r);
+    volume_ = open_series("mask_volume.t", {"time", "volume", "int_mask_usx", "int_mask_usy", "int_mask_usz"},
+                          restarted, t_restart, r);
+  }
   schedule_.next_snapshot = c.saving.tsave_first;
   schedule_.next_series = 0.0;
 }
@@ -52,20 +72,45 @@ void RunOutputs::write_series(const solver::NavierStokes& ns, const solver::Step
   if (g_.rank() != 0) return;
   const double dx = g_.min_spacing();
   ekin_->append({t, et});
-  // Without solids the fluid is the whole box: fluid and total columns coincide, no penalization power.
+  // The fluid and total columns coincide (energies over the whole box, solids included, as
+  // the spectral sums give them); the penalization power column holds its total only.
+  double penal_power = 0.0;  // Σ u_s · (−χ/C_η (u − u_s)) dV over every colour (total only)
+  for (int col = 0; penalization_ && col < penal::kColours; ++col) penal_power += penalization_->part(col).penal_power;
   energy_->append({t, et, e[0], e[1], e[2], dtot, d[0], d[1], d[2], et, e[0], e[1], e[2], dtot, d[0], d[1], d[2],
-                   0.0, 0.0, 0.0, 0.0});
-  dt_->append({t, last.dt, last.cfl, last.dt * ns.parameters().nu / (dx * dx), 0.0});
+                   penal_power, 0.0, 0.0, 0.0});
+  const double c_eta = penalization_ ? penalization_->c_eta() : 0.0;
+  dt_->append({t, last.dt, last.cfl, last.dt * ns.parameters().nu / (dx * dx), c_eta > 0 ? last.dt / c_eta : 0.0});
   divu_->append({t, div, div});
   int ranks = 1;
   MPI_Comm_size(g_.comm(), &ranks);
   steps_->append({t, seconds_per_step, static_cast<double>(ns.step_count()), last.dt, static_cast<double>(ranks)});
 }
 
-void RunOutputs::write_snapshot(const solver::NavierStokes& ns) {
+void RunOutputs::write_loads() {
+  if (g_.rank() != 0 || penalization_ == nullptr) return;
+  const double t = penalization_->time();
+  auto row = [&](const penal::PartLoads& l) {
+    return std::vector<double>{t, l.force[0], l.force[1], l.force[2], l.force_unst[0], l.force_unst[1],
+                               l.force_unst[2], l.moment[0], l.moment[1], l.moment[2], l.moment_unst[0],
+                               l.moment_unst[1], l.moment_unst[2], l.aero_power, l.inertial_power};
+  };
+  if (forces_) forces_->append(row(penalization_->total()));
+  for (std::size_t k = 0; k < parts_.size(); ++k) parts_[k]->append(row(penalization_->part(static_cast<int>(k) + 1)));
+  std::vector<double> residual{t}, volume{t, 0.0, 0.0, 0.0, 0.0};
+  for (int col = 0; col < penal::kColours; ++col) {
+    const auto& l = penalization_->part(col);
+    residual.push_back(std::isfinite(l.residual) ? l.residual : 0.0);  // 0: no point of that colour
+    volume[1] += l.volume;
+    for (int c = 0; c < 3; ++c) volume[2 + c] += l.chi_us[c];
+  }
+  residual_->append(residual);
+  volume_->append(volume);
+}
+
+void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
   const double t = ns.time();
   const long number = c_.saving.naming_by_time ? std::lround(1000.0 * t) : ns.step_count();
-  const FieldAttributes attributes{t, ns.parameters().nu, 0.0, params_};
+  const FieldAttributes attributes{t, ns.parameters().nu, penalization_ ? penalization_->c_eta() : 0.0, params_};
   XdmfSnapshot snapshot{t, {}};
   auto save = [&](const fft::Field& f, const std::string& name) {
     const std::string file = field_file_name(name, number);
@@ -88,6 +133,18 @@ void RunOutputs::write_snapshot(const solver::NavierStokes& ns) {
       save(work_, "vorabs");
     }
   }
+  if (c_.saving.pressure) {
+    ns.pressure(work_);
+    save(work_, "p");
+  }
+  if (mask_ && c_.saving.mask) {
+    mask_->fill_mask(work_);
+    save(work_, "mask");
+  }
+  if (mask_ && c_.saving.solid_velocity) {
+    mask_->fill_solid_velocity(u);
+    save(u[0], "usx"), save(u[1], "usy"), save(u[2], "usz");
+  }
   ++schedule_.snapshots;
   schedule_.snapshot_times.push_back(t);
   schedule_.snapshot_numbers.push_back(static_cast<double>(number));
@@ -106,7 +163,10 @@ void RunOutputs::write_snapshot(const solver::NavierStokes& ns) {
 }
 
 void RunOutputs::flush() {
-  for (auto* f : {ekin_.get(), energy_.get(), dt_.get(), divu_.get(), steps_.get()})
+  for (auto* f : {ekin_.get(), energy_.get(), dt_.get(), divu_.get(), steps_.get(), forces_.get(),
+                 residual_.get(), volume_.get()})
+    if (f) f->flush();
+  for (auto& f : parts_)
     if (f) f->flush();
 }
 

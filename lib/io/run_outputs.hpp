@@ -12,6 +12,8 @@
 #include "io/run_config.hpp"
 #include "io/time_series.hpp"
 #include "io/xdmf.hpp"
+#include "penalization/mask_store.hpp"
+#include "penalization/penalty_term.hpp"
 #include "solver/navier_stokes.hpp"
 
 namespace wingbeat::io {
@@ -20,16 +22,22 @@ class RunOutputs {
  public:
   /// Opens the .t files: fresh, or continued after a restart at t_restart (rows after it are
   /// dropped). Writes params_used.ini. Collective.
+  /// mask and penalization are null without solids.
   RunOutputs(const RunConfig& c, const std::string& effective_params, const grid::Grid& g,
-             const fft::Transform& fft, bool restarted, double t_restart);
+             const fft::Transform& fft, bool restarted, double t_restart,
+             const penal::MaskStore* mask = nullptr, const penal::Penalization* penalization = nullptr);
 
   /// The schedule (next snapshot and .t row times), restored from a checkpoint or fresh.
   RunSchedule& schedule() { return schedule_; }
 
   /// One row of every .t file for the current state; dt/cfl from the last step (0 at start).
   void write_series(const solver::NavierStokes& ns, const solver::StepInfo& last, double seconds_per_step);
-  /// Fields of the current state as selected by iSave*, plus the XDMF. Collective.
-  void write_snapshot(const solver::NavierStokes& ns);
+  /// Fields of the current state as selected by iSave*, plus the XDMF. Collective (the
+  /// pressure needs an extra right-hand side, hence the non-const solver).
+  void write_snapshot(solver::NavierStokes& ns);
+  /// One row of forces.t, forces_partN.t, u_residual.t, mask_volume.t: the loads of the last
+  /// right-hand side (time level t_n of the step just taken, as FLUSI).
+  void write_loads();
   /// Writes the next of the two checkpoint files (and flushes the .t files first).
   std::string write_checkpoint(const solver::NavierStokes& ns);
   void flush();
@@ -49,6 +57,10 @@ class RunOutputs {
   const fft::Transform& fft_;
   RunSchedule schedule_;
   std::unique_ptr<TimeSeriesFile> ekin_, energy_, dt_, divu_, steps_;
+  const penal::MaskStore* mask_;
+  const penal::Penalization* penalization_;
+  std::unique_ptr<TimeSeriesFile> forces_, residual_, volume_;
+  std::vector<std::unique_ptr<TimeSeriesFile>> parts_;
   fft::Field work_;
   int next_checkpoint_ = 0;
 };

@@ -54,7 +54,7 @@ std::string xdmf_grid(const grid::Box& box, const XdmfSnapshot& s, int precision
     const char* name;
     const char* parts[3];
   };
-  const VectorName vectors[] = {{"u", {"ux", "uy", "uz"}}, {"vor", {"vorx", "vory", "vorz"}}};
+  const VectorName vectors[] = {{"u", {"ux", "uy", "uz"}}, {"vor", {"vorx", "vory", "vorz"}}, {"us", {"usx", "usy", "usz"}}};
   for (const auto& [name, parts] : vectors) {
     if (!by_name.count(parts[0]) || !by_name.count(parts[1]) || !by_name.count(parts[2])) continue;
     o << "    <Attribute Name=\"" << name << "\" AttributeType=\"Vector\" Center=\"Node\">\n"

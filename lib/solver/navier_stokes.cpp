@@ -12,7 +12,15 @@ namespace wingbeat::solver {
 
 namespace {
 constexpr fft::Complex I{0.0, 1.0};
+
+/// Leray projection of one mode, in place (kk = |k|²; the mean mode is left alone).
+inline void project_mode(double kx, double ky, double kz, double kk, fft::Complex& sx, fft::Complex& sy,
+                         fft::Complex& sz) {
+  if (kk <= 0.0) return;
+  const fft::Complex kdots = (kx * sx + ky * sy + kz * sz) / kk;
+  sx -= kx * kdots, sy -= ky * kdots, sz -= kz * kdots;
 }
+}  // namespace
 
 NavierStokes::NavierStokes(const grid::Grid& g, const fft::Transform& fft, const FluidParameters& p)
     : g_(g),
@@ -38,7 +46,8 @@ void NavierStokes::set_velocity(fft::VectorField&& u_physical, double t) {
 }
 
 std::vector<std::string> NavierStokes::term_names() const {
-  std::vector<std::string> names{"nonlinear u x omega (rotational form)"};
+  std::vector<std::string> names{std::string("nonlinear u x omega (rotational form); time: ") +
+                                 (p_.scheme == TimeScheme::etd ? "exponential AB2 (ETD2)" : "AB2 with integrating factor")};
   for (const auto& t : terms_) names.push_back(t->name());
   return names;
 }
@@ -50,7 +59,7 @@ void NavierStokes::velocity_now(fft::VectorField& out) const {
   }
 }
 
-void NavierStokes::evaluate_rhs(double t, StepTimings& timings) {
+void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic) {
   double t0 = MPI_Wtime();
   // One spectral pass: a copy of û for its backward transform (c2r destroys its input) and
   // ω̂ = i k × û, then the six backward transforms.
@@ -98,7 +107,7 @@ void NavierStokes::evaluate_rhs(double t, StepTimings& timings) {
   }
   t0 = MPI_Wtime();
   timings.nonlinear += t0 - t1;
-  PhysicalRhs physical{u_, rhs_, scale, t};
+  PhysicalRhs physical{u_, rhs_, scale, t, diagnostic};
   for (auto& term : terms_) term->add_physical(physical);
   t1 = MPI_Wtime();
   timings.terms += t1 - t0;
@@ -108,6 +117,29 @@ void NavierStokes::evaluate_rhs(double t, StepTimings& timings) {
   timings.fft += t0 - t1;
   for (auto& term : terms_) term->add_spectral(uhat_, rhs_, t);
   timings.terms += MPI_Wtime() - t0;
+}
+
+void NavierStokes::pressure(fft::Field& out) {
+  StepTimings ignored;
+  evaluate_rhs(clock_.time(), ignored, true);
+  const auto& kx = g_.k(2);
+  const int nk = g_.nkx();
+  const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
+  fft::Complex* p = out.spectral();
+  ops::for_each_row(g_, [&](const ops::SpectralRow& r) {
+    for (int i = 0; i < nk; ++i) {
+      const std::size_t j = r.offset + i;
+      const double kk = kx[i] * kx[i] + r.ky * r.ky + r.kz * r.kz;
+      p[j] = kk > 0.0 ? -I * (kx[i] * nx[j] + r.ky * ny[j] + r.kz * nz[j]) / kk : fft::Complex{0.0, 0.0};
+    }
+  });
+  dealias_.apply(out);
+  fft_.backward(out);
+  const double *ux = u_[0].real(), *uy = u_[1].real(), *uz = u_[2].real();
+  double* pr = out.real();
+  ops::for_each_point(g_, [&](std::size_t q, int, int, int) {
+    pr[q] -= 0.5 * (ux[q] * ux[q] + uy[q] * uy[q] + uz[q] * uz[q]);
+  });
 }
 
 bool NavierStokes::update(const time::Ab2Weights& w) {
@@ -138,14 +170,69 @@ bool NavierStokes::update(const time::Ab2Weights& w) {
       fft::Complex sx = b10 * nx[j] + b11 * px[j];
       fft::Complex sy = b10 * ny[j] + b11 * py[j];
       fft::Complex sz = b10 * nz[j] + b11 * pz[j];
-      const double kk = kx[i] * kx[i] + kyz;
-      if (kk > 0.0) {
-        const fft::Complex kdots = (kx[i] * sx + r.ky * sy + r.kz * sz) / kk;
-        sx -= kx[i] * kdots, sy -= r.ky * kdots, sz -= r.kz * kdots;
-      }
+      project_mode(kx[i], r.ky, r.kz, kx[i] * kx[i] + kyz, sx, sy, sz);
       ux[j] = (ux[j] + sx) * e;
       uy[j] = (uy[j] + sy) * e;
       uz[j] = (uz[j] + sz) * e;
+      row_sum += std::norm(ux[j]) + std::norm(uy[j]) + std::norm(uz[j]);
+    }
+    return row_sum;
+  });
+  double total = local;
+  MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_DOUBLE, MPI_SUM, g_.comm());
+  return std::isfinite(total);
+}
+
+namespace {
+
+/// φ1(z) = (e^z − 1)/z and φ2(z) = (e^z − 1 − z)/z² from e^z, with Taylor series near 0 where
+/// the quotients cancel (|z| < 1e-2: error below 1e-12).
+inline void phi_functions(double z, double ez, double& phi1, double& phi2) {
+  if (std::abs(z) < 1e-2) {
+    phi1 = 1.0 + z * (0.5 + z * (1.0 / 6 + z * (1.0 / 24 + z / 120)));
+    phi2 = 0.5 + z * (1.0 / 6 + z * (1.0 / 24 + z * (1.0 / 120 + z / 720)));
+  } else {
+    phi1 = (ez - 1.0) / z;
+    phi2 = (ez - 1.0 - z) / (z * z);
+  }
+}
+
+}  // namespace
+
+bool NavierStokes::update_etd(double dt1, double dt0) {
+  // û ← E û + P[(h φ1 + (h²/h0) φ2) N̂ⁿ − (h²/h0) φ2 N̂ⁿ⁻¹], h = dt1, h0 = dt0 (ETD1 without
+  // history). E comes from the 1-D tables as in the integrating-factor update.
+  const auto& kx = g_.k(2);
+  const auto& kx2 = g_.k2(2);
+  const auto& qx = factor_now_.q_x();
+  const auto& ex = factor_now_.x_table();
+  const int nk = g_.nkx();
+  const double h = dt1, r = dt0 > 0.0 ? dt1 * dt1 / dt0 : 0.0, nu = p_.nu;
+  fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
+  const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
+  const fft::Complex *px = nhat_prev_[0].spectral(), *py = nhat_prev_[1].spectral(),
+                     *pz = nhat_prev_[2].spectral();
+  const double local = ops::sum_over_rows(g_, [&](const ops::SpectralRow& row) {
+    const double e_row = factor_now_.row(row.a, row.b), q_row = factor_now_.row_q(row.a, row.b);
+    const double kyz = row.ky * row.ky + row.kz * row.kz, kyz2 = row.ky2 + row.kz2;
+    double row_sum = 0.0;
+    for (int i = 0; i < nk; ++i) {
+      const std::size_t j = row.offset + i;
+      if (!ops::DealiasMask::keeps(q_row + qx[i])) {
+        ux[j] = uy[j] = uz[j] = 0.0;
+        continue;
+      }
+      const double e = e_row * ex[i], z = -nu * (kx2[i] + kyz2) * h;
+      double phi1, phi2;
+      phi_functions(z, e, phi1, phi2);
+      const double a_now = h * phi1 + r * phi2, a_prev = -r * phi2;
+      fft::Complex sx = a_now * nx[j] + a_prev * px[j];
+      fft::Complex sy = a_now * ny[j] + a_prev * py[j];
+      fft::Complex sz = a_now * nz[j] + a_prev * pz[j];
+      project_mode(kx[i], row.ky, row.kz, kx[i] * kx[i] + kyz, sx, sy, sz);
+      ux[j] = e * ux[j] + sx;
+      uy[j] = e * uy[j] + sy;
+      uz[j] = e * uz[j] + sz;
       row_sum += std::norm(ux[j]) + std::norm(uy[j]) + std::norm(uz[j]);
     }
     return row_sum;
@@ -175,7 +262,7 @@ StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
 
   const double t0 = MPI_Wtime();
   factor_now_.set_dt(dt);
-  const bool finite = update(clock_.weights(dt));
+  const bool finite = p_.scheme == TimeScheme::etd ? update_etd(dt, clock_.last_dt()) : update(clock_.weights(dt));
   info.timings.update += MPI_Wtime() - t0;
   if (!finite) {
     // u_ still holds u(t) of this step's start: rebuild û from it; the history is untouched.
@@ -192,6 +279,7 @@ StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
   for (int c = 0; c < 3; ++c) nhat_prev_[c].swap(rhs_[c]);
   std::swap(factor_now_, factor_prev_);
   clock_.advance(dt);
+  for (auto& term : terms_) term->after_step(uhat_, clock_.time());
   return info;
 }
 

@@ -20,9 +20,20 @@
 
 namespace wingbeat::solver {
 
+/// How the viscous term and the rest are combined in the AB2 step.
+enum class TimeScheme {
+  /// FLUSI's AB2 with integrating factor: û⁺ = (û + b10 N̂ + b11 E(dt0) N̂⁻) E(dt1).
+  integrating_factor,
+  /// Exponential AB2 (ETD2, Cox & Matthews 2002, variable step): û⁺ = E û + h φ1 N̂ +
+  /// (h²/h0) φ2 (N̂ − N̂⁻). Same order and cost, and its steady states are exact, which the
+  /// integrating factor's are not (their error is O(ν|k|² dt)); for penalized steady flows.
+  etd,
+};
+
 struct FluidParameters {
   double nu = 1e-2;    ///< kinematic viscosity
   bool dealias = true; ///< 2/3 rule (FLUSI iDealias)
+  TimeScheme scheme = TimeScheme::integrating_factor;
 };
 
 enum class StepStatus {
@@ -72,6 +83,10 @@ class NavierStokes {
   const fft::VectorField& rhs_history() const { return nhat_prev_; }
   /// Physical velocity at the current time (costs 3 backward FFTs into out).
   void velocity_now(fft::VectorField& out) const;
+  /// Pressure p = Π − |u|²/2 at the current time, Π̂ = −i k·N̂/|k|² from the right-hand side
+  /// before projection (MODEL.md §6.8). Costs one extra right-hand side (terms evaluate in
+  /// diagnostic mode: their bookkeeping does not advance) and one backward FFT.
+  void pressure(fft::Field& out);
 
   const time::Ab2Clock& clock() const { return clock_; }
   double time() const { return clock_.time(); }
@@ -80,8 +95,9 @@ class NavierStokes {
   const FluidParameters& parameters() const { return p_; }
 
  private:
-  void evaluate_rhs(double t, StepTimings& timings);  // fills rhs_ = N̂(û, t), u_, umax_
+  void evaluate_rhs(double t, StepTimings& timings, bool diagnostic = false);  // rhs_ = N̂(û, t), u_, umax_
   bool update(const time::Ab2Weights& w);             // the fused AB2 update; false if not finite
+  bool update_etd(double dt1, double dt0);            // the same for the ETD2 scheme
 
   const grid::Grid& g_;
   const fft::Transform& fft_;

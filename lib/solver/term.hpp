@@ -18,6 +18,9 @@ struct PhysicalRhs {
   /// normalized without an extra pass): a term adds scale × its contribution.
   double scale;
   double t;
+  /// True for an extra evaluation that only reads the right-hand side (pressure output):
+  /// terms add as usual but must not advance their own bookkeeping (forces, differences).
+  bool diagnostic = false;
 };
 
 class Term {
@@ -35,6 +38,8 @@ class Term {
                             double /*t*/) {}
   /// Largest stable step this term allows (e.g. CFL_eta·C_eta); <= 0: no limit.
   virtual double dt_limit() const { return 0.0; }
+  /// After each completed step, on the new û (constraints such as a fixed mean flow).
+  virtual void after_step(fft::VectorField& /*uhat*/, double /*t*/) {}
 };
 
 }  // namespace wingbeat::solver

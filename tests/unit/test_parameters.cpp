@@ -94,9 +94,9 @@ TEST(Parameters, UnknownKeysWarnOrFailWhenStrict) {
 }
 
 TEST(Parameters, FlusiKeysNotSupportedYetAreListedOrRefused) {
-  const Parameters p = parse(std::string(kMinimal) + "[Penalization]\niPenalization=0;\neps=1e-3;\n");
+  const Parameters p = parse(std::string(kMinimal) + "[Insects]\nBodyType=bumblebee;\n[TurbulentInlet]\nuse_turbulent_inlet=no;\n");
   EXPECT_EQ(p.not_supported_yet().size(), 2u);
-  const std::string e = error_of(std::string(kMinimal) + "[Penalization]\niPenalization=1;\n");
+  const std::string e = error_of(std::string(kMinimal) + "[TurbulentInlet]\nuse_turbulent_inlet=yes;\n");
   EXPECT_NE(e.find("not supported yet by Wingbeat"), std::string::npos) << e;
 }
 

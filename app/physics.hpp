@@ -1,0 +1,22 @@
+#pragma once
+// Builds the right-hand-side terms a parameter file asks for and adds them to the solver.
+#include <memory>
+
+#include "fft/transform.hpp"
+#include "io/run_config.hpp"
+#include "penalization/mask_store.hpp"
+#include "penalization/penalty_term.hpp"
+#include "solver/navier_stokes.hpp"
+
+namespace wingbeat::app {
+
+/// What the run loop and the outputs need to see of the physics (the terms live in the solver).
+struct Physics {
+  std::unique_ptr<penal::MaskStore> mask;         ///< null without penalization
+  const penal::Penalization* penalization = nullptr;
+};
+
+Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Transform& fft,
+                    solver::NavierStokes& ns);
+
+}  // namespace wingbeat::app

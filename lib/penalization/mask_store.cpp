@@ -1,0 +1,119 @@
+#include "penalization/mask_store.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace wingbeat::penal {
+
+namespace {
+int wrap(int i, int n) { return ((i % n) + n) % n; }
+/// Offset of global index i from a wrapped start s, in [0, n).
+int offset(int i, int s, int n) { return wrap(i - s, n); }
+}  // namespace
+
+MaskRegion::MaskRegion(const grid::Grid& g, std::string name, std::array<int, 3> start, std::array<int, 3> extent)
+    : g_(g), name_(std::move(name)), start_(start), extent_(extent) {
+  for (int a = 0; a < 3; ++a) {
+    extent_[a] = std::clamp(extent_[a], 0, g.n(grid::Axis(a)));
+    start_[a] = wrap(start_[a], g.n(grid::Axis(a)));
+  }
+  const int nx = g.n(grid::X), ny = g.n(grid::Y), nz = g.n(grid::Z);
+  plane_of_z_.assign(g.z_count(), -1);
+  int planes = 0;
+  for (int zl = 0; zl < g.z_count(); ++zl) {
+    const int k = g.z_begin() + zl;
+    if (offset(k, start_[2], nz) >= extent_[2]) continue;
+    plane_of_z_[zl] = planes++;
+    for (int dy = 0; dy < extent_[1]; ++dy) {
+      const int j = wrap(start_[1] + dy, ny);
+      for (int dx = 0; dx < extent_[0]; ++dx) {
+        const int i = wrap(start_[0] + dx, nx);
+        index_.push_back(g.physical_index(zl, j, i));
+        ijk_.push_back({i, j, k});
+      }
+    }
+  }
+  chi_.assign(index_.size(), 0.0);
+  for (auto& u : us_) u.assign(index_.size(), 0.0);
+  colour_.assign(index_.size(), 0);
+}
+
+std::array<int, 3> MaskRegion::grid_index(std::size_t k) const { return ijk_[k]; }
+
+bool MaskRegion::covers(int i, int j, int k) const {
+  return offset(i, start_[0], g_.n(grid::X)) < extent_[0] && offset(j, start_[1], g_.n(grid::Y)) < extent_[1] &&
+         offset(k, start_[2], g_.n(grid::Z)) < extent_[2];
+}
+
+long MaskRegion::local_point(int i, int j, int k) const {
+  const int zl = k - g_.z_begin();
+  if (zl < 0 || zl >= g_.z_count() || plane_of_z_[zl] < 0 || !covers(i, j, k)) return -1;
+  const long dy = offset(j, start_[1], g_.n(grid::Y)), dx = offset(i, start_[0], g_.n(grid::X));
+  return (static_cast<long>(plane_of_z_[zl]) * extent_[1] + dy) * extent_[0] + dx;
+}
+
+void MaskRegion::clear() {
+  std::fill(chi_.begin(), chi_.end(), 0.0);
+  for (auto& u : us_) std::fill(u.begin(), u.end(), 0.0);
+  std::fill(colour_.begin(), colour_.end(), 0);
+}
+
+void MaskRegion::draw(const Drawer& drawer) {
+  const double dx = g_.spacing(grid::X), dy = g_.spacing(grid::Y), dz = g_.spacing(grid::Z);
+  for (std::size_t p = 0; p < index_.size(); ++p) {
+    const auto& [i, j, k] = ijk_[p];
+    const SolidPoint s = drawer(i * dx, j * dy, k * dz);
+    if (s.chi > chi_[p]) {
+      chi_[p] = s.chi;
+      for (int c = 0; c < 3; ++c) us_[c][p] = s.us[c];
+      colour_[p] = static_cast<std::int8_t>(s.colour);
+    }
+  }
+}
+
+MaskRegion& MaskStore::add_region(const std::string& name, std::array<int, 3> start, std::array<int, 3> extent) {
+  MaskRegion r(g_, name, start, extent);
+  for (const auto& other : regions_) {
+    // Two periodic boxes overlap when they overlap along every axis.
+    bool overlap = true;
+    for (int a = 0; a < 3 && overlap; ++a) {
+      const int n = g_.n(grid::Axis(a));
+      const int d1 = offset(other.start()[a], r.start()[a], n), d2 = offset(r.start()[a], other.start()[a], n);
+      overlap = d1 < r.extent()[a] || d2 < other.extent()[a];
+    }
+    if (overlap)
+      throw std::invalid_argument("mask region '" + name + "' overlaps region '" + other.name() +
+                                  "': objects that touch must be drawn into one region");
+  }
+  regions_.push_back(std::move(r));
+  return regions_.back();
+}
+
+double MaskStore::chi_at(int i, int j, int k) const {
+  for (const auto& r : regions_) {
+    const long p = r.local_point(i, j, k);
+    if (p >= 0) return r.chi(static_cast<std::size_t>(p));
+  }
+  return 0.0;
+}
+
+void MaskStore::fill_mask(fft::Field& chi) const {
+  chi.fill_zero();
+  for (const auto& r : regions_)
+    for (std::size_t p = 0; p < r.size(); ++p) chi.real()[r.physical_index(p)] = r.chi(p);
+}
+
+void MaskStore::fill_solid_velocity(fft::VectorField& us) const {
+  for (auto& f : us) f.fill_zero();
+  for (const auto& r : regions_)
+    for (std::size_t p = 0; p < r.size(); ++p)
+      for (int c = 0; c < 3; ++c) us[c].real()[r.physical_index(p)] = r.us(c, p);
+}
+
+std::size_t MaskStore::bytes() const {
+  std::size_t b = 0;
+  for (const auto& r : regions_) b += r.size() * (sizeof(std::size_t) + 3 * sizeof(int) + 4 * sizeof(double) + 1);
+  return b;
+}
+
+}  // namespace wingbeat::penal

@@ -1,0 +1,94 @@
+#pragma once
+/// \file mask_store.hpp
+/// Where solids are: the smoothed mask χ ∈ [0, 1], the solid velocity u_s and the colour of each
+/// point, stored per region — a box of grid indices around one object (a sphere, a wall, the
+/// inlet layer, later one insect), which may wrap around the periodic boundaries. Only the
+/// region's points on this rank are stored, so a compact obstacle costs its bounding box, not
+/// full 3-D arrays. Colours: 0 walls/inlet (excluded from insect forces), 1 body, 2 and 3 wings.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fft/field.hpp"
+#include "grid/grid.hpp"
+
+namespace wingbeat::penal {
+
+constexpr int kColours = 6;  ///< 0 .. 5 as in FLUSI
+
+/// What a drawer returns for one point.
+struct SolidPoint {
+  double chi = 0.0;
+  std::array<double, 3> us{0.0, 0.0, 0.0};
+  int colour = 1;
+};
+
+/// A drawer gets the point's coordinates (x_i = i dx, not wrapped) and returns its solid data.
+using Drawer = std::function<SolidPoint(double x, double y, double z)>;
+
+class MaskRegion {
+ public:
+  MaskRegion(const grid::Grid& g, std::string name, std::array<int, 3> start, std::array<int, 3> extent);
+
+  /// Draws every local point of the region with `drawer`, keeping the larger χ where a point is
+  /// drawn twice (FLUSI's max rule; the colour and u_s follow the larger χ).
+  void draw(const Drawer& drawer);
+  void clear();
+
+  const std::string& name() const { return name_; }
+  std::size_t size() const { return chi_.size(); }
+  /// Physical-array index of the region's local point k.
+  std::size_t physical_index(std::size_t k) const { return index_[k]; }
+  /// Global grid indices of local point k.
+  std::array<int, 3> grid_index(std::size_t k) const;
+  double chi(std::size_t k) const { return chi_[k]; }
+  double us(int c, std::size_t k) const { return us_[c][k]; }
+  int colour(std::size_t k) const { return colour_[k]; }
+  const std::array<int, 3>& start() const { return start_; }
+  const std::array<int, 3>& extent() const { return extent_; }
+  /// True if the global point (i, j, k) lies in the region's box (periodically).
+  bool covers(int i, int j, int k) const;
+  /// The local point of global indices (i, j, k), or -1 if it is not a local point of the region.
+  long local_point(int i, int j, int k) const;
+
+ private:
+  const grid::Grid& g_;
+  std::string name_;
+  std::array<int, 3> start_, extent_;
+  std::vector<std::size_t> index_;        // physical index of each local point
+  std::vector<std::array<int, 3>> ijk_;   // its global indices
+  std::vector<int> plane_of_z_;           // local z plane -> plane number in the region, or -1
+  std::vector<double> chi_;
+  std::array<std::vector<double>, 3> us_;
+  std::vector<std::int8_t> colour_;
+};
+
+class MaskStore {
+ public:
+  explicit MaskStore(const grid::Grid& g) : g_(g) {}
+
+  /// A new region; start may be negative or beyond n (it wraps), extent is clamped to n.
+  /// Throws std::invalid_argument if it overlaps an existing region's box: objects that touch
+  /// must be drawn into one region, so that the max rule applies.
+  MaskRegion& add_region(const std::string& name, std::array<int, 3> start, std::array<int, 3> extent);
+  std::vector<MaskRegion>& regions() { return regions_; }
+  const std::vector<MaskRegion>& regions() const { return regions_; }
+
+  /// χ at a local physical point given by its global indices (0 outside every region).
+  double chi_at(int i, int j, int k) const;
+  /// Full fields for output: χ, u_s (zero outside the regions).
+  void fill_mask(fft::Field& chi) const;
+  void fill_solid_velocity(fft::VectorField& us) const;
+  /// Bytes held by the regions on this rank (for the memory report).
+  std::size_t bytes() const;
+  const grid::Grid& grid() const { return g_; }
+
+ private:
+  const grid::Grid& g_;
+  std::vector<MaskRegion> regions_;
+};
+
+}  // namespace wingbeat::penal

@@ -1,0 +1,114 @@
+#include "penalization/penalty_term.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "penalization/smooth_step.hpp"
+
+namespace wingbeat::penal {
+
+Penalization::Penalization(const MaskStore& store, double c_eta, double cfl_eta, Vec centre, bool unsteady)
+    : store_(store), c_eta_(c_eta), cfl_eta_(cfl_eta), centre_(centre), unsteady_(unsteady) {}
+
+std::string Penalization::name() const {
+  char b[160];
+  std::snprintf(b, sizeof b, "penalization -chi/C_eta (u - u_s), C_eta = %.4g, %zu region(s)%s", c_eta_,
+                store_.regions().size(), unsteady_ ? ", unsteady corrections" : "");
+  return b;
+}
+
+void Penalization::add_physical(solver::PhysicalRhs& rhs) {
+  const grid::Grid& g = store_.grid();
+  const double inv = 1.0 / c_eta_, dv = g.cell_volume();
+  const std::array<double, 3> d{g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)};
+  const std::array<double, 3> L{g.length(grid::X), g.length(grid::Y), g.length(grid::Z)};
+  // Per colour: F(3) M(3) chi_us(3) r_chi_us(3) penal_power volume — summed; residual — min.
+  constexpr int kSums = 14;
+  std::array<double, kColours * kSums> sums{};
+  std::array<double, kColours> residual;
+  residual.fill(std::numeric_limits<double>::infinity());
+  double* n[3] = {rhs.n[0].real(), rhs.n[1].real(), rhs.n[2].real()};
+  const double* u[3] = {rhs.u[0].real(), rhs.u[1].real(), rhs.u[2].real()};
+  for (const auto& region : store_.regions()) {
+    for (std::size_t k = 0; k < region.size(); ++k) {
+      const double chi = region.chi(k);
+      if (chi <= 0.0) continue;
+      const std::size_t p = region.physical_index(k);
+      Vec f{}, us{};
+      double diff2 = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        us[c] = region.us(c, k);
+        const double du = u[c][p] - us[c];
+        f[c] = chi * inv * du;
+        n[c][p] -= rhs.scale * f[c];
+        diff2 += du * du;
+      }
+      if (rhs.diagnostic) continue;
+      const auto ijk = region.grid_index(k);
+      Vec r;
+      for (int a = 0; a < 3; ++a) r[a] = periodic_offset(ijk[a] * d[a], centre_[a], L[a]);
+      const int col = region.colour(k);
+      double* s = &sums[col * kSums];
+      const Vec m{r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
+      const Vec cu{chi * us[0], chi * us[1], chi * us[2]};
+      const Vec rcu{r[1] * cu[2] - r[2] * cu[1], r[2] * cu[0] - r[0] * cu[2], r[0] * cu[1] - r[1] * cu[0]};
+      for (int c = 0; c < 3; ++c) {
+        s[c] += f[c] * dv, s[3 + c] += m[c] * dv, s[6 + c] += cu[c] * dv, s[9 + c] += rcu[c] * dv;
+        s[12] -= us[c] * f[c] * dv;
+      }
+      s[13] += chi * dv;
+      residual[col] = std::min(residual[col], std::sqrt(diff2));
+    }
+  }
+  if (rhs.diagnostic) return;
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, g.comm());
+  MPI_Allreduce(MPI_IN_PLACE, residual.data(), kColours, MPI_DOUBLE, MPI_MIN, g.comm());
+  const double dt = rhs.t - t_;  // NaN on the first call: no unsteady correction then
+  for (int col = 0; col < kColours; ++col) {
+    PartLoads& pl = parts_[col];
+    const double* s = &sums[col * kSums];
+    Vec chi_us, r_chi_us;
+    for (int c = 0; c < 3; ++c) chi_us[c] = s[6 + c], r_chi_us[c] = s[9 + c];
+    for (int c = 0; c < 3; ++c) {
+      pl.force[c] = s[c];
+      pl.moment[c] = s[3 + c];
+      const bool differentiate = unsteady_ && std::isfinite(dt) && dt > 0.0;
+      pl.force_unst[c] = differentiate ? (chi_us[c] - pl.chi_us[c]) / dt : 0.0;
+      pl.moment_unst[c] = differentiate ? (r_chi_us[c] - pl.r_chi_us[c]) / dt : 0.0;
+    }
+    pl.chi_us = chi_us, pl.r_chi_us = r_chi_us;
+    pl.penal_power = s[12];
+    pl.volume = s[13];
+    pl.residual = residual[col];
+  }
+  t_ = rhs.t;
+}
+
+PartLoads Penalization::total() const {
+  PartLoads t;
+  t.residual = std::numeric_limits<double>::infinity();
+  for (int col = 1; col < kColours; ++col) {
+    const PartLoads& p = parts_[col];
+    for (int c = 0; c < 3; ++c) {
+      t.force[c] += p.force[c], t.force_unst[c] += p.force_unst[c];
+      t.moment[c] += p.moment[c], t.moment_unst[c] += p.moment_unst[c];
+      t.chi_us[c] += p.chi_us[c], t.r_chi_us[c] += p.r_chi_us[c];
+    }
+    t.aero_power += p.aero_power, t.inertial_power += p.inertial_power;
+    t.penal_power += p.penal_power, t.volume += p.volume;
+    t.residual = std::min(t.residual, p.residual);
+  }
+  return t;
+}
+
+Vec Penalization::total_force_all_colours() const {
+  Vec f{};
+  for (const auto& p : parts_)
+    for (int c = 0; c < 3; ++c) f[c] += p.force[c];
+  return f;
+}
+
+}  // namespace wingbeat::penal

@@ -1,0 +1,57 @@
+#pragma once
+/// \file penalty_term.hpp
+/// Volume penalization −χ/C_η (u − u_s), added in physical space before the forward transform
+/// of the right-hand side (no extra FFT), and the loads it exerts, per colour, from the same
+/// pass (MODEL.md §4): force F = Σ χ/C_η (u − u_s) dV (fluid on solid), moment about a centre
+/// with the periodized lever, unsteady corrections d/dt ∫ χ u_s dV and d/dt ∫ r × χ u_s dV
+/// (backward differences), penalization power, mask volume and the residual min |u − u_s|.
+
+#include <array>
+#include <limits>
+#include <string>
+
+#include "penalization/mask_store.hpp"
+#include "solver/term.hpp"
+
+namespace wingbeat::penal {
+
+using Vec = std::array<double, 3>;
+
+struct PartLoads {
+  Vec force{}, force_unst{}, moment{}, moment_unst{};
+  double aero_power = 0.0, inertial_power = 0.0;
+  double penal_power = 0.0;  ///< Σ u_s · [−χ/C_η (u − u_s)] dV
+  double volume = 0.0;       ///< Σ χ dV
+  Vec chi_us{};              ///< Σ χ u_s dV
+  Vec r_chi_us{};            ///< Σ r × χ u_s dV
+  double residual = std::numeric_limits<double>::infinity();  ///< min |u − u_s| where χ > 0
+};
+
+class Penalization : public solver::Term {
+ public:
+  /// c_eta: C_η; cfl_eta: dt <= cfl_eta C_η; centre: the point moments are taken about.
+  Penalization(const MaskStore& store, double c_eta, double cfl_eta, Vec centre, bool unsteady_corrections);
+
+  std::string name() const override;
+  void add_physical(solver::PhysicalRhs& rhs) override;
+  double dt_limit() const override { return cfl_eta_ * c_eta_; }
+
+  /// Loads of colour c (0 .. 5) at the time of the last right-hand side.
+  const PartLoads& part(int c) const { return parts_[c]; }
+  /// Sum over the solid colours 1 .. 5 (FLUSI's forces.t; colour 0, walls and inlet, excluded).
+  PartLoads total() const;
+  /// Force on everything, walls and inlet included (what the fluid's mean momentum feels).
+  Vec total_force_all_colours() const;
+  double time() const { return t_; }
+  double c_eta() const { return c_eta_; }
+
+ private:
+  const MaskStore& store_;
+  double c_eta_, cfl_eta_;
+  Vec centre_;
+  bool unsteady_;
+  std::array<PartLoads, kColours> parts_{};
+  double t_ = std::numeric_limits<double>::quiet_NaN();
+};
+
+}  // namespace wingbeat::penal

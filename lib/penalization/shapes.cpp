@@ -1,0 +1,64 @@
+#include "penalization/shapes.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "penalization/smooth_step.hpp"
+
+namespace wingbeat::penal {
+
+namespace {
+
+/// Index range [start, start + extent) along axis a covering [lo, hi] plus one cell.
+void index_range(const grid::Grid& g, grid::Axis a, double lo, double hi, int& start, int& extent) {
+  const double d = g.spacing(a);
+  start = static_cast<int>(std::floor(lo / d)) - 1;
+  extent = static_cast<int>(std::ceil(hi / d)) + 2 - start;
+}
+
+}  // namespace
+
+void add_sphere(MaskStore& store, std::array<double, 3> c, double diameter, double h) {
+  const grid::Grid& g = store.grid();
+  const double R = 0.5 * diameter, reach = R + h;
+  std::array<int, 3> start{}, extent{};
+  for (int a = 0; a < 3; ++a) index_range(g, grid::Axis(a), c[a] - reach, c[a] + reach, start[a], extent[a]);
+  const std::array<double, 3> L{g.length(grid::X), g.length(grid::Y), g.length(grid::Z)};
+  store.add_region("sphere", start, extent).draw([=](double x, double y, double z) {
+    const double dx = periodic_offset(x, c[0], L[0]), dy = periodic_offset(y, c[1], L[1]),
+                 dz = periodic_offset(z, c[2], L[2]);
+    return SolidPoint{smooth_step(std::sqrt(dx * dx + dy * dy + dz * dz), R, h), {0, 0, 0}, 1};
+  });
+}
+
+void add_cylinder(MaskStore& store, double cx, double cy, double diameter, double h) {
+  const grid::Grid& g = store.grid();
+  const double R = 0.5 * diameter, reach = R + h;
+  std::array<int, 3> start{0, 0, 0}, extent{0, 0, g.n(grid::Z)};
+  index_range(g, grid::X, cx - reach, cx + reach, start[0], extent[0]);
+  index_range(g, grid::Y, cy - reach, cy + reach, start[1], extent[1]);
+  const double Lx = g.length(grid::X), Ly = g.length(grid::Y);
+  store.add_region("cylinder", start, extent).draw([=](double x, double y, double) {
+    const double dx = periodic_offset(x, cx, Lx), dy = periodic_offset(y, cy, Ly);
+    return SolidPoint{smooth_step(std::sqrt(dx * dx + dy * dy), R, h), {0, 0, 0}, 1};
+  });
+}
+
+void add_channel_wall(MaskStore& store, grid::Axis axis, double position, double thickness, double h) {
+  const grid::Grid& g = store.grid();
+  std::array<int, 3> start{0, 0, 0}, extent{g.n(grid::X), g.n(grid::Y), g.n(grid::Z)};
+  const double half = 0.5 * thickness, L = g.length(axis);
+  index_range(g, axis, position - half - h, position + half + h, start[axis], extent[axis]);
+  store.add_region(std::string("channel wall ") + "xyz"[axis], start, extent).draw([=](double, double y, double z) {
+    const double s = axis == grid::Y ? y : z;
+    return SolidPoint{smooth_step(std::abs(periodic_offset(s, position, L)), half, h), {0, 0, 0}, 0};
+  });
+}
+
+void add_inlet_layer(MaskStore& store, int columns, std::array<double, 3> target) {
+  const grid::Grid& g = store.grid();
+  store.add_region("inlet", {0, 0, 0}, {columns, g.n(grid::Y), g.n(grid::Z)})
+      .draw([=](double, double, double) { return SolidPoint{1.0, target, 0}; });
+}
+
+}  // namespace wingbeat::penal

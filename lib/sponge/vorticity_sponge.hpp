@@ -1,0 +1,43 @@
+#pragma once
+/// \file vorticity_sponge.hpp
+/// FLUSI's vorticity sponge (MODEL.md §6.5): w = −χ_sp ω / C_sp, where χ_sp = 1 in the sponge
+/// layer and where there is no solid (mask < 1e-12: the inlet and the insect are exempt), and
+/// S = ∇ × ψ with ∇²ψ = −w, i.e. Ŝ = i k × ŵ/|k|², so that ∇ × S = w. Costs 3 more FFTs.
+
+#include <string>
+#include <vector>
+
+#include "fft/transform.hpp"
+#include "penalization/mask_store.hpp"
+#include "solver/term.hpp"
+
+namespace wingbeat::sponge {
+
+enum class SpongeType { xmin_xmax, outlet_x };
+SpongeType parse_sponge_type(const std::string& s);  ///< throws std::invalid_argument
+
+class VorticitySponge : public solver::Term {
+ public:
+  /// thickness in grid points along x; c_sp = eps_sponge. The layer's points are found once:
+  /// call refresh() after a moving mask is redrawn.
+  VorticitySponge(const grid::Grid& g, const fft::Transform& fft, const penal::MaskStore* store,
+                  SpongeType type, int thickness, double c_sp);
+
+  std::string name() const override;
+  void observe_vorticity(const fft::VectorField& u, const fft::VectorField& omega, double t) override;
+  void add_spectral(const fft::VectorField& uhat, fft::VectorField& nhat, double t) override;
+  void refresh();
+  std::size_t points() const { return points_.size(); }  ///< local sponge points
+
+ private:
+  const grid::Grid& g_;
+  const fft::Transform& fft_;
+  const penal::MaskStore* store_;
+  SpongeType type_;
+  int thickness_;
+  double c_sp_;
+  std::vector<std::size_t> points_;  // physical indices with χ_sp = 1
+  fft::VectorField w_;
+};
+
+}  // namespace wingbeat::sponge

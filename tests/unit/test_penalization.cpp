@@ -1,0 +1,191 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "fft/transform.hpp"
+#include "operators/diagnostics.hpp"
+#include "operators/differential.hpp"
+#include "penalization/mask_store.hpp"
+#include "penalization/mean_flow.hpp"
+#include "penalization/penalty_term.hpp"
+#include "penalization/shapes.hpp"
+#include "penalization/smooth_step.hpp"
+#include "solver/initial_conditions.hpp"
+#include "solver/navier_stokes.hpp"
+#include "sponge/vorticity_sponge.hpp"
+#include "test_fields.hpp"
+
+using namespace wingbeat;
+using wingbeat::test_fields::tau;
+
+TEST(SmoothStep, IsOneInsideZeroOutsideHalfOnTheSurfaceAndContinuous) {
+  EXPECT_DOUBLE_EQ(penal::smooth_step(0.5, 1.0, 0.2), 1.0);
+  EXPECT_DOUBLE_EQ(penal::smooth_step(0.8, 1.0, 0.2), 1.0);
+  EXPECT_DOUBLE_EQ(penal::smooth_step(1.0, 1.0, 0.2), 0.5);
+  EXPECT_DOUBLE_EQ(penal::smooth_step(1.2, 1.0, 0.2), 0.0);
+  EXPECT_NEAR(penal::smooth_step(0.8 + 1e-9, 1.0, 0.2), 1.0, 1e-12);
+  EXPECT_NEAR(penal::smooth_step(1.1, 1.0, 0.2), 0.5 * (1 + std::cos(0.3 * M_PI / 0.4)), 1e-15);
+  EXPECT_DOUBLE_EQ(penal::smooth_step(0.99, 1.0, 0.0), 1.0);  // sharp
+  EXPECT_DOUBLE_EQ(penal::smooth_step(1.01, 1.0, 0.0), 0.0);
+  EXPECT_NEAR(penal::periodic_offset(0.1, 3.9, 4.0), 0.2, 1e-15);
+}
+
+TEST(InletLayer, CoversExactlyTheFirstColumns) {
+  grid::Grid g({{16, 8, 8}, {4, 2, 2}}, MPI_COMM_WORLD);
+  penal::MaskStore store(g);
+  penal::add_inlet_layer(store, 3, {1.246, 0, 0});
+  const auto& r = store.regions().at(0);
+  EXPECT_EQ(r.size(), static_cast<std::size_t>(3 * 8 * g.z_count()));
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    EXPECT_LT(r.grid_index(k)[0], 3);
+    EXPECT_EQ(r.chi(k), 1.0);
+    EXPECT_EQ(r.us(0, k), 1.246);
+    EXPECT_EQ(r.colour(k), 0);
+  }
+  EXPECT_EQ(store.chi_at(2, 5, g.z_begin()), 1.0);
+  EXPECT_EQ(store.chi_at(3, 5, g.z_begin()), 0.0);
+  EXPECT_THROW(store.add_region("overlapping", {2, 0, 0}, {4, 8, 8}), std::invalid_argument);
+}
+
+TEST(PenaltyTerm, UniformFlowInAKnownVolumeGivesVuOverCeta) {
+  grid::Grid g({{16, 8, 8}, {4, 2, 2}}, MPI_COMM_WORLD);
+  penal::MaskStore store(g);
+  penal::add_inlet_layer(store, 4, {0, 0, 0});  // χ = 1 on 4 columns, u_s = 0
+  const double c_eta = 1e-3;
+  penal::Penalization term(store, c_eta, 0.99, {0, 0, 0}, false);
+  auto u = fft::make_vector_field(g), n = fft::make_vector_field(g);
+  const double uu[3] = {1.0, 2.0, -3.0};
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t p = 0; p < 2 * u[c].capacity(); ++p) u[c].real()[p] = uu[c];
+  solver::PhysicalRhs rhs{u, n, 0.5, 0.0};
+  term.add_physical(rhs);
+  const double volume = 4 * g.spacing(grid::X) * 2.0 * 2.0;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(term.part(0).force[c], volume * uu[c] / c_eta, 1e-9);
+  EXPECT_NEAR(term.part(0).volume, volume, 1e-12);
+  EXPECT_NEAR(term.part(0).residual, std::sqrt(14.0), 1e-12);
+  EXPECT_EQ(term.total().force[0], 0.0);  // colour 0 is not a solid part
+  EXPECT_DOUBLE_EQ(n[0].real()[g.physical_index(0, 0, 1)], -0.5 * uu[0] / c_eta);
+  EXPECT_DOUBLE_EQ(n[0].real()[g.physical_index(0, 0, 5)], 0.0);
+  EXPECT_DOUBLE_EQ(term.dt_limit(), 0.99 * c_eta);
+}
+
+TEST(PenaltyTerm, MomentLeverIsPeriodized) {
+  // A sphere centred on the x = 0 boundary, moments about its own centre: a uniform flow gives
+  // a symmetric force distribution, hence no moment, only if the lever wraps with the sphere.
+  grid::Grid g({{32, 32, 32}, {4, 4, 4}}, MPI_COMM_WORLD);
+  penal::MaskStore store(g);
+  const std::array<double, 3> c{0.0, 2.0, 2.0};
+  penal::add_sphere(store, c, 1.0, 1.5 * g.spacing(grid::X));
+  penal::Penalization term(store, 1e-2, 0.99, c, false);
+  auto u = fft::make_vector_field(g), n = fft::make_vector_field(g);
+  for (std::size_t p = 0; p < 2 * u[1].capacity(); ++p) u[1].real()[p] = 1.0;
+  solver::PhysicalRhs rhs{u, n, 1.0, 0.0};
+  term.add_physical(rhs);
+  const auto& l = term.part(1);
+  EXPECT_GT(l.force[1], 1.0);
+  for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(l.moment[a]), 1e-10 * l.force[1]) << a;
+  // Moments about a point shifted by (1, 0, 0): M_z = Δx F_y … with the sign of r × F.
+  penal::Penalization shifted(store, 1e-2, 0.99, {c[0] - 1.0, c[1], c[2]}, false);
+  shifted.add_physical(rhs);
+  EXPECT_NEAR(shifted.part(1).moment[2], 1.0 * shifted.part(1).force[1], 1e-9 * l.force[1]);
+}
+
+TEST(VorticitySponge, EverywhereItRelaxesTheVelocityItself) {
+  // With χ_sp = 1 everywhere, ∇ × S = −ω/C_sp gives S = −u/C_sp for a zero-mean solenoidal u.
+  grid::Grid g({{16, 16, 16}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  fft::Transform t(g);
+  const double c_sp = 0.25;
+  sponge::VorticitySponge sp(g, t, nullptr, sponge::SpongeType::xmin_xmax, 8, c_sp);
+  EXPECT_EQ(sp.points(), static_cast<std::size_t>(16 * 16 * g.z_count()));
+  auto u = fft::make_vector_field(g), w = fft::make_vector_field(g), n = fft::make_vector_field(g);
+  solver::taylor_green_3d(g, u);
+  t.forward(u);
+  ops::curl(g, u, w);
+  t.backward(w);
+  sp.observe_vorticity(u, w, 0.0);
+  sp.add_spectral(u, n, 0.0);
+  t.backward(n);
+  t.backward(u);
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t p = 0; p < static_cast<std::size_t>(g.z_count()) * 16 * g.padded_nx(); p += 7) {
+      if (p % g.padded_nx() >= 16) continue;
+      ASSERT_NEAR(n[c].real()[p], -u[c].real()[p] / c_sp, 1e-12);
+    }
+}
+
+TEST(MeanFlow, FixedPinsTheMeanModeAndDynamicFollowsTheForce) {
+  grid::Grid g({{8, 8, 8}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  penal::MaskStore store(g);
+  penal::add_inlet_layer(store, 2, {0, 0, 0});
+  penal::Penalization pen(store, 1e-2, 0.99, {0, 0, 0}, false);
+  auto u = fft::make_vector_field(g), n = fft::make_vector_field(g);
+  for (std::size_t p = 0; p < 2 * u[0].capacity(); ++p) u[0].real()[p] = 1.0;
+  solver::PhysicalRhs rhs{u, n, 1.0, 0.0};
+  pen.add_physical(rhs);
+  using M = penal::MeanFlowMode;
+  penal::MeanFlow mean(g, {M::dynamic, M::fixed, M::free}, {0.0, 1.5, 7.0}, 4.0, &pen);
+  auto uhat = fft::make_vector_field(g), nhat = fft::make_vector_field(g);
+  for (auto& f : nhat) f.spectral()[0] = 9.0;
+  mean.add_spectral(uhat, nhat, 0.0);
+  mean.after_step(uhat, 0.0);
+  if (g.s0_begin() == 0) {
+    EXPECT_NEAR(nhat[0].spectral()[0].real(), -pen.total_force_all_colours()[0] / 4.0, 1e-12);
+    EXPECT_EQ(nhat[1].spectral()[0].real(), 9.0);
+    EXPECT_EQ(uhat[1].spectral()[0].real(), 1.5);
+    EXPECT_EQ(uhat[2].spectral()[0].real(), 0.0);  // free: untouched
+  }
+  EXPECT_THROW(penal::MeanFlow(g, {M::dynamic, M::free, M::free}, {}, 1.0, nullptr), std::invalid_argument);
+}
+
+TEST(Pressure, OfTheTaylorGreenVortexIsExact) {
+  // 2-D TG (y–z): p = (cos 2y + cos 2z)/4 up to a constant (REFERENCES.md §A1.1).
+  grid::Grid g({{8, 16, 16}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  fft::Transform t(g);
+  solver::NavierStokes ns(g, t, {0.1, true});
+  auto u = fft::make_vector_field(g);
+  solver::taylor_green_2d(g, 0.1, 0.0, u);
+  ns.set_velocity(std::move(u));
+  fft::Field p(g);
+  ns.pressure(p);
+  const double mean_p = -0.25;  // Π has zero mean; p = Π − |u|²/2 and ⟨|u|²⟩/2 = E = 1/4
+  EXPECT_LT(test_fields::max_error(g, p, [&](double, double y, double z) {
+              return 0.25 * (std::cos(2 * y) + std::cos(2 * z)) + mean_p;
+            }), 1e-13);
+}
+
+namespace {
+// f = G sin(y) e_x (Kolmogorov forcing): the steady state is u_x = G sin(y) / ν.
+class Kolmogorov : public solver::Term {
+ public:
+  explicit Kolmogorov(const grid::Grid& g) : g_(g) {}
+  std::string name() const override { return "Kolmogorov forcing"; }
+  void add_physical(solver::PhysicalRhs& rhs) override {
+    for (int z = 0; z < g_.z_count(); ++z)
+      for (int y = 0; y < g_.n(grid::Y); ++y)
+        for (int x = 0; x < g_.n(grid::X); ++x)
+          rhs.n[0].real()[g_.physical_index(z, y, x)] += rhs.scale * std::sin(y * g_.spacing(grid::Y));
+  }
+
+ private:
+  const grid::Grid& g_;
+};
+
+double steady_error(solver::TimeScheme scheme) {
+  grid::Grid g({{4, 16, 4}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  fft::Transform t(g);
+  const double nu = 1.0;
+  solver::NavierStokes ns(g, t, {nu, true, scheme});
+  ns.add_term(std::make_unique<Kolmogorov>(g));
+  ns.set_velocity(fft::make_vector_field(g));
+  for (int k = 0; k < 400; ++k) ns.step(time::DtRule::fixed(0.1));  // ν|k|² dt = 0.1
+  auto u = fft::make_vector_field(g);
+  ns.velocity_now(u);
+  return test_fields::max_error(g, u[0], [&](double, double y, double) { return std::sin(y) / nu; });
+}
+}  // namespace
+
+TEST(TimeSchemes, ExponentialAb2HasExactSteadyStatesTheIntegratingFactorDoesNot) {
+  EXPECT_LT(steady_error(solver::TimeScheme::etd), 1e-12);
+  EXPECT_GT(steady_error(solver::TimeScheme::integrating_factor), 1e-3);  // O(ν|k|² dt) bias
+}
