@@ -31,8 +31,11 @@ wingbeat_layer(rigidbody SOURCES rigidbody/rotation.cpp rigidbody/rigid_body.cpp
                DEPS wingbeat::time Eigen3::Eigen)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::rigidbody)
 
+wingbeat_layer(insect SOURCES insect/kinematics.cpp DEPS wingbeat::rigidbody wingbeat::penalization)
+target_link_libraries(wingbeat_all INTERFACE wingbeat::insect)
+
 wingbeat_layer(io SOURCES io/time_series.cpp io/ini_file.cpp io/schema.cpp io/parameters.cpp
                io/hdf5_handle.cpp io/field_file.cpp io/checkpoint.cpp io/xdmf.cpp io/progress.cpp
-               io/run_control.cpp io/run_config.cpp io/run_outputs.cpp
-               DEPS wingbeat::sponge wingbeat::rigidbody HDF5::HDF5)
+               io/run_control.cpp io/run_config.cpp io/run_outputs.cpp io/kinematics_file.cpp
+               DEPS wingbeat::sponge wingbeat::insect HDF5::HDF5)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::io)

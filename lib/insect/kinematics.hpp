@@ -1,0 +1,51 @@
+#pragma once
+/// \file kinematics.hpp
+/// Prescribed wing kinematics (MODEL.md §0.2, §0.3, §2): the three wing angles as Fourier
+/// series in t (period 1) with FLUSI's a0/2 convention, the rotation chain body → stroke plane
+/// → wing for the left and the right wing (the right one mirrored by Rx(π), so the same angles
+/// give a mirror-symmetric motion), the wing's angular velocity in its own frame, and its
+/// angular acceleration as FLUSI computes it (a one-sided difference of ω in the global frame).
+
+#include <vector>
+
+#include "rigidbody/rotation.hpp"
+
+namespace wingbeat::insect {
+
+using rigidbody::Mat3;
+using rigidbody::Vec3;
+
+/// u(t) = a0/2 + Σ_i a_i cos(2π i t) + b_i sin(2π i t) (FLUSI fseries_eval).
+struct FourierSeries {
+  double a0 = 0.0;
+  std::vector<double> a, b;
+  double value(double t) const;
+  double derivative(double t) const;
+};
+
+/// Angles of one wing, radians, and their rates (rad per period).
+struct WingAngles {
+  double phi = 0, alpha = 0, theta = 0;     ///< stroke (positional), feathering, deviation
+  double dphi = 0, dalpha = 0, dtheta = 0;
+};
+
+/// FLUSI's `type=fourier` kinematics: three series, in degrees when `degrees`.
+struct FourierKinematics {
+  FourierSeries phi, alpha, theta;
+  bool degrees = true;
+  WingAngles at(double t) const;
+};
+
+enum class Side { left, right };
+
+/// Stroke plane: left Ry(η), right Rx(π) Ry(η) (body frame -> stroke frame).
+Mat3 stroke_rotation(Side side, double eta);
+/// Wing: left Ry(α) Rz(θ) Rx(φ) M_stroke, right Ry(−α) Rz(θ) Rx(−φ) M_stroke (body -> wing).
+Mat3 wing_rotation(Side side, const WingAngles& a, double eta);
+/// ω of the wing relative to the body, in the wing frame (MODEL.md §0.3).
+Vec3 wing_angular_velocity(Side side, const WingAngles& a);
+/// FLUSI's wing angular acceleration in the wing frame: M_wing M_body (ω_g(t + h) − ω_g(t))/h,
+/// ω_g = M_body^T M_wing^T ω_w, h = 1e-8 (tethered body: M_body constant).
+Vec3 wing_angular_acceleration(Side side, const FourierKinematics& k, double t, double eta, const Mat3& body);
+
+}  // namespace wingbeat::insect

@@ -1,0 +1,106 @@
+// FLUSI regression of the wing kinematics: the kinematics.t of FLUSI's bumblebee dry-run (mask)
+// tests in ../shared/data/bumblebee/flusi_tests (read in place), against Wingbeat's kinematics of
+// the same kinematics.ini and attitude, with FLUSI's own rule (compare_timeseries.f90): a value
+// fails if its relative error exceeds 1e-4 where |ref| > 1e-4 and |diff| > 1e-7.
+// The flow tests' kinematics.t cannot be compared here: FLUSI writes their rows after a step,
+// labelled t_{n+1}, with the insect state of the step's right-hand side at t_n (the row at
+// t = 0.01 of insects_flow_BB_tethered_AB2 holds alpha(0.001)); they belong to the flow run.
+// The largest difference, 7.5e-5 in rot_dt_l_y at t = 0, is FLUSI's own finite-difference noise:
+// its reference holds -4.33215941 at t = 0 and -4.33179659 at t = 1 for the same periodic state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "insect/kinematics.hpp"
+#include "io/ini_file.hpp"
+#include "io/kinematics_file.hpp"
+
+using namespace wingbeat;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::vector<double>> read_rows(const fs::path& file) {
+  std::vector<std::vector<double>> rows;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '%') continue;
+    std::istringstream ss(line);
+    std::vector<double> row;
+    for (double v; ss >> v;) row.push_back(v);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<double> vector3(const io::IniFile& ini, const std::string& key) {
+  std::vector<double> v;
+  if (const auto* e = ini.find("Insects", key)) {
+    std::istringstream ss(e->value);
+    for (double x; ss >> x;) v.push_back(x);
+  }
+  return v;
+}
+
+double scalar(const io::IniFile& ini, const std::string& key) {
+  const auto* e = ini.find("Insects", key);
+  return e ? std::stod(e->value) : 0.0;
+}
+
+}  // namespace
+
+TEST(FlusiRegression, WingKinematicsMatchFlusisKinematicsT) {
+  const fs::path root = fs::path(WINGBEAT_SHARED_DIR) / "data" / "bumblebee" / "flusi_tests";
+  if (!fs::exists(root)) GTEST_SKIP() << "no " << root << ": shared data absent, FLUSI regression skipped";
+  const double deg = std::numbers::pi / 180.0;
+  int cases = 0;
+  double worst = 0.0;
+  std::string worst_where = "none";
+  for (const auto& dir : fs::directory_iterator(root)) {
+    const fs::path reference = dir.path() / "kinematics.t";
+    if (!fs::exists(reference) || !fs::exists(dir.path() / "kinematics.ini")) continue;
+    if (dir.path().filename().string().rfind("insects_mask", 0) != 0) continue;  // dry runs only
+    SCOPED_TRACE(dir.path().filename().string());
+    ++cases;
+    const io::IniFile params = io::IniFile::read((dir.path() / "insect_test.ini").string());
+    const auto k = io::read_kinematics_file((dir.path() / "kinematics.ini").string());
+    const auto ypr = vector3(params, "yawpitchroll_0");
+    const double eta = scalar(params, "eta0") * deg;
+    const insect::Mat3 body = rigidbody::global_to_body(rigidbody::YawPitchRoll{ypr[0] * deg, ypr[1] * deg, ypr[2] * deg});
+    for (const auto& ref : read_rows(reference)) {
+      ASSERT_GE(ref.size(), 26u);
+      const double t = ref[0];
+      std::vector<double> mine(26, 0.0);
+      int c = 8;
+      for (int wing = 0; wing < 2; ++wing) {  // FLUSI writes the file's angles for both wings
+        const auto a = k.at(t);
+        mine[c++] = a.alpha, mine[c++] = a.phi, mine[c++] = a.theta;
+      }
+      for (auto side : {insect::Side::left, insect::Side::right}) {
+        const auto w = insect::wing_angular_velocity(side, k.at(t));
+        for (int i = 0; i < 3; ++i) mine[c++] = w[i];
+      }
+      for (auto side : {insect::Side::left, insect::Side::right}) {
+        const auto a = insect::wing_angular_acceleration(side, k, t, eta, body);
+        for (int i = 0; i < 3; ++i) mine[c++] = a[i];
+      }
+      for (int col = 8; col < 26; ++col) {
+        const double diff = std::abs(mine[col] - ref[col]);
+        if (std::abs(ref[col]) <= 1e-4 || diff <= 1e-7) continue;
+        const double rel = diff / std::abs(ref[col]);
+        if (rel > worst) worst_where = "t = " + std::to_string(t) + ", column " + std::to_string(col + 1);
+        worst = std::max(worst, rel);
+        EXPECT_LE(rel, 1e-4) << "t = " << t << " column " << col + 1 << ": " << mine[col] << " vs " << ref[col];
+      }
+    }
+  }
+  EXPECT_GE(cases, 1);
+  std::printf("FLUSI kinematics.t: %d case(s), max relative error %.3e at %s (FLUSI's pass rule 1e-4)\n", cases,
+              worst, worst_where.c_str());
+}
