@@ -42,3 +42,12 @@ target_link_libraries(test_flusi_regression PRIVATE wingbeat::io wingbeat_test_m
 target_compile_definitions(test_flusi_regression PRIVATE WINGBEAT_SHARED_DIR="${WINGBEAT_SHARED_DIR}")
 add_test(NAME test_flusi_regression COMMAND test_flusi_regression)
 set_tests_properties(test_flusi_regression PROPERTIES LABELS "regression" ENVIRONMENT "OMP_NUM_THREADS=1")
+add_executable(test_flusi_mask regression/test_flusi_mask.cpp)
+target_link_libraries(test_flusi_mask PRIVATE wingbeat::io wingbeat_test_main GTest::gtest wingbeat_warnings)
+target_compile_definitions(test_flusi_mask PRIVATE WINGBEAT_SHARED_DIR="${WINGBEAT_SHARED_DIR}")
+foreach(ranks 1 2)
+  wingbeat_mpi_command(cmd ${ranks} $<TARGET_FILE:test_flusi_mask>)
+  add_test(NAME test_flusi_mask_np${ranks} COMMAND ${cmd})
+  set_tests_properties(test_flusi_mask_np${ranks} PROPERTIES LABELS "regression;mpi" PROCESSORS ${ranks}
+    ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+endforeach()

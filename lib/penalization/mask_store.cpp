@@ -58,12 +58,20 @@ void MaskRegion::clear() {
   std::fill(colour_.begin(), colour_.end(), 0);
 }
 
-void MaskRegion::draw(const Drawer& drawer) {
+void MaskRegion::erase_colours_from(int first_colour) {
+  for (std::size_t p = 0; p < chi_.size(); ++p)
+    if (colour_[p] >= first_colour) {
+      chi_[p] = 0.0, colour_[p] = 0;
+      for (auto& u : us_) u[p] = 0.0;
+    }
+}
+
+void MaskRegion::draw(const Drawer& drawer, bool ties_win) {
   const double dx = g_.spacing(grid::X), dy = g_.spacing(grid::Y), dz = g_.spacing(grid::Z);
   for (std::size_t p = 0; p < index_.size(); ++p) {
     const auto& [i, j, k] = ijk_[p];
     const SolidPoint s = drawer(i * dx, j * dy, k * dz);
-    if (s.chi > chi_[p]) {
+    if (s.chi > chi_[p] || (ties_win && s.chi > 0.0 && s.chi == chi_[p])) {
       chi_[p] = s.chi;
       for (int c = 0; c < 3; ++c) us_[c][p] = s.us[c];
       colour_[p] = static_cast<std::int8_t>(s.colour);

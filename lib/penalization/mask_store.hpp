@@ -34,9 +34,13 @@ class MaskRegion {
   MaskRegion(const grid::Grid& g, std::string name, std::array<int, 3> start, std::array<int, 3> extent);
 
   /// Draws every local point of the region with `drawer`, keeping the larger χ where a point is
-  /// drawn twice (FLUSI's max rule; the colour and u_s follow the larger χ).
-  void draw(const Drawer& drawer);
+  /// drawn twice (FLUSI's max rule; the colour and u_s follow the larger χ). With ties_win, an
+  /// equal χ takes over too (FLUSI's wings: `mask <= mask_wing`). Points where the drawer
+  /// returns χ = 0 are left as they are.
+  void draw(const Drawer& drawer, bool ties_win = false);
   void clear();
+  /// Resets the points of colour >= first_colour (χ, u_s and colour to 0).
+  void erase_colours_from(int first_colour);
 
   const std::string& name() const { return name_; }
   std::size_t size() const { return chi_.size(); }

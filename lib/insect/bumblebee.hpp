@@ -1,0 +1,29 @@
+#pragma once
+/// \file bumblebee.hpp
+/// The bumblebee's shape: the BB1 body of Dudley & Ellington (1990) as FLUSI draws it (trunk
+/// on a curved centreline, ellipsoidal head, legs, antennae and proboscis as capped cylinders)
+/// and the Fourier wing outline. The numbers are facts of the model, kept in bumblebee.cpp with
+/// their origin: FLUSI src/insects/body_geometry.f90 (draw_body_bumblebee) and
+/// src/insects/wings_geometry.f90 (Setup_Wing_Fourier_coefficients, case 'bumblebee'), as
+/// transcribed in shared/data/bumblebee/bumblebee_body.ini and bumblebee_wing_shape.ini.
+
+#include "rigidbody/rotation.hpp"
+
+namespace wingbeat::insect {
+
+using rigidbody::Vec3;
+
+enum class BodyDetails { none, legs, antennae_proboscis, all };
+
+/// χ of the body at a point in the body frame; h = smoothing half-width, safety = margin of
+/// the pre-tests (FLUSI: 3.5 h). FLUSI's max rule over the parts.
+double bumblebee_body(const Vec3& x_body, double h, double safety, BodyDetails details);
+
+/// The wing outline in polar form about (xc, yc) of the wing plane: R0(θ), θ ∈ [0, 1).
+struct WingOutline {
+  double xc, yc;
+  double radius(double theta) const;
+};
+const WingOutline& bumblebee_wing();
+
+}  // namespace wingbeat::insect

@@ -1,0 +1,64 @@
+#pragma once
+/// \file insect.hpp
+/// One insect: body attitude and position, the two wings' hinges and kinematics, and the
+/// drawing of its mask, colours (1 body, 2 left wing, 3 right wing) and solid velocity into a
+/// mask region, following FLUSI's Draw_Insect (MODEL.md §0.4, §3.2): body first, then right and
+/// left wing, a wing point taking over where its χ is not smaller (FLUSI's `mask <= mask_wing`).
+/// Tethered for now: the body does not move, its u_s is zero.
+
+#include <array>
+
+#include "insect/bumblebee.hpp"
+#include "insect/kinematics.hpp"
+#include "penalization/mask_store.hpp"
+
+namespace wingbeat::insect {
+
+struct InsectParameters {
+  Vec3 centre{0, 0, 0};                  ///< body centre x_c (global)
+  rigidbody::YawPitchRoll attitude;      ///< radians
+  double eta = 0.0;                      ///< stroke-plane angle, radians
+  Vec3 pivot_left{0, 0, 0}, pivot_right{0, 0, 0};  ///< hinges in the body frame
+  double wing_thickness = 0.0;           ///< absolute (FLUSI default 4 dx)
+  double smooth = 0.0;                   ///< smooth-step half-width h (FLUSI: max spacing)
+  BodyDetails details = BodyDetails::all;
+  bool left_wing = true, right_wing = true;
+  bool periodic = false;                 ///< periodize x − x_c into [−L/2, L/2)
+  FourierKinematics left, right;
+};
+
+/// Frames and angular velocities of the insect at one time.
+struct InsectState {
+  Mat3 body;                             ///< global -> body
+  std::array<Mat3, 2> wing;              ///< body -> wing, [0] left, [1] right
+  std::array<Vec3, 2> omega_wing;        ///< wing angular velocity in the wing frame
+  std::array<WingAngles, 2> angles;
+};
+
+class Insect {
+ public:
+  Insect(const InsectParameters& p, std::array<double, 3> box);
+
+  InsectState state(double t) const;
+  /// Clears the region, then draws body and wings at time t.
+  void draw(penal::MaskRegion& region, double t) const;
+  /// The two halves of draw(): the body (max rule), and the wings over what is there (a wing
+  /// point takes over where its χ is not smaller).
+  void draw_body(penal::MaskRegion& region) const;
+  void draw_wings(penal::MaskRegion& region, double t) const;
+  /// FLUSI's tethered redraw (delete_old_mask): the body is drawn once, and each later call
+  /// erases the wing-coloured points — body points a wing covered before are lost with them —
+  /// and draws the wings again. Kept to reproduce FLUSI's references; draw() is the exact mask.
+  void redraw_like_flusi(penal::MaskRegion& region, double t, bool first) const;
+  const InsectParameters& parameters() const { return p_; }
+  /// FLUSI's pre-test margin: 3.5 h.
+  double safety() const { return 3.5 * p_.smooth; }
+
+ private:
+  Vec3 relative(double x, double y, double z) const;  // x − x_c, periodized if asked
+
+  InsectParameters p_;
+  std::array<double, 3> box_;
+};
+
+}  // namespace wingbeat::insect
