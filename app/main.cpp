@@ -14,7 +14,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: wingbeat run PARAMS.ini [--strict] [--restart FILE|auto]\n"
+    "usage: wingbeat run PARAMS.ini [--strict] [--restart FILE|auto] [--dry-run]\n"
     "       wingbeat check PARAMS.ini [--strict]     validate and print the effective parameters\n"
     "       wingbeat schema                          the parameter table (Markdown)\n"
     "       wingbeat --help | --version\n"
@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--strict") options.strict = true;
+    else if (a == "--dry-run" && command == "run") options.dry_run = true;
     else if (a == "--restart" && command == "run" && i + 1 < argc) options.restart = argv[++i];
     else if (!a.empty() && a[0] != '-' && options.params.empty()) options.params = a;
     else return usage_error("unexpected argument '" + a + "'");

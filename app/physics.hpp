@@ -3,6 +3,8 @@
 #include <memory>
 
 #include "fft/transform.hpp"
+#include "insect/insect.hpp"
+#include "insect/insect_term.hpp"
 #include "io/run_config.hpp"
 #include "penalization/mask_store.hpp"
 #include "penalization/penalty_term.hpp"
@@ -14,6 +16,8 @@ namespace wingbeat::app {
 struct Physics {
   std::unique_ptr<penal::MaskStore> mask;         ///< null without penalization
   const penal::Penalization* penalization = nullptr;
+  std::unique_ptr<insect::Insect> insect;         ///< null without iMask=Insect
+  insect::InsectTerm* insect_term = nullptr;      ///< owned by the solver
 };
 
 Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Transform& fft,

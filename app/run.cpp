@@ -111,6 +111,20 @@ int run(const RunOptions& o) {
     out.schedule() = resumed.schedule;
     out.continue_after_checkpoint(restart);
   }
+  out.set_insect(physics.insect_term, !restart.empty(), ns.time());
+  if (o.dry_run) {
+    // FLUSI's --dry-run: the solids at t = 0, tsave, 2 tsave, ... Tmax; no fluid.
+    if (!physics.mask) throw io::InputError(o.params + ": --dry-run draws solids, and this case has none (iPenalization=0)");
+    const long snapshots = static_cast<long>(std::floor(c.tmax / c.saving.tsave + 1e-9));
+    for (long k = 0; k <= snapshots; ++k) {
+      const double t = k * c.saving.tsave;
+      if (physics.insect_term) physics.insect_term->before_rhs(t);
+      out.write_solid_snapshot(t, c.saving.naming_by_time ? std::lround(1000.0 * t) : k);
+      say("dry run: solids drawn at t = " + std::to_string(t));
+    }
+    out.flush();
+    return 0;
+  }
   io::set_checkpoint_kill_from_environment();
   io::RunControl control(MPI_COMM_WORLD, c.saving.wtimemax_hours);
   io::Timers timers;

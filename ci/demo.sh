@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, runs the default case and plots it.
-# Default case (until the bumblebee exists): 3-D Taylor–Green vortex, Re = 1600, 64³, t = 0..10,
-# on 2 MPI ranks. Outputs: runs/taylor_green_64/ (fields, .t files, energy.png).
+# Default case: the tethered bumblebee in laminar inflow (app/cases/bumblebee_tethered_demo.ini,
+# 96 x 64 x 64 in the 6R x 4R x 4R tunnel, one wing beat) on 2 MPI ranks.
+# Outputs: runs/bumblebee_tethered_demo/ (forces.t, forces.png, mask and vorticity series).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -10,18 +11,21 @@ bash ci/setup.sh
 cmake --preset release >/dev/null
 cmake --build build/release -j "$(nproc)" --target wingbeat
 
-case_file=app/cases/taylor_green_64.ini
-out=runs/taylor_green_64
+case_file=app/cases/bumblebee_tethered_demo.ini
+out=runs/bumblebee_tethered_demo
 rm -rf "$out" && mkdir -p "$out"
 mpi=(mpirun -np 2 --oversubscribe)
 [ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
 (cd "$out" && OMP_NUM_THREADS=1 "${mpi[@]}" "$root/build/release/app/wingbeat" run "$root/$case_file" | tee run.log)
 
-/usr/bin/python3 app/scripts/plot_energy.py "$out" "$out/energy.png" "$root/../shared/data/reference/tgv_re1600_512.csv"
+/usr/bin/python3 app/scripts/plot_forces.py "$out" "$out/forces.png"
 echo
 echo "outputs in $out/:"
-echo "  energy.png                     kinetic energy and dissipation (with the 512³ reference)"
-echo "  ekin.t energy.t dt.t divu.t    time series (FLUSI columns)"
-echo "  fields.xmf                     open in ParaView (XDMF Reader): u, vorabs at t = 0, 2, ..., 10"
+echo "  forces.png                     lift, thrust, side force and aerodynamic power over the wing beat"
+echo "  forces.t forces_part1..3.t     loads of the whole insect, body, left and right wing (FLUSI columns)"
+echo "  kinematics.t                   wing angles, angular velocities and accelerations"
+echo "  fields.xmf                     open in ParaView (XDMF Reader): mask and |vorticity| every 0.1 beat"
+echo "  ekin.t energy.t dt.t divu.t    fluid time series"
 echo "  checkpoint_*.h5                restart with: wingbeat run $case_file --restart auto"
 echo "  run.log                        progress and timers"
+echo "(the Taylor-Green vortex of the spectral core runs with: wingbeat run app/cases/taylor_green_64.ini)"

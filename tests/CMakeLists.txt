@@ -11,6 +11,7 @@ wingbeat_add_gtest(NAME test_operators MPI SOURCES unit/test_operators.cpp LIBS 
 wingbeat_add_gtest(NAME test_solver MPI SOURCES unit/test_solver.cpp LIBS wingbeat::solver)
 wingbeat_add_gtest(NAME test_penalization MPI SOURCES unit/test_penalization.cpp LIBS wingbeat::sponge)
 wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wingbeat::rigidbody)
+wingbeat_add_gtest(NAME test_insect SOURCES unit/test_insect.cpp LIBS wingbeat::insect)
 wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp LIBS wingbeat::io)
 wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wingbeat::io)
 target_compile_definitions(test_parameters PRIVATE WINGBEAT_SHARED_DIR="${WINGBEAT_SHARED_DIR}")
@@ -50,4 +51,10 @@ foreach(ranks 1 2)
   add_test(NAME test_flusi_mask_np${ranks} COMMAND ${cmd})
   set_tests_properties(test_flusi_mask_np${ranks} PROPERTIES LABELS "regression;mpi" PROCESSORS ${ranks}
     ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+endforeach()
+foreach(ranks 1 2)
+  add_test(NAME app_dry_run_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/dry_run_test.sh
+           $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} ${WINGBEAT_SHARED_DIR})
+  set_tests_properties(app_dry_run_flusi_np${ranks} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}
+    SKIP_RETURN_CODE 77 ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
 endforeach()

@@ -137,11 +137,18 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
       p.warnings_.push_back(io::where(p.file_, e) + "given again; this later value is used");
     given[id(e.section, e.key)] = &e;
   }
+  struct Inactive {
+    const KeySpec* spec;
+    std::string message, text;
+    int line;
+  };
+  std::vector<Inactive> inactive_candidates;
   for (const auto& s : schema()) {
     if (!s.supported) continue;
     const auto it = given.find(id(s.section, s.key));
     const IniEntry* e = it == given.end() ? nullptr : it->second;
     const std::string text = (e && !e->value.empty()) ? e->value : s.default_value;
+    if (text.empty() && !s.required && s.kind != Kind::text) continue;  // optional, no default: absent
     if (text.empty() && s.required) {
       errors.push_back(p.file_ + ": [" + s.section + "] " + s.key + " is required (" + s.doc +
                        "; allowed: " + allowed_text(s) + ")" +
@@ -153,7 +160,27 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
       p.text_[id(s.section, s.key)] = text;
       if (e) p.lines_[id(s.section, s.key)] = e->line;
     } catch (const InputError& err) {
-      errors.push_back((e ? io::where(p.file_, *e) : p.file_ + ": default of [" + s.section + "] " + s.key + ": ") + err.what());
+      const std::string msg = (e ? io::where(p.file_, *e) : p.file_ + ": default of [" + s.section + "] " + s.key + ": ") + err.what();
+      if (!s.active_when.empty() && std::string(err.what()).find("not supported yet") != std::string::npos) {
+        inactive_candidates.push_back({&s, msg, text, e ? e->line : 0});
+        continue;
+      }
+      errors.push_back(msg);
+    }
+  }
+  // A value not supported yet of a feature that is switched off requests nothing: list it and
+  // use the default; with the feature on it is an error.
+  for (const auto& c : inactive_candidates) {
+    const auto slash = c.spec->active_when.find('/');
+    const std::string sec = c.spec->active_when.substr(0, slash), key = c.spec->active_when.substr(slash + 1);
+    const auto on = p.values_.find(id(sec, key));
+    if (on != p.values_.end() && !std::get<bool>(on->second)) {
+      p.not_yet_.push_back("[" + c.spec->section + "] " + c.spec->key + " = " + c.text + " (line " +
+                           std::to_string(c.line) + ", inactive: " + c.spec->active_when + " is off)");
+      p.values_[id(c.spec->section, c.spec->key)] = parse_value(*c.spec, c.spec->default_value);
+      p.text_[id(c.spec->section, c.spec->key)] = c.spec->default_value;
+    } else {
+      errors.push_back(c.message);
     }
   }
   if (!errors.empty()) {
@@ -162,6 +189,10 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
     throw InputError(all);
   }
   return p;
+}
+
+bool Parameters::given(const std::string& section, const std::string& key) const {
+  return values_.count(id(section, key)) > 0;
 }
 
 const Value& Parameters::get(const std::string& section, const std::string& key) const {
@@ -197,7 +228,8 @@ std::string Parameters::effective_ini() const {
     if (!s.supported) continue;
     if (s.section != section) o << (section.empty() ? "" : "\n") << "[" << s.section << "]\n";
     section = s.section;
-    o << s.key << "=" << text_.at(id(s.section, s.key)) << ";\n";
+    const auto it = text_.find(id(s.section, s.key));
+    o << s.key << "=" << (it == text_.end() ? "" : it->second) << ";\n";
   }
   return o.str();
 }

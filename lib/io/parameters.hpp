@@ -37,6 +37,8 @@ class Parameters {
   const std::string& text(const std::string& section, const std::string& key) const;
   std::array<double, 3> vector3(const std::string& section, const std::string& key) const;
   Length length(const std::string& section, const std::string& key) const;
+  /// False for an optional key without default that the file does not give.
+  bool given(const std::string& section, const std::string& key) const;
 
   /// The line of an entry given in the file, for messages about cross-key checks ("" if the
   /// key took its default).

@@ -1,7 +1,10 @@
 #include "io/run_config.hpp"
 
+#include <filesystem>
+#include <numbers>
 #include <stdexcept>
 
+#include "io/kinematics_file.hpp"
 #include "solver/initial_conditions.hpp"
 
 namespace wingbeat::io {
@@ -79,6 +82,59 @@ RunConfig RunConfig::from(const Parameters& p) {
   ph.sponge_thickness = static_cast<int>(p.integer("Sponge", "sponge_thickness"));
   ph.laminar_inlet = p.boolean("TurbulentInlet", "laminar_inlet");
   ph.inlet_thickness = static_cast<int>(p.integer("TurbulentInlet", "inlet_thickness"));
+  if (ph.mask == "Insect") {
+    ph.insect = true;
+    if (!p.boolean("Penalization", "iMoving"))
+      throw InputError(p.where("Penalization", "iMoving") + "iMask=Insect moves its wings: needs iMoving=1");
+    auto& ip = ph.insect_parameters;
+    const double deg = std::numbers::pi / 180.0;
+    if (p.given("Insects", "x0")) {
+      const auto x0 = p.vector3("Insects", "x0");
+      ip.centre = {x0[0], x0[1], x0[2]};
+    } else {
+      ip.centre = {0.5 * c.box.length[0], 0.5 * c.box.length[1], 0.5 * c.box.length[2]};
+    }
+    const auto ypr = p.vector3("Insects", "yawpitchroll_0");
+    ip.attitude = {ypr[0] * deg, ypr[1] * deg, ypr[2] * deg};
+    ip.eta = p.real("Insects", "eta0") * deg;
+    const auto pl = p.vector3("Insects", "x_pivot_l"), pr = p.vector3("Insects", "x_pivot_r");
+    ip.pivot_left = {pl[0], pl[1], pl[2]}, ip.pivot_right = {pr[0], pr[1], pr[2]};
+    const std::string details = p.text("Insects", "HasDetails");
+    ip.details = details == "all" ? insect::BodyDetails::all
+               : details == "legs" ? insect::BodyDetails::legs
+               : details == "antennae_proboscis" ? insect::BodyDetails::antennae_proboscis
+                                                 : insect::BodyDetails::none;
+    ip.left_wing = p.boolean("Insects", "LeftWing");
+    ip.right_wing = p.boolean("Insects", "RightWing");
+    ip.periodic = p.boolean("Penalization", "periodic");
+    const Length thickness = p.length("Insects", "WingThickness");
+    ph.wing_thickness_value = thickness.value, ph.wing_thickness_in_dx = thickness.in_dx;
+    ph.wing_inertia = {p.real("Insects", "Jxx"), p.real("Insects", "Jyy"), p.real("Insects", "Jzz"), p.real("Insects", "Jxy")};
+    // FLUSI reads the kinematics relative to the working folder; so do we, then beside the parameter file.
+    auto kinematics = [&](const std::string& key) {
+      const std::string motion = p.text("Insects", key);
+      std::string file;
+      if (motion.rfind("from_file::", 0) == 0) file = motion.substr(11);
+      else if (motion == "from_file") file = p.text("Insects", "infile");
+      else throw InputError(p.where("Insects", key) + "not supported yet by Wingbeat (allowed: from_file::FILE, from_file)");
+      if (file.empty()) throw InputError(p.where("Insects", "infile") + "FlappingMotion=from_file needs a kinematics file");
+      namespace fs = std::filesystem;
+      if (!fs::exists(file)) {
+        const fs::path beside = fs::path(p.file()).parent_path() / file;
+        if (!fs::exists(beside))
+          throw InputError(p.where("Insects", key) + "kinematics file '" + file +
+                           "' not found (looked in the working folder and beside the parameter file)");
+        file = beside.string();
+      }
+      try {
+        return read_kinematics_file(file);
+      } catch (const InputError& e) {
+        throw InputError(p.where("Insects", key) + e.what());
+      }
+    };
+    ip.left = kinematics("FlappingMotion_left");
+    ip.right = kinematics("FlappingMotion_right");
+  }
   const bool solids = ph.mask != "none" || ph.channel != "no" || ph.laminar_inlet;
   if (solids && !ph.penalization)
     throw InputError(p.where("Penalization", "iPenalization") +

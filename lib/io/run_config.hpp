@@ -9,6 +9,8 @@
 #include "fft/transform.hpp"
 #include "grid/grid.hpp"
 #include "io/field_file.hpp"
+#include "insect/insect.hpp"
+#include "insect/insect_term.hpp"
 #include "io/parameters.hpp"
 #include "solver/navier_stokes.hpp"
 #include "time/dt_rule.hpp"
@@ -42,6 +44,11 @@ struct PhysicsConfig {
   int sponge_thickness = 32;
   bool laminar_inlet = false;
   int inlet_thickness = 48;
+  bool insect = false;
+  insect::InsectParameters insect_parameters;  ///< thickness in dx units until the grid is known
+  insect::WingInertia wing_inertia;
+  double wing_thickness_value = 4.0;
+  bool wing_thickness_in_dx = true;
 };
 
 struct RunConfig {

@@ -86,9 +86,45 @@ void RunOutputs::write_series(const solver::NavierStokes& ns, const solver::Step
   steps_->append({t, seconds_per_step, static_cast<double>(ns.step_count()), last.dt, static_cast<double>(ranks)});
 }
 
+void RunOutputs::set_insect(const insect::InsectTerm* insect, bool restarted, double t_restart) {
+  insect_ = insect;
+  if (insect) kinematics_ = open_series("kinematics.t", insect::InsectTerm::kinematics_columns(), restarted, t_restart, g_.rank());
+}
+
+void RunOutputs::write_solid_snapshot(double t, long number) {
+  XdmfSnapshot snapshot{t, {}};
+  const FieldAttributes attributes{t, c_.fluid.nu, c_.physics.c_eta, params_};
+  auto save = [&](const fft::Field& f, const std::string& name) {
+    const std::string file = field_file_name(name, number);
+    write_field(g_, f, file, name, attributes, c_.saving.precision);
+    snapshot.fields.push_back({name, file, name});
+  };
+  mask_->fill_mask(work_);
+  save(work_, "mask");
+  auto us = fft::make_vector_field(g_);
+  mask_->fill_solid_velocity(us);
+  save(us[0], "usx"), save(us[1], "usy"), save(us[2], "usz");
+  if (kinematics_) kinematics_->append(insect_->kinematics_row(t));
+  schedule_.snapshot_times.push_back(t);
+  schedule_.snapshot_numbers.push_back(static_cast<double>(number));
+  ++schedule_.snapshots;
+  if (!c_.saving.xmf) return;
+  const int bytes = c_.saving.precision == Precision::single ? 4 : 8;
+  write_snapshot_xmf(field_file_name("fields", number, ".xmf"), g_.box(), snapshot, bytes, g_.rank());
+  std::vector<XdmfSnapshot> series;
+  for (std::size_t k = 0; k < schedule_.snapshot_times.size(); ++k) {
+    XdmfSnapshot s{schedule_.snapshot_times[k], {}};
+    for (const auto& f : snapshot.fields)
+      s.fields.push_back({f.name, field_file_name(f.name, std::lround(schedule_.snapshot_numbers[k])), f.dataset});
+    series.push_back(std::move(s));
+  }
+  write_series_xmf("fields.xmf", g_.box(), series, bytes, g_.rank());
+}
+
 void RunOutputs::write_loads() {
   if (g_.rank() != 0 || penalization_ == nullptr) return;
   const double t = penalization_->time();
+  if (kinematics_) kinematics_->append(insect_->kinematics_row(t));
   auto row = [&](const penal::PartLoads& l) {
     return std::vector<double>{t, l.force[0], l.force[1], l.force[2], l.force_unst[0], l.force_unst[1],
                                l.force_unst[2], l.moment[0], l.moment[1], l.moment[2], l.moment_unst[0],
@@ -164,7 +200,7 @@ void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
 
 void RunOutputs::flush() {
   for (auto* f : {ekin_.get(), energy_.get(), dt_.get(), divu_.get(), steps_.get(), forces_.get(),
-                 residual_.get(), volume_.get()})
+                 residual_.get(), volume_.get(), kinematics_.get()})
     if (f) f->flush();
   for (auto& f : parts_)
     if (f) f->flush();

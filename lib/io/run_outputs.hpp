@@ -35,9 +35,14 @@ class RunOutputs {
   /// Fields of the current state as selected by iSave*, plus the XDMF. Collective (the
   /// pressure needs an extra right-hand side, hence the non-const solver).
   void write_snapshot(solver::NavierStokes& ns);
-  /// One row of forces.t, forces_partN.t, u_residual.t, mask_volume.t: the loads of the last
-  /// right-hand side (time level t_n of the step just taken, as FLUSI).
+  /// One row of forces.t, forces_partN.t, u_residual.t, mask_volume.t (and kinematics.t with
+  /// an insect): the loads of the last right-hand side (time level t_n of the step, as FLUSI).
   void write_loads();
+  /// With an insect: opens kinematics.t (FLUSI's 26 columns).
+  void set_insect(const insect::InsectTerm* insect, bool restarted, double t_restart);
+  /// Dry run (FLUSI --dry-run): the solid's mask and velocity at time t, number as the
+  /// snapshots', with their XDMF, and a kinematics.t row.
+  void write_solid_snapshot(double t, long number);
   /// Writes the next of the two checkpoint files (and flushes the .t files first).
   std::string write_checkpoint(const solver::NavierStokes& ns);
   void flush();
@@ -61,6 +66,8 @@ class RunOutputs {
   const penal::Penalization* penalization_;
   std::unique_ptr<TimeSeriesFile> forces_, residual_, volume_;
   std::vector<std::unique_ptr<TimeSeriesFile>> parts_;
+  const insect::InsectTerm* insect_ = nullptr;
+  std::unique_ptr<TimeSeriesFile> kinematics_;
   fft::Field work_;
   int next_checkpoint_ = 0;
 };

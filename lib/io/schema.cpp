@@ -16,6 +16,13 @@ KeySpec base(std::string s, std::string k, Kind kind, std::string def, std::stri
   return spec;
 }
 
+/// A spec with its unit, and optionally an open lower bound.
+KeySpec with_unit(KeySpec spec, std::string unit, double open_min = -inf) {
+  spec.unit = std::move(unit);
+  if (open_min > -inf) spec.min = open_min, spec.min_open = true;
+  return spec;
+}
+
 KeySpec integer(std::string s, std::string k, std::string def, double lo, double hi, std::string doc,
                 bool required = false) {
   KeySpec spec = base(std::move(s), std::move(k), Kind::integer, std::move(def), std::move(doc));
@@ -102,9 +109,9 @@ std::vector<KeySpec> build() {
       choice("FFT", "planner", "measure", {"estimate", "measure", "patient"}, "FFTW planner rigour (Wingbeat)"),
       text("FFT", "wisdom_file", "", "FFTW wisdom file, read and updated (Wingbeat; empty: none)"),
       boolean("Penalization", "iPenalization", "0", "volume penalization of solids"),
-      choice("Penalization", "iMask", "none", {"none", "sphere", "cylinder"},
-             "obstacle: sphere (diameter Size at x0 y0 z0) or cylinder (axis z through x0 y0)",
-             {"Insect", "Flapper", "moving_cylinder", "turek_wan", "noncircular_cylinder", "Flexibility",
+      choice("Penalization", "iMask", "none", {"none", "sphere", "cylinder", "Insect"},
+             "obstacle: sphere (diameter Size at x0 y0 z0), cylinder (axis z through x0 y0), or the [Insects] insect",
+             {"Flapper", "moving_cylinder", "turek_wan", "noncircular_cylinder", "Flexibility",
               "couette", "romain_open_cavity", "from_file"}),
       real("Penalization", "eps", "1e-2", "1/f", 0, true, inf, "C_eta: penalization time scale"),
       boolean("Penalization", "compute_forces", "1", "write forces.t and forces_partN.t"),
@@ -135,6 +142,32 @@ std::vector<KeySpec> build() {
       boolean("Saving", "iSaveMask", "0", "save mask"),
       boolean("Saving", "iSaveSolidVelocity", "0", "save usx usy usz"),
       integer("Saving", "itdrag", "1", 1, 2e9, "forces.t rows every N steps"),
+      boolean("Penalization", "iMoving", "0", "moving solids (1 for the insect)"),
+      boolean("Penalization", "periodic", "no", "periodize the insect's coordinates (it may cross the box's faces)"),
+      choice("Insects", "BodyType", "bumblebee", {"bumblebee"}, "body shape (BB1, Dudley & Ellington 1990)",
+             {"drosophila", "drosophila_maeda", "drosophila_slim", "ellipsoid", "jerry", "nobody", "sphere", "particle",
+              "platicle", "coin", "suzuki", "hawkmoth", "superSTL", "mosquito_iams", "pyramid", "cone", "birch_seed"}),
+      choice("Insects", "HasDetails", "all", {"all", "legs", "antennae_proboscis", "no"}, "legs, antennae and proboscis"),
+      choice("Insects", "WingShape", "bumblebee", {"bumblebee"}, "wing outline (Fourier, FLUSI's 'bumblebee')",
+             {"rectangular", "TwoEllipses", "drosophila", "drosophila_mutated", "drosophila_sandberg", "drosophila_maeda",
+              "flapper_sane", "b_ignitus", "suzuki", "mosquito_iams"}),
+      boolean("Insects", "LeftWing", "yes", "draw the left wing"),
+      boolean("Insects", "RightWing", "yes", "draw the right wing"),
+      with_unit(base("Insects", "WingThickness", Kind::length, "4*dx", "wing thickness (FLUSI: N*dx means N times dy)"), "R", 0.0),
+      with_unit(base("Insects", "x_pivot_l", Kind::vector3, "0.3 0.23 0.23", "left wing hinge, body frame"), "R"),
+      with_unit(base("Insects", "x_pivot_r", Kind::vector3, "0.3 -0.23 0.23", "right wing hinge, body frame"), "R"),
+      choice("Insects", "BodyMotion", "tethered", {"tethered"}, "body motion",
+             {"free_flight", "yawpitchroll", "takeoff", "wheeling", "flapper", "hovering", "pitching", "command-line"}),
+      with_unit(base("Insects", "x0", Kind::vector3, "", "body centre (default: the box centre)"), "R"),
+      with_unit(base("Insects", "yawpitchroll_0", Kind::vector3, "0 0 0", "body yaw, pitch, roll"), "deg"),
+      real("Insects", "eta0", "0", "deg", -inf, false, inf, "stroke-plane angle"),
+      text("Insects", "FlappingMotion_left", "from_file", "from_file::FILE.ini, or from_file (uses infile)"),
+      text("Insects", "FlappingMotion_right", "from_file", "from_file::FILE.ini, or from_file (uses infile)"),
+      text("Insects", "infile", "", "kinematics file for FlappingMotion=from_file"),
+      real("Insects", "Jxx", "0", "rho R^5", -inf, false, inf, "wing inertia tensor (inertial power)"),
+      real("Insects", "Jyy", "0", "rho R^5", -inf, false, inf, "wing inertia tensor"),
+      real("Insects", "Jzz", "0", "rho R^5", -inf, false, inf, "wing inertia tensor"),
+      real("Insects", "Jxy", "0", "rho R^5", -inf, false, inf, "wing inertia tensor"),
       // FLUSI keys not supported yet: reported at start-up; values that request physics are refused.
       not_yet("Time", "intelligent_dt", {"no", "0"}, "shorten dt to hit output times"),
       not_yet("InitialCondition", "nu_smoothing", {"*"}, "parameter of inicond=turbulence"),
@@ -142,13 +175,11 @@ std::vector<KeySpec> build() {
       not_yet("MeanFlow", "iMeanFlowStartupConditioner", {"*"}, "soft start of the mean flow"),
       not_yet("MeanFlow", "tau_meanflow", {"*"}, "soft start duration"),
       not_yet("MeanFlow", "T_release_meanflow", {"*"}, "soft start release time"),
-      not_yet("Penalization", "iMoving", {"0", "no"}, "moving obstacles (the insect)"),
-      not_yet("Penalization", "periodic", {"*"}, "periodic insect coordinates"),
       not_yet("Penalization", "iCavity", {"no", "0"}, "cavity walls around the box"),
       not_yet("Penalization", "cavity_size", {"*"}, "cavity wall thickness"),
       not_yet("Penalization", "us_fixed", {"*"}, "solid velocity of a mask from file"),
       not_yet("Geometry", "alpha", {"*"}, "generic obstacle angle"),
-      not_yet("Insects", "*", {"*"}, "insect model (needs iPenalization=1)"),
+      not_yet("Insects", "*", {"*"}, "other insect keys (free flight, other bodies and wings, FSI)"),
       not_yet("TurbulentInlet", "use_turbulent_inlet", {"no", "0"}, "turbulent inlet"),
       not_yet("TurbulentInlet", "*", {"*"}, "turbulent inlet parameters"),
       not_yet("Forcing", "forcing_type", {"none"}, "HIT forcing"),
@@ -160,6 +191,11 @@ std::vector<KeySpec> build() {
       not_yet("Averaging", "*", {"*"}, "time averaging"),
       not_yet("SaveSlices", "*", {"*"}, "slice output"),
   };
+  for (auto& spec : t) {
+    if (spec.section == "Sponge" && spec.key != "iVorticitySponge") spec.active_when = "Sponge/iVorticitySponge";
+    if ((spec.section == "Penalization" && spec.key != "iPenalization") || spec.section == "Insects")
+      spec.active_when = "Penalization/iPenalization";
+  }
   return t;
 }
 

@@ -31,6 +31,10 @@ struct KeySpec {
   std::vector<std::string> inactive;
   /// For supported choices: FLUSI's other values, refused as "not supported yet".
   std::vector<std::string> not_yet_values;
+  /// "Section/key" of a boolean that switches this key's feature on; while it is off, a value
+  /// not supported yet is only listed (FLUSI files carry e.g. iSpongeType=top_cover with the
+  /// sponge off).
+  std::string active_when;
 };
 
 const std::vector<KeySpec>& schema();

@@ -41,6 +41,11 @@ class MaskRegion {
   void clear();
   /// Resets the points of colour >= first_colour (χ, u_s and colour to 0).
   void erase_colours_from(int first_colour);
+  /// Sets local point k (a cached static part, written back before the moving parts).
+  void set_point(std::size_t k, double chi, int colour) {
+    chi_[k] = chi, colour_[k] = static_cast<std::int8_t>(colour);
+    for (auto& u : us_) u[k] = 0.0;
+  }
 
   const std::string& name() const { return name_; }
   std::size_t size() const { return chi_.size(); }

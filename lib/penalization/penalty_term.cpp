@@ -11,7 +11,9 @@
 namespace wingbeat::penal {
 
 Penalization::Penalization(const MaskStore& store, double c_eta, double cfl_eta, Vec centre, bool unsteady)
-    : store_(store), c_eta_(c_eta), cfl_eta_(cfl_eta), centre_(centre), unsteady_(unsteady) {}
+    : store_(store), c_eta_(c_eta), cfl_eta_(cfl_eta), centre_(centre), unsteady_(unsteady) {
+  part_centre_.fill(centre);
+}
 
 std::string Penalization::name() const {
   char b[160];
@@ -25,8 +27,9 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
   const double inv = 1.0 / c_eta_, dv = g.cell_volume();
   const std::array<double, 3> d{g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)};
   const std::array<double, 3> L{g.length(grid::X), g.length(grid::Y), g.length(grid::Z)};
-  // Per colour: F(3) M(3) chi_us(3) r_chi_us(3) penal_power volume — summed; residual — min.
-  constexpr int kSums = 14;
+  // Per colour: F(3) M(3) chi_us(3) r_chi_us(3) penal_power volume Mc(3) rc_chi_us(3) — summed;
+  // residual — min. M and r_chi_us about the part's centre, Mc and rc_chi_us about the centre.
+  constexpr int kSums = 20;
   std::array<double, kColours * kSums> sums{};
   std::array<double, kColours> residual;
   residual.fill(std::numeric_limits<double>::infinity());
@@ -48,15 +51,21 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
       }
       if (rhs.diagnostic) continue;
       const auto ijk = region.grid_index(k);
-      Vec r;
-      for (int a = 0; a < 3; ++a) r[a] = periodic_offset(ijk[a] * d[a], centre_[a], L[a]);
       const int col = region.colour(k);
+      Vec r, rc;
+      for (int a = 0; a < 3; ++a) {
+        r[a] = periodic_offset(ijk[a] * d[a], part_centre_[col][a], L[a]);
+        rc[a] = periodic_offset(ijk[a] * d[a], centre_[a], L[a]);
+      }
       double* s = &sums[col * kSums];
-      const Vec m{r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
       const Vec cu{chi * us[0], chi * us[1], chi * us[2]};
-      const Vec rcu{r[1] * cu[2] - r[2] * cu[1], r[2] * cu[0] - r[0] * cu[2], r[0] * cu[1] - r[1] * cu[0]};
+      auto cross = [](const Vec& a, const Vec& b) {
+        return Vec{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+      };
+      const Vec m = cross(r, f), rcu = cross(r, cu), mc = cross(rc, f), rccu = cross(rc, cu);
       for (int c = 0; c < 3; ++c) {
         s[c] += f[c] * dv, s[3 + c] += m[c] * dv, s[6 + c] += cu[c] * dv, s[9 + c] += rcu[c] * dv;
+        s[14 + c] += mc[c] * dv, s[17 + c] += rccu[c] * dv;
         s[12] -= us[c] * f[c] * dv;
       }
       s[13] += chi * dv;
@@ -70,16 +79,18 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
   for (int col = 0; col < kColours; ++col) {
     PartLoads& pl = parts_[col];
     const double* s = &sums[col * kSums];
-    Vec chi_us, r_chi_us;
-    for (int c = 0; c < 3; ++c) chi_us[c] = s[6 + c], r_chi_us[c] = s[9 + c];
+    Vec chi_us, r_chi_us, rc_chi_us;
+    for (int c = 0; c < 3; ++c) chi_us[c] = s[6 + c], r_chi_us[c] = s[9 + c], rc_chi_us[c] = s[17 + c];
+    const bool differentiate = unsteady_ && std::isfinite(dt) && dt > 0.0;
     for (int c = 0; c < 3; ++c) {
       pl.force[c] = s[c];
       pl.moment[c] = s[3 + c];
-      const bool differentiate = unsteady_ && std::isfinite(dt) && dt > 0.0;
+      pl.moment_c[c] = s[14 + c];
       pl.force_unst[c] = differentiate ? (chi_us[c] - pl.chi_us[c]) / dt : 0.0;
       pl.moment_unst[c] = differentiate ? (r_chi_us[c] - pl.r_chi_us[c]) / dt : 0.0;
+      pl.moment_c_unst[c] = differentiate ? (rc_chi_us[c] - pl.rc_chi_us[c]) / dt : 0.0;
     }
-    pl.chi_us = chi_us, pl.r_chi_us = r_chi_us;
+    pl.chi_us = chi_us, pl.r_chi_us = r_chi_us, pl.rc_chi_us = rc_chi_us;
     pl.penal_power = s[12];
     pl.volume = s[13];
     pl.residual = residual[col];
@@ -94,7 +105,7 @@ PartLoads Penalization::total() const {
     const PartLoads& p = parts_[col];
     for (int c = 0; c < 3; ++c) {
       t.force[c] += p.force[c], t.force_unst[c] += p.force_unst[c];
-      t.moment[c] += p.moment[c], t.moment_unst[c] += p.moment_unst[c];
+      t.moment[c] += p.moment_c[c], t.moment_unst[c] += p.moment_c_unst[c];  // about the centre
       t.chi_us[c] += p.chi_us[c], t.r_chi_us[c] += p.r_chi_us[c];
     }
     t.aero_power += p.aero_power, t.inertial_power += p.inertial_power;

@@ -18,12 +18,14 @@ namespace wingbeat::penal {
 using Vec = std::array<double, 3>;
 
 struct PartLoads {
-  Vec force{}, force_unst{}, moment{}, moment_unst{};
+  Vec force{}, force_unst{}, moment{}, moment_unst{};   ///< moments about the part's centre
+  Vec moment_c{}, moment_c_unst{};                      ///< the same about the insect centre
   double aero_power = 0.0, inertial_power = 0.0;
   double penal_power = 0.0;  ///< Σ u_s · [−χ/C_η (u − u_s)] dV
   double volume = 0.0;       ///< Σ χ dV
   Vec chi_us{};              ///< Σ χ u_s dV
-  Vec r_chi_us{};            ///< Σ r × χ u_s dV
+  Vec r_chi_us{};            ///< Σ r × χ u_s dV (about the part's centre)
+  Vec rc_chi_us{};           ///< the same about the insect centre
   double residual = std::numeric_limits<double>::infinity();  ///< min |u − u_s| where χ > 0
 };
 
@@ -44,11 +46,20 @@ class Penalization : public solver::Term {
   Vec total_force_all_colours() const;
   double time() const { return t_; }
   double c_eta() const { return c_eta_; }
+  /// The point the moments of colour c are taken about (default: the centre): FLUSI takes the
+  /// wings' about their hinges. The totals are always about the centre.
+  void set_part_centre(int colour, Vec c) { part_centre_[colour] = c; }
+  void set_centre(Vec c) { centre_ = c; }
+  /// Powers of a part, which only the model that moves it knows (the insect's wings).
+  void set_power(int colour, double aero, double inertial) {
+    parts_[colour].aero_power = aero, parts_[colour].inertial_power = inertial;
+  }
 
  private:
   const MaskStore& store_;
   double c_eta_, cfl_eta_;
   Vec centre_;
+  std::array<Vec, kColours> part_centre_;
   bool unsteady_;
   std::array<PartLoads, kColours> parts_{};
   double t_ = std::numeric_limits<double>::quiet_NaN();

@@ -61,6 +61,9 @@ void NavierStokes::velocity_now(fft::VectorField& out) const {
 
 void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic) {
   double t0 = MPI_Wtime();
+  for (auto& term : terms_) term->before_rhs(t);
+  timings.terms += MPI_Wtime() - t0;
+  t0 = MPI_Wtime();
   // One spectral pass: a copy of û for its backward transform (c2r destroys its input) and
   // ω̂ = i k × û, then the six backward transforms.
   {

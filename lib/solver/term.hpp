@@ -28,6 +28,8 @@ class Term {
   virtual ~Term() = default;
   /// Shown in the start-up list of active terms.
   virtual std::string name() const = 0;
+  /// At the start of each right-hand side at time t (moving solids redraw their mask here).
+  virtual void before_rhs(double /*t*/) {}
   /// Before u × ω overwrites the vorticity: a term that needs ω copies what it needs here.
   virtual void observe_vorticity(const fft::VectorField& /*u*/, const fft::VectorField& /*omega*/,
                                  double /*t*/) {}

@@ -1,0 +1,84 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "insect/bumblebee.hpp"
+#include "insect/kinematics.hpp"
+
+using namespace wingbeat::insect;
+constexpr double deg = std::numbers::pi / 180.0;
+
+namespace {
+// The bumblebee's kinematics (MODEL.md §2): phi = 24 + 57.5 cos, alpha = 15 + odd sines, theta const.
+FourierKinematics bumblebee_kinematics() {
+  FourierKinematics k;
+  k.phi = {48.0, {57.5}, {0.0}};
+  k.alpha = {30.0, std::vector<double>(20, 0.0),
+             {67.8694337123, 0, 17.4794137404, 0, 5.9638033606, 0, 1.4956796494, 0, 0.0268947169, 0,
+              -0.1670080326, 0, -0.0355547689, 0, 0.0368365656, 0, 0.0196780663, 0, -0.0091297885, 0}};
+  k.theta = {-12.5540784374, {}, {}};
+  return k;
+}
+}  // namespace
+
+TEST(Kinematics, FourierSeriesUsesHalfA0AndDifferentiatesExactly) {
+  const FourierSeries s{2.0, {0.5, -0.25}, {1.0}};
+  EXPECT_DOUBLE_EQ(s.value(0.0), 1.0 + 0.5 - 0.25);
+  const double h = 1e-6, t = 0.3;
+  EXPECT_NEAR(s.derivative(t), (s.value(t + h) - s.value(t - h)) / (2 * h), 1e-7);
+  const auto a = bumblebee_kinematics().at(0.25);
+  EXPECT_NEAR(a.alpha / deg, 70.008, 1e-3);
+  EXPECT_NEAR(a.phi / deg, 24.0, 1e-12);
+  EXPECT_NEAR(a.theta / deg, -6.2770392187, 1e-9);
+}
+
+TEST(Kinematics, WingAngularVelocityAtTheStartOfTheDownstroke) {
+  const auto a = bumblebee_kinematics().at(0.0);  // FLUSI kinematics.t: (0, ±17.4640, 0)
+  const Vec3 l = wing_angular_velocity(Side::left, a), r = wing_angular_velocity(Side::right, a);
+  EXPECT_NEAR(l[1], 17.4640249, 1e-6);
+  EXPECT_NEAR(r[1], -17.4640249, 1e-6);
+  EXPECT_NEAR(l[0], 0.0, 1e-12);
+  EXPECT_NEAR(r[2], 0.0, 1e-12);
+}
+
+TEST(Frames, LeftWingTipFollowsMODELsTestVectors) {
+  // Bumblebee setup of MODEL.md §0.2: yaw 180, pitch −24.5, roll 0, η = −37.5, left hinge
+  // (0.3, 0.23, 0.23), body centre (3, 2, 2), wing point x_w = (0, 1, 0).
+  const FourierKinematics k = bumblebee_kinematics();
+  const Mat3 body = wingbeat::rigidbody::global_to_body(wingbeat::rigidbody::YawPitchRoll{180 * deg, -24.5 * deg, 0.0});
+  const Vec3 pivot{0.3, 0.23, 0.23}, centre{3, 2, 2}, tip{0, 1, 0};
+  struct Expect {
+    double t;
+    Vec3 xb, xg, us;
+  };
+  const Expect cases[] = {{0.0, {-0.21172, 0.37692, 1.07649}, {3.63907, 1.62308, 2.89177}, {0, 0, 0}},
+                          {0.25, {0.14062, 1.13807, 0.61731}, {3.12804, 0.86193, 2.62004}, {-5.05567, -2.54933, -2.68815}}};
+  for (const auto& e : cases) {
+    const WingAngles a = k.at(e.t);
+    const Mat3 wing = wing_rotation(Side::left, a, -37.5 * deg);
+    const Vec3 xb = wing.transpose() * tip + pivot;
+    const Vec3 xg = body.transpose() * xb + centre;
+    const Vec3 us = body.transpose() * (wing.transpose() * wing_angular_velocity(Side::left, a).cross(tip));
+    EXPECT_LT((xb - e.xb).norm(), 2e-5) << "t = " << e.t;
+    EXPECT_LT((xg - e.xg).norm(), 2e-5) << "t = " << e.t;
+    EXPECT_LT((us - e.us).norm(), 2e-4) << "t = " << e.t;
+  }
+  // The right wing is the mirror image: same x_g, y_g mirrored about the centre's y.
+  const WingAngles a = k.at(0.25);
+  const Vec3 xr = body.transpose() * (wing_rotation(Side::right, a, -37.5 * deg).transpose() * tip + Vec3{0.3, -0.23, 0.23}) + centre;
+  EXPECT_NEAR(xr[0], 3.12804, 2e-5);
+  EXPECT_NEAR(xr[1], 4.0 - 0.86193, 2e-5);
+}
+
+TEST(BumblebeeShape, WingOutlineAndBodyHaveTheDocumentedSize) {
+  // Wing area 0.30333 R² (MODEL.md §1.2): integrate the polar outline.
+  const auto& w = bumblebee_wing();
+  double area = 0.0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) area += 0.5 * std::pow(w.radius((i + 0.5) / n), 2) * 2 * std::numbers::pi / n;
+  EXPECT_NEAR(area, 0.30333, 1e-4);
+  EXPECT_NEAR(bumblebee_body({0, 0, 0}, 0.01, 0.035, BodyDetails::all), 1.0, 1e-12);  // inside the thorax
+  EXPECT_EQ(bumblebee_body({0, 0, 1.0}, 0.01, 0.035, BodyDetails::all), 0.0);
+  EXPECT_NEAR(bumblebee_body({0.58125, 0, -0.1}, 0.01, 0.035, BodyDetails::none), 1.0, 1e-12);  // head centre
+}
