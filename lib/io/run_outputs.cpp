@@ -105,20 +105,7 @@ void RunOutputs::write_solid_snapshot(double t, long number) {
   mask_->fill_solid_velocity(us);
   save(us[0], "usx"), save(us[1], "usy"), save(us[2], "usz");
   if (kinematics_) kinematics_->append(insect_->kinematics_row(t));
-  schedule_.snapshot_times.push_back(t);
-  schedule_.snapshot_numbers.push_back(static_cast<double>(number));
-  ++schedule_.snapshots;
-  if (!c_.saving.xmf) return;
-  const int bytes = c_.saving.precision == Precision::single ? 4 : 8;
-  write_snapshot_xmf(field_file_name("fields", number, ".xmf"), g_.box(), snapshot, bytes, g_.rank());
-  std::vector<XdmfSnapshot> series;
-  for (std::size_t k = 0; k < schedule_.snapshot_times.size(); ++k) {
-    XdmfSnapshot s{schedule_.snapshot_times[k], {}};
-    for (const auto& f : snapshot.fields)
-      s.fields.push_back({f.name, field_file_name(f.name, std::lround(schedule_.snapshot_numbers[k])), f.dataset});
-    series.push_back(std::move(s));
-  }
-  write_series_xmf("fields.xmf", g_.box(), series, bytes, g_.rank());
+  record_snapshot(snapshot, number);
 }
 
 void RunOutputs::write_loads() {
@@ -181,8 +168,12 @@ void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
     mask_->fill_solid_velocity(u);
     save(u[0], "usx"), save(u[1], "usy"), save(u[2], "usz");
   }
+  record_snapshot(snapshot, number);
+}
+
+void RunOutputs::record_snapshot(const XdmfSnapshot& snapshot, long number) {
   ++schedule_.snapshots;
-  schedule_.snapshot_times.push_back(t);
+  schedule_.snapshot_times.push_back(snapshot.time);
   schedule_.snapshot_numbers.push_back(static_cast<double>(number));
   if (!c_.saving.xmf || snapshot.fields.empty()) return;
   const int bytes = c_.saving.precision == Precision::single ? 4 : 8;

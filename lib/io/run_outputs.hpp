@@ -56,6 +56,9 @@ class RunOutputs {
   void continue_after_checkpoint(const std::string& file);
 
  private:
+  /// Counts a written snapshot and rewrites its .xmf and the series' fields.xmf.
+  void record_snapshot(const XdmfSnapshot& snapshot, long number);
+
   const RunConfig& c_;
   std::string params_;
   const grid::Grid& g_;
