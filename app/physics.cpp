@@ -41,7 +41,8 @@ Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Tran
         extent[a] = static_cast<int>(std::ceil(2.0 * reach / d)) + 2;
       }
       auto& region = physics.mask->add_region("insect", start, extent);
-      auto it = std::make_unique<insect::InsectTerm>(*physics.insect, region, penalization, p.wing_inertia);
+      auto it = std::make_unique<insect::InsectTerm>(*physics.insect, region, penalization, p.wing_inertia,
+                                                     p.body_redraw);
       physics.insect_term = it.get();
       ns.add_term(std::move(it));
     }

@@ -15,7 +15,7 @@ namespace wingbeat::app {
 /// What the run loop and the outputs need to see of the physics (the terms live in the solver).
 struct Physics {
   std::unique_ptr<penal::MaskStore> mask;         ///< null without penalization
-  const penal::Penalization* penalization = nullptr;
+  penal::Penalization* penalization = nullptr;
   std::unique_ptr<insect::Insect> insect;         ///< null without iMask=Insect
   insect::InsectTerm* insect_term = nullptr;      ///< owned by the solver
 };

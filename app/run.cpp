@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "fft/transform.hpp"
@@ -91,6 +92,18 @@ int run(const RunOptions& o) {
     ns.set_velocity(std::move(u));
   } else {
     resumed = io::read_checkpoint(restart, ns);
+    // The penalization's backward differences (unsteady corrections) continue from the
+    // checkpoint's history; the fluid does not depend on them, a free-flying body will.
+    if (physics.penalization) {
+      const auto h = resumed.layers.find("penalization");
+      if (h == resumed.layers.end())
+        throw io::InputError(restart + ": no layers/penalization (a checkpoint of a run without solids?)");
+      try {
+        physics.penalization->restore_history(h->second);
+      } catch (const std::invalid_argument& e) {
+        throw io::InputError(restart + ": layers/penalization: " + e.what());
+      }
+    }
     say("restarting from " + restart + " at step " + std::to_string(ns.step_count()) + ", t = " +
         std::to_string(ns.time()));
   }
@@ -135,14 +148,27 @@ int run(const RunOptions& o) {
   long last_checkpoint_step = -1;
   solver::StepInfo last;
 
-  auto write_due_outputs = [&] {
-    const double t1 = MPI_Wtime();
+  // The .t rows (every tintegral and every itdrag steps, as FLUSI) and the snapshots describe
+  // the state at the current time: its right-hand side is prepared first (masks drawn, loads
+  // integrated), and the next step uses it, so this costs no extra evaluation.
+  double prepared_seconds = 0.0;  // spent preparing; counted in the next step's time
+  auto write_due_outputs = [&](bool at_start) {
     auto& s = out.schedule();
-    if (due(ns.time(), s.next_series, c.saving.tintegral)) {
-      out.write_series(ns, last, last_step_seconds);
-      while (due(ns.time(), s.next_series, c.saving.tintegral)) s.next_series += c.saving.tintegral;
+    const bool by_time = due(ns.time(), s.next_series, c.saving.tintegral);
+    const bool by_steps = !at_start && ns.step_count() % c.saving.itdrag == 0;
+    const bool snapshot = ns.time() >= c.saving.tsave_first && due(ns.time(), s.next_snapshot, c.saving.tsave);
+    if (by_time || by_steps || snapshot) {
+      const double tp = MPI_Wtime();
+      ns.prepare_rhs();
+      prepared_seconds = MPI_Wtime() - tp;
     }
-    if (ns.time() >= c.saving.tsave_first && due(ns.time(), s.next_snapshot, c.saving.tsave)) {
+    const double t1 = MPI_Wtime();
+    if (by_time || by_steps) {
+      out.write_series(ns, last, last_step_seconds);
+      if (physics.penalization) out.write_loads();
+    }
+    while (due(ns.time(), s.next_series, c.saving.tintegral)) s.next_series += c.saving.tintegral;
+    if (snapshot) {
       out.write_snapshot(ns);
       while (due(ns.time(), s.next_snapshot, c.saving.tsave)) s.next_snapshot += c.saving.tsave;
     }
@@ -165,7 +191,7 @@ int run(const RunOptions& o) {
         std::to_string(ns.time()));
   };
 
-  if (restart.empty()) write_due_outputs();
+  if (restart.empty()) write_due_outputs(true);
   log_progress();
   int exit_code = 0;
   while (ns.time() < c.tmax - 1e-12 * std::max(1.0, c.tmax) && (c.nt == 0 || ns.step_count() < c.nt)) {
@@ -179,7 +205,8 @@ int run(const RunOptions& o) {
     }
     const double t1 = MPI_Wtime();
     const solver::StepInfo info = ns.step(rule);
-    last_step_seconds = MPI_Wtime() - t1;
+    last_step_seconds = MPI_Wtime() - t1 + prepared_seconds;
+    prepared_seconds = 0.0;
     if (info.status != solver::StepStatus::ok) {
       char b[256];
       std::snprintf(b, sizeof b, "error: %s at step %ld, t = %.9g (dt = %.3e, max|u| = %.6g, CFL = %.3g)",
@@ -198,8 +225,7 @@ int run(const RunOptions& o) {
       timers.add("step/update", info.timings.update);
       timers.add("step/terms", info.timings.terms);
     }
-    if (physics.penalization && ns.step_count() % c.saving.itdrag == 0) out.write_loads();
-    write_due_outputs();
+    write_due_outputs(false);
     if (ns.step_count() % c.saving.it_log == 0) log_progress();
     const bool by_steps = c.saving.it_checkpoint > 0 && ns.step_count() % c.saving.it_checkpoint == 0;
     const bool by_wall = c.saving.truntime_hours > 0 && MPI_Wtime() - last_checkpoint_wall > 3600 * c.saving.truntime_hours;

@@ -53,6 +53,13 @@ foreach(ranks 1 2)
     ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
 endforeach()
 foreach(ranks 1 2)
+  add_test(NAME app_flow_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/flow_test.sh
+           $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} ${WINGBEAT_SHARED_DIR}
+           ${CMAKE_BINARY_DIR}/flusi_flow_regression_np${ranks}.json)
+  set_tests_properties(app_flow_flusi_np${ranks} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}
+    SKIP_RETURN_CODE 77 ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+endforeach()
+foreach(ranks 1 2)
   add_test(NAME app_dry_run_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/dry_run_test.sh
            $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} ${WINGBEAT_SHARED_DIR})
   set_tests_properties(app_dry_run_flusi_np${ranks} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}

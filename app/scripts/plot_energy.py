@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Plots kinetic energy and dissipation of a run from its energy.t (FLUSI columns: time,
-E_fluid, ..., diss_fluid at column 6), with −dE/dt from the energy, and the 512³ Taylor–Green
+E_fluid, ..., diss_fluid at column 6, integrals over the box, divided here by the box volume
+from the run's params_used.ini to give means), with −dE/dt from the energy, and the 512³ Taylor–Green
 reference dissipation when its CSV is given. Usage: plot_energy.py RUN_DIR OUT.png [REF.csv]"""
 import sys
 
@@ -11,8 +12,27 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 run, png = sys.argv[1], sys.argv[2]
+
+
+def box_volume(params):
+    """xl*yl*zl from the [Geometry] section of params_used.ini."""
+    lengths, section = {}, ""
+    for line in open(params):
+        line = line.split(";")[0].strip()
+        if line.startswith("["):
+            section = line
+        elif section == "[Geometry]" and "=" in line:
+            key, value = (x.strip() for x in line.split("=", 1))
+            if key in ("xl", "yl", "zl"):
+                lengths[key] = float(value.replace("d", "e").replace("D", "e"))
+    if len(lengths) != 3:
+        sys.exit(f"{params}: [Geometry] xl, yl, zl not all found")
+    return lengths["xl"] * lengths["yl"] * lengths["zl"]
+
+
 data = np.loadtxt(f"{run}/energy.t", comments="%", ndmin=2)
-t, energy, diss = data[:, 0], data[:, 1], data[:, 5]
+volume = box_volume(f"{run}/params_used.ini")
+t, energy, diss = data[:, 0], data[:, 1] / volume, data[:, 5] / volume
 fig, (ax_e, ax_d) = plt.subplots(1, 2, figsize=(10, 4))
 ax_e.plot(t, energy)
 ax_e.set_xlabel("t")

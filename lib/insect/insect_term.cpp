@@ -5,8 +5,8 @@
 namespace wingbeat::insect {
 
 InsectTerm::InsectTerm(const Insect& insect, penal::MaskRegion& region, penal::Penalization& penalization,
-                       WingInertia inertia)
-    : insect_(insect), region_(region), penalization_(penalization), inertia_(inertia) {
+                       WingInertia inertia, BodyRedraw redraw)
+    : insect_(insect), region_(region), penalization_(penalization), inertia_(inertia), redraw_(redraw) {
   // The tethered body does not move: draw it once and keep it.
   region_.clear();
   insect_.draw_body(region_);
@@ -26,8 +26,12 @@ std::string InsectTerm::name() const {
 
 void InsectTerm::before_rhs(double t) {
   if (t == drawn_at_) return;
-  for (std::size_t k = 0; k < region_.size(); ++k) region_.set_point(k, body_chi_[k], body_colour_[k]);
-  insect_.draw_wings(region_, t);
+  if (redraw_ == BodyRedraw::keep) {
+    for (std::size_t k = 0; k < region_.size(); ++k) region_.set_point(k, body_chi_[k], body_colour_[k]);
+    insect_.draw_wings(region_, t);
+  } else {
+    insect_.redraw_like_flusi(region_, t, false);
+  }
   drawn_at_ = t;
   const auto& p = insect_.parameters();
   const Mat3 to_global = rigidbody::global_to_body(p.attitude).transpose();

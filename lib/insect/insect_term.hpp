@@ -20,10 +20,17 @@ struct WingInertia {
   double xx = 0, yy = 0, zz = 0, xy = 0;
 };
 
+/// How the tethered body is kept between wing redraws.
+enum class BodyRedraw {
+  keep,   ///< drawn once, restored before every wing redraw (Wingbeat)
+  flusi,  ///< FLUSI's: wing points are erased before each redraw, so body points a wing once
+          ///< covered are lost (delete_old_mask); only to reproduce FLUSI's references
+};
+
 class InsectTerm : public solver::Term {
  public:
   InsectTerm(const Insect& insect, penal::MaskRegion& region, penal::Penalization& penalization,
-             WingInertia inertia);
+             WingInertia inertia, BodyRedraw redraw = BodyRedraw::keep);
   std::string name() const override;
   void before_rhs(double t) override;
   void add_spectral(const fft::VectorField& uhat, fft::VectorField& nhat, double t) override;
@@ -38,6 +45,7 @@ class InsectTerm : public solver::Term {
   penal::MaskRegion& region_;
   penal::Penalization& penalization_;
   WingInertia inertia_;
+  BodyRedraw redraw_;
   std::vector<double> body_chi_;
   std::vector<int> body_colour_;
   double drawn_at_ = -1e300;

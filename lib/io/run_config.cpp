@@ -10,7 +10,13 @@
 namespace wingbeat::io {
 
 time::DtRule RunConfig::dt_rule() const {
-  return dt_fixed > 0.0 ? time::DtRule::fixed(dt_fixed) : time::DtRule::cfl(cfl, dt_max);
+  auto rule = dt_fixed > 0.0 ? time::DtRule::fixed(dt_fixed) : time::DtRule::cfl(cfl, dt_max);
+  rule.end_at(tmax);
+  if (intelligent_dt) {
+    rule.land_on(saving.tsave, saving.tsave_first);
+    rule.land_on(saving.tintegral);
+  }
+  return rule;
 }
 
 RunConfig RunConfig::from(const Parameters& p) {
@@ -29,6 +35,7 @@ RunConfig RunConfig::from(const Parameters& p) {
   c.cfl = p.real("Time", "CFL");
   c.dt_fixed = p.real("Time", "dt_fixed");
   c.dt_max = p.real("Time", "dt_max");
+  c.intelligent_dt = p.boolean("Time", "intelligent_dt");
   c.inicond = p.text("InitialCondition", "inicond");
   const char* files[3] = {"file_ux", "file_uy", "file_uz"};
   for (int i = 0; i < 3; ++i) {
@@ -109,6 +116,7 @@ RunConfig RunConfig::from(const Parameters& p) {
     ip.periodic = p.boolean("Penalization", "periodic");
     const Length thickness = p.length("Insects", "WingThickness");
     ph.wing_thickness_value = thickness.value, ph.wing_thickness_in_dx = thickness.in_dx;
+    ph.body_redraw = p.text("Insects", "body_redraw") == "flusi" ? insect::BodyRedraw::flusi : insect::BodyRedraw::keep;
     ph.wing_inertia = {p.real("Insects", "Jxx"), p.real("Insects", "Jyy"), p.real("Insects", "Jzz"), p.real("Insects", "Jxy")};
     // FLUSI reads the kinematics relative to the working folder; so do we, then beside the parameter file.
     auto kinematics = [&](const std::string& key) {

@@ -47,6 +47,7 @@ struct PhysicsConfig {
   bool insect = false;
   insect::InsectParameters insect_parameters;  ///< thickness in dx units until the grid is known
   insect::WingInertia wing_inertia;
+  insect::BodyRedraw body_redraw = insect::BodyRedraw::keep;
   double wing_thickness_value = 4.0;
   bool wing_thickness_in_dx = true;
 };
@@ -57,6 +58,7 @@ struct RunConfig {
   double tmax = 0.0;
   long nt = 0;  ///< 0: no step limit
   double cfl = 0.1, dt_fixed = 0.0, dt_max = 0.0;
+  bool intelligent_dt = false;
   std::string inicond;
   std::array<std::string, 3> infiles;
   std::array<double, 3> mean_flow{};

@@ -32,6 +32,7 @@ RunOutputs::RunOutputs(const RunConfig& c, const std::string& effective_params, 
                          "diss_total", "diss_total_x", "diss_total_y", "diss_total_z", "penal_power",
                          "penal_power_x", "penal_power_y", "penal_power_z"},
                         restarted, t_restart, r);
+  meanflow_ = open_series("meanflow.t", {"time", "mean_ux", "mean_uy", "mean_uz"}, restarted, t_restart, r);
   dt_ = open_series("dt.t", {"time", "dt", "CFL", "dt*nu/dx^2", "dt/C_eta"}, restarted, t_restart, r);
   divu_ = open_series("divu.t", {"time", "max_div", "max_div_fluid"}, restarted, t_restart, r);
   steps_ = open_series("timesteps_info.t", {"time", "sec_per_step", "step", "dt", "ncpu"}, restarted, t_restart, r);
@@ -64,20 +65,29 @@ double RunOutputs::max_divergence(const solver::NavierStokes& ns) {
 
 void RunOutputs::write_series(const solver::NavierStokes& ns, const solver::StepInfo& last,
                               double seconds_per_step) {
+  // FLUSI's energy.t and ekin.t hold integrals over the box, not means: ½∫|u|² dV, ν∫|ω|² dV.
   const auto& uhat = ns.velocity_hat();
-  const auto e = ops::kinetic_energy_components(g_, uhat);
-  const auto d = ops::dissipation_components(g_, uhat, ns.parameters().nu);
+  const double volume = g_.length(grid::X) * g_.length(grid::Y) * g_.length(grid::Z);
+  auto e = ops::kinetic_energy_components(g_, uhat);
+  auto d = ops::vorticity_dissipation_components(g_, uhat, ns.parameters().nu);
+  const auto mean = ops::mean_velocity(g_, uhat);
+  for (int c = 0; c < 3; ++c) e[c] *= volume, d[c] *= volume;
   const double div = max_divergence(ns);
   const double t = ns.time(), et = e[0] + e[1] + e[2], dtot = d[0] + d[1] + d[2];
   if (g_.rank() != 0) return;
   const double dx = g_.min_spacing();
   ekin_->append({t, et});
-  // The fluid and total columns coincide (energies over the whole box, solids included, as
-  // the spectral sums give them); the penalization power column holds its total only.
-  double penal_power = 0.0;  // Σ u_s · (−χ/C_η (u − u_s)) dV over every colour (total only)
-  for (int col = 0; penalization_ && col < penal::kColours; ++col) penal_power += penalization_->part(col).penal_power;
-  energy_->append({t, et, e[0], e[1], e[2], dtot, d[0], d[1], d[2], et, e[0], e[1], e[2], dtot, d[0], d[1], d[2],
-                   penal_power, 0.0, 0.0, 0.0});
+  meanflow_->append({t, mean[0], mean[1], mean[2]});
+  // Totals over the box (solids included) from the spectral sums; the fluid columns weight u
+  // and ω by (1 − χ) as FLUSI does, from the masked integrals of the right-hand side at t.
+  penal::MaskedIntegrals hidden;
+  if (penalization_) hidden = penalization_->masked();
+  const double nu = ns.parameters().nu;
+  std::array<double, 3> ef, df;
+  for (int c = 0; c < 3; ++c) ef[c] = e[c] - hidden.u2[c], df[c] = d[c] - nu * hidden.omega2[c];
+  const auto& pp = hidden.penal_power;
+  energy_->append({t, ef[0] + ef[1] + ef[2], ef[0], ef[1], ef[2], df[0] + df[1] + df[2], df[0], df[1], df[2], et,
+                   e[0], e[1], e[2], dtot, d[0], d[1], d[2], pp[0] + pp[1] + pp[2], pp[0], pp[1], pp[2]});
   const double c_eta = penalization_ ? penalization_->c_eta() : 0.0;
   dt_->append({t, last.dt, last.cfl, last.dt * ns.parameters().nu / (dx * dx), c_eta > 0 ? last.dt / c_eta : 0.0});
   divu_->append({t, div, div});
@@ -190,7 +200,7 @@ void RunOutputs::record_snapshot(const XdmfSnapshot& snapshot, long number) {
 }
 
 void RunOutputs::flush() {
-  for (auto* f : {ekin_.get(), energy_.get(), dt_.get(), divu_.get(), steps_.get(), forces_.get(),
+  for (auto* f : {ekin_.get(), meanflow_.get(), energy_.get(), dt_.get(), divu_.get(), steps_.get(), forces_.get(),
                  residual_.get(), volume_.get(), kinematics_.get()})
     if (f) f->flush();
   for (auto& f : parts_)
@@ -208,7 +218,9 @@ std::string RunOutputs::write_checkpoint(const solver::NavierStokes& ns) {
   flush();
   const std::string path = checkpoint_names()[next_checkpoint_];
   next_checkpoint_ = 1 - next_checkpoint_;
-  io::write_checkpoint(path, ns, {schedule_, params_, {}});
+  CheckpointContent content{schedule_, params_, {}};
+  if (penalization_) content.layers["penalization"] = penalization_->history();
+  io::write_checkpoint(path, ns, content);
   return path;
 }
 

@@ -64,7 +64,7 @@ class RunOutputs {
   const grid::Grid& g_;
   const fft::Transform& fft_;
   RunSchedule schedule_;
-  std::unique_ptr<TimeSeriesFile> ekin_, energy_, dt_, divu_, steps_;
+  std::unique_ptr<TimeSeriesFile> ekin_, meanflow_, energy_, dt_, divu_, steps_;
   const penal::MaskStore* mask_;
   const penal::Penalization* penalization_;
   std::unique_ptr<TimeSeriesFile> forces_, residual_, volume_;

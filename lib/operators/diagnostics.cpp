@@ -63,6 +63,36 @@ double dissipation(const grid::Grid& g, const fft::VectorField& uhat, double nu)
   return d[0] + d[1] + d[2];
 }
 
+std::array<double, 3> vorticity_dissipation_components(const grid::Grid& g, const fft::VectorField& uhat,
+                                                       double nu) {
+  const auto& kx = g.k(2);
+  const int nk = g.nkx(), nx = g.n(grid::X);
+  const fft::Complex *ux = uhat[0].spectral(), *uy = uhat[1].spectral(), *uz = uhat[2].spectral();
+  std::array<double, 3> w{};
+  for (int c = 0; c < 3; ++c)
+    w[c] = nu * global_sum(sum_over_rows(g, [&](const SpectralRow& r) {
+                             double row = 0.0;
+                             for (int i = 0; i < nk; ++i) {
+                               const std::size_t j = r.offset + i;
+                               const fft::Complex wc = c == 0   ? r.ky * uz[j] - r.kz * uy[j]
+                                                       : c == 1 ? r.kz * ux[j] - kx[i] * uz[j]
+                                                                : kx[i] * uy[j] - r.ky * ux[j];
+                               row += half_spectrum_weight(i, nx) * std::norm(wc);
+                             }
+                             return row;
+                           }),
+                           g.comm());
+  return w;
+}
+
+std::array<double, 3> mean_velocity(const grid::Grid& g, const fft::VectorField& uhat) {
+  std::array<double, 3> m{};
+  if (g.s0_begin() == 0 && g.s0_count() > 0)
+    for (int c = 0; c < 3; ++c) m[c] = uhat[c].spectral()[0].real();
+  MPI_Allreduce(MPI_IN_PLACE, m.data(), 3, MPI_DOUBLE, MPI_SUM, g.comm());
+  return m;
+}
+
 double enstrophy(const grid::Grid& g, const fft::VectorField& uhat) {
   const auto& kx = g.k(2);
   const int nk = g.nkx(), nx = g.n(grid::X);

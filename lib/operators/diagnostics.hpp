@@ -18,6 +18,10 @@ double kinetic_energy(const grid::Grid& g, const fft::VectorField& uhat);
 /// Viscous dissipation rate ε = 2ν Σ |k|² E_k, per component and in total.
 std::array<double, 3> dissipation_components(const grid::Grid& g, const fft::VectorField& uhat, double nu);
 double dissipation(const grid::Grid& g, const fft::VectorField& uhat, double nu);
+/// ν⟨ω_c²⟩ per vorticity component (FLUSI's energy.t split); the same total as above.
+std::array<double, 3> vorticity_dissipation_components(const grid::Grid& g, const fft::VectorField& uhat, double nu);
+/// The box mean of u (the k = 0 coefficients), on every rank.
+std::array<double, 3> mean_velocity(const grid::Grid& g, const fft::VectorField& uhat);
 /// Enstrophy Z = ½⟨|ω|²⟩ with ω̂ = i k × û.
 double enstrophy(const grid::Grid& g, const fft::VectorField& uhat);
 /// max over the box of |u| for a physical vector field.

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "penalization/smooth_step.hpp"
 
@@ -22,6 +24,19 @@ std::string Penalization::name() const {
   return b;
 }
 
+void Penalization::observe_vorticity(const fft::VectorField&, const fft::VectorField& omega, double) {
+  omega2_local_ = {};
+  const double dv = store_.grid().cell_volume();
+  for (const auto& region : store_.regions())
+    for (std::size_t k = 0; k < region.size(); ++k) {
+      const double chi = region.chi(k);
+      if (chi <= 0.0) continue;
+      const std::size_t p = region.physical_index(k);
+      const double w = (2.0 - chi) * chi * dv;
+      for (int c = 0; c < 3; ++c) omega2_local_[c] += w * omega[c].real()[p] * omega[c].real()[p];
+    }
+}
+
 void Penalization::add_physical(solver::PhysicalRhs& rhs) {
   const grid::Grid& g = store_.grid();
   const double inv = 1.0 / c_eta_, dv = g.cell_volume();
@@ -30,7 +45,11 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
   // Per colour: F(3) M(3) chi_us(3) r_chi_us(3) penal_power volume Mc(3) rc_chi_us(3) — summed;
   // residual — min. M and r_chi_us about the part's centre, Mc and rc_chi_us about the centre.
   constexpr int kSums = 20;
-  std::array<double, kColours * kSums> sums{};
+  // Then, for every colour together: ½Σ(2χ−χ²)u² (3), Σ(2χ−χ²)ω² (3), penalization power (3).
+  constexpr int kMasked = 9;
+  std::array<double, kColours * kSums + kMasked> sums{};
+  double* masked = &sums[kColours * kSums];
+  for (int c = 0; c < 3; ++c) masked[3 + c] = omega2_local_[c];
   std::array<double, kColours> residual;
   residual.fill(std::numeric_limits<double>::infinity());
   double* n[3] = {rhs.n[0].real(), rhs.n[1].real(), rhs.n[2].real()};
@@ -50,6 +69,11 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
         diff2 += du * du;
       }
       if (rhs.diagnostic) continue;
+      const double hidden = 0.5 * (2.0 - chi) * chi * dv;
+      for (int c = 0; c < 3; ++c) {
+        masked[c] += hidden * u[c][p] * u[c][p];
+        masked[6 + c] -= us[c] * f[c] * dv;
+      }
       const auto ijk = region.grid_index(k);
       const int col = region.colour(k);
       Vec r, rc;
@@ -86,6 +110,7 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
       pl.force[c] = s[c];
       pl.moment[c] = s[3 + c];
       pl.moment_c[c] = s[14 + c];
+      if (dt == 0.0) continue;  // the same time again (after a restart): the corrections stand
       pl.force_unst[c] = differentiate ? (chi_us[c] - pl.chi_us[c]) / dt : 0.0;
       pl.moment_unst[c] = differentiate ? (r_chi_us[c] - pl.r_chi_us[c]) / dt : 0.0;
       pl.moment_c_unst[c] = differentiate ? (rc_chi_us[c] - pl.rc_chi_us[c]) / dt : 0.0;
@@ -95,7 +120,34 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
     pl.volume = s[13];
     pl.residual = residual[col];
   }
+  for (int c = 0; c < 3; ++c)
+    masked_.u2[c] = masked[c], masked_.omega2[c] = masked[3 + c], masked_.penal_power[c] = masked[6 + c];
   t_ = rhs.t;
+}
+
+namespace {
+// The per-colour vectors a restart needs, in the order history() writes them.
+std::array<Vec*, 6> history_vectors(PartLoads& p) {
+  return {&p.chi_us, &p.r_chi_us, &p.rc_chi_us, &p.force_unst, &p.moment_unst, &p.moment_c_unst};
+}
+}  // namespace
+
+std::vector<double> Penalization::history() const {
+  std::vector<double> h{t_};
+  for (auto p : parts_)
+    for (const Vec* v : history_vectors(p)) h.insert(h.end(), v->begin(), v->end());
+  return h;
+}
+
+void Penalization::restore_history(const std::vector<double>& h) {
+  if (h.size() != 1 + kColours * 6 * 3)
+    throw std::invalid_argument("penalization history of " + std::to_string(h.size()) + " values, expected " +
+                                std::to_string(1 + kColours * 6 * 3));
+  t_ = h[0];
+  std::size_t k = 1;
+  for (auto& p : parts_)
+    for (Vec* v : history_vectors(p))
+      for (double& x : *v) x = h[k++];
 }
 
 PartLoads Penalization::total() const {

@@ -9,6 +9,7 @@
 #include <array>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "penalization/mask_store.hpp"
 #include "solver/term.hpp"
@@ -29,12 +30,21 @@ struct PartLoads {
   double residual = std::numeric_limits<double>::infinity();  ///< min |u − u_s| where χ > 0
 };
 
+/// What the solids hide from the box integrals, for FLUSI's "fluid" columns of energy.t, which
+/// weight u and ω by (1 − χ): E_fluid = ½Σ(1−χ)²u² dV = E − ½Σ(2χ − χ²)u² dV (same for ω).
+struct MaskedIntegrals {
+  Vec u2{};           ///< ½ Σ (2χ − χ²) u_c² dV per component
+  Vec omega2{};       ///< Σ (2χ − χ²) ω_c² dV per component
+  Vec penal_power{};  ///< Σ u_s,c [−χ/C_η (u_c − u_s,c)] dV per component, every colour
+};
+
 class Penalization : public solver::Term {
  public:
   /// c_eta: C_η; cfl_eta: dt <= cfl_eta C_η; centre: the point moments are taken about.
   Penalization(const MaskStore& store, double c_eta, double cfl_eta, Vec centre, bool unsteady_corrections);
 
   std::string name() const override;
+  void observe_vorticity(const fft::VectorField& u, const fft::VectorField& omega, double t) override;
   void add_physical(solver::PhysicalRhs& rhs) override;
   double dt_limit() const override { return cfl_eta_ * c_eta_; }
 
@@ -45,6 +55,13 @@ class Penalization : public solver::Term {
   /// Force on everything, walls and inlet included (what the fluid's mean momentum feels).
   Vec total_force_all_colours() const;
   double time() const { return t_; }
+  /// What a restart needs to continue the backward differences exactly: the time of the last
+  /// right-hand side and, per colour, its ∫χu_s, ∫r×χu_s (both centres) and the corrections.
+  std::vector<double> history() const;
+  /// Restores history(); throws std::invalid_argument when the size does not match.
+  void restore_history(const std::vector<double>& h);
+  /// The masked integrals at the time of the last right-hand side.
+  const MaskedIntegrals& masked() const { return masked_; }
   double c_eta() const { return c_eta_; }
   /// The point the moments of colour c are taken about (default: the centre): FLUSI takes the
   /// wings' about their hinges. The totals are always about the centre.
@@ -62,6 +79,8 @@ class Penalization : public solver::Term {
   std::array<Vec, kColours> part_centre_;
   bool unsteady_;
   std::array<PartLoads, kColours> parts_{};
+  MaskedIntegrals masked_;
+  Vec omega2_local_{};  // this rank's Σ(2χ − χ²)ω² of the current right-hand side
   double t_ = std::numeric_limits<double>::quiet_NaN();
 };
 

@@ -43,6 +43,7 @@ void NavierStokes::set_velocity(fft::VectorField&& u_physical, double t) {
   ops::project_divergence_free(g_, uhat_);
   dealias_.apply(uhat_);
   clock_ = time::Ab2Clock(t, 0, 0.0);
+  rhs_fresh_ = false;
 }
 
 std::vector<std::string> NavierStokes::term_names() const {
@@ -122,9 +123,18 @@ void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic)
   timings.terms += MPI_Wtime() - t0;
 }
 
+void NavierStokes::prepare_rhs() {
+  if (rhs_fresh_) return;
+  fresh_timings_ = {};
+  evaluate_rhs(clock_.time(), fresh_timings_);
+  rhs_fresh_ = true;
+}
+
 void NavierStokes::pressure(fft::Field& out) {
+  // A right-hand side prepared for this time is the one needed; otherwise evaluate one in
+  // diagnostic mode (the terms' bookkeeping stays at the last step's).
   StepTimings ignored;
-  evaluate_rhs(clock_.time(), ignored, true);
+  if (!rhs_fresh_) evaluate_rhs(clock_.time(), ignored, true);
   const auto& kx = g_.k(2);
   const int nk = g_.nkx();
   const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
@@ -248,11 +258,17 @@ bool NavierStokes::update_etd(double dt1, double dt0) {
 StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
   StepInfo info;
   const double t = clock_.time();
-  evaluate_rhs(t, info.timings);
+  if (rhs_fresh_) {
+    info.timings = fresh_timings_;  // evaluated by prepare_rhs() for the outputs at t
+  } else {
+    evaluate_rhs(t, info.timings);
+  }
+  rhs_fresh_ = false;
 
   double dt = rule.choose(umax_, g_.min_spacing());
   for (const auto& term : terms_)
     if (term->dt_limit() > 0.0) dt = std::min(dt, term->dt_limit());
+  dt = rule.land(t, dt);
   info.dt = dt, info.umax = umax_, info.cfl = dt * umax_ / g_.min_spacing();
   if (!std::isfinite(umax_)) {
     info.status = StepStatus::non_finite;
@@ -288,6 +304,7 @@ StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
 
 void NavierStokes::restore(const time::Ab2Clock& clock) {
   clock_ = clock;
+  rhs_fresh_ = false;
   if (clock.last_dt() > 0.0) factor_prev_.set_dt(clock.last_dt());
 }
 

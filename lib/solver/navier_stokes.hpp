@@ -70,6 +70,11 @@ class NavierStokes {
   /// (û is rebuilt from the physical u of the step's start, exact to round-off).
   StepInfo step(const time::DtRule& rule, double max_cfl = 1.0);
 
+  /// Evaluates the right-hand side at the current time now (the terms' loads, masks and
+  /// diagnostics then describe the current state, for the outputs); the next step() uses it
+  /// instead of evaluating it again, so preparing costs nothing extra.
+  void prepare_rhs();
+
   /// For restart: the caller has filled velocity_hat() and rhs_history_for_restart() from a
   /// checkpoint; this restores the clock and the integrating factor of the last step.
   void restore(const time::Ab2Clock& clock);
@@ -110,6 +115,8 @@ class NavierStokes {
   fft::VectorField u_;          // physical u (after the backward transforms)
   fft::VectorField rhs_;        // ω̂ -> ω -> N (physical) -> N̂
   double umax_ = 0.0;
+  bool rhs_fresh_ = false;       // rhs_, u_, umax_ are those of û at the current time
+  StepTimings fresh_timings_;    // what prepare_rhs() spent, reported by the step using it
   std::vector<std::unique_ptr<Term>> terms_;
 };
 

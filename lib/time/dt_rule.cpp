@@ -1,6 +1,7 @@
 #include "time/dt_rule.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -34,6 +35,23 @@ double DtRule::choose(double umax, double dx_min) const {
   double dt = umax < 1e-8 ? 1e-3 : round_es71(cfl_ * dx_min / umax);
   if (dt_max_ > 0.0) dt = std::min(dt, dt_max_);
   for (const auto& cap : caps_) dt = std::min(dt, cap.value);
+  return dt;
+}
+
+double DtRule::land(double t, double dt) const {
+  // A target closer than 1e-6 counts as reached (FLUSI's tolerance), so round-off in the
+  // accumulated time never produces a step of 1e-17.
+  constexpr double kReached = 1e-6;
+  if (fixed_ <= 0.0) {
+    for (const auto& l : landings_) {
+      if (t < l.from) continue;
+      dt = std::min(dt, 0.98 * l.interval);
+      const double next = std::ceil(t / l.interval) * l.interval;
+      if (t + dt > next && std::abs(t - next) >= kReached) dt = next - t;
+    }
+    if (tmax_ > 0.0 && !landings_.empty() && t + dt > tmax_ && std::abs(t - tmax_) >= kReached) dt = tmax_ - t;
+  }
+  if (tmax_ > 0.0 && dt > tmax_ - t && tmax_ - t > 0.0) dt = tmax_ - t;
   return dt;
 }
 

@@ -2,6 +2,7 @@
 """Asserts that two runs ended in the same state bit for bit: the checkpoints' û, AB2 history,
 time and step, and the .t files (except timesteps_info.t, which holds wall times).
 Usage: compare_runs.py CHECKPOINT_A CHECKPOINT_B RUN_DIR_A RUN_DIR_B"""
+import os
 import sys
 
 import h5py
@@ -17,7 +18,10 @@ with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
     for attr in ["time", "step", "last_dt"]:
         if fa.attrs[attr][0] != fb.attrs[attr][0]:
             failures.append(f"{attr}: {fa.attrs[attr][0]!r} vs {fb.attrs[attr][0]!r}")
-for series in ["ekin.t", "energy.t", "dt.t", "divu.t"]:
+for series in ["ekin.t", "energy.t", "dt.t", "divu.t", "meanflow.t", "forces.t", "forces_part1.t", "forces_part2.t",
+               "forces_part3.t", "kinematics.t"]:
+    if not os.path.exists(f"{dir_a}/{series}"):
+        continue  # a run without solids has no forces
     with open(f"{dir_a}/{series}") as fa, open(f"{dir_b}/{series}") as fb:
         la, lb = fa.read().splitlines(), fb.read().splitlines()
     if la != lb:

@@ -2,7 +2,8 @@
 # Restart tests of `wingbeat run` (issue: checkpoint/restart), at RANKS ranks:
 #  1. 20 steps in one go  ==  10 steps + restart + 10 steps, bit for bit (û, history, .t files);
 #  2. a run killed by SIGKILL while writing its 2nd checkpoint restarts from the other file
-#     (--restart auto) and still ends bit for bit equal to the uninterrupted run.
+#     (--restart auto) and still ends bit for bit equal to the uninterrupted run;
+#  3. 1. with the tethered bumblebee, forces.t and forces_partN.t included.
 # Usage: restart_test.sh WINGBEAT RANKS MPIEXEC PYTHON
 set -euo pipefail
 exe=$1 ranks=$2 mpiexec=$3 python=$4
@@ -34,4 +35,14 @@ grep -q "restarting from checkpoint_0.h5 at step 5" "$work/killed/log2"
 final() { ls -t "$1"/checkpoint_?.h5 | head -n 1; }
 "$python" "$here/compare_runs.py" "$(final "$work/full")" "$(final "$work/split")" "$work/full" "$work/split"
 "$python" "$here/compare_runs.py" "$(final "$work/full")" "$(final "$work/killed")" "$work/full" "$work/killed"
-echo "restart test at $ranks ranks: 2 passed, 0 failed"
+
+# 3. The same with the tethered bumblebee (moving mask, unsteady corrections, intelligent dt):
+#    forces.t and forces_partN.t must continue identically too.
+mkdir -p "$work/bee_full" "$work/bee_split"
+bee() { sed "s/^nt=20;/nt=$1;/" "$here/restart_insect_case.ini"; }
+for d in bee_full bee_split; do cp "$here/../../app/cases/bumblebee_kinematics.ini" "$work/$d/"; done
+(cd "$work/bee_full" && bee 20 > case.ini && run case.ini > log)
+(cd "$work/bee_split" && bee 10 > case.ini && run case.ini > log1 && bee 20 > case.ini &&
+ run case.ini --restart auto > log2)
+"$python" "$here/compare_runs.py" "$(final "$work/bee_full")" "$(final "$work/bee_split")" "$work/bee_full" "$work/bee_split"
+echo "restart test at $ranks ranks: 3 passed, 0 failed"

@@ -70,6 +70,48 @@ TEST(PenaltyTerm, UniformFlowInAKnownVolumeGivesVuOverCeta) {
   EXPECT_DOUBLE_EQ(term.dt_limit(), 0.99 * c_eta);
 }
 
+TEST(PenaltyTerm, MaskedIntegralsAndHistoryRoundTrip) {
+  // Half-solid columns (χ = 0.5 everywhere in the layer): the hidden energy is ½(2χ − χ²)u²V.
+  grid::Grid g({{16, 8, 8}, {4, 2, 2}}, MPI_COMM_WORLD);
+  penal::MaskStore store(g);
+  auto& layer = store.add_region("layer", {0, 0, 0}, {4, 8, 8});
+  double chi = 0.5;
+  auto draw = [&] {
+    layer.clear();
+    layer.draw([&](double, double, double) { return penal::SolidPoint{chi, {0.5, 0, 0}, 1}; });
+  };
+  draw();
+  penal::Penalization term(store, 0.1, 0.99, {0, 0, 0}, true);
+  auto u = fft::make_vector_field(g), n = fft::make_vector_field(g), omega = fft::make_vector_field(g);
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t p = 0; p < 2 * u[c].capacity(); ++p) u[c].real()[p] = c + 1.0, omega[c].real()[p] = 2.0;
+  term.observe_vorticity(u, omega, 0.0);
+  solver::PhysicalRhs rhs{u, n, 1.0, 0.0};
+  term.add_physical(rhs);
+  const double volume = 4 * g.spacing(grid::X) * 2.0 * 2.0, w = 2 * 0.5 - 0.25;
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(term.masked().u2[c], 0.5 * w * (c + 1.0) * (c + 1.0) * volume, 1e-12);
+    EXPECT_NEAR(term.masked().omega2[c], w * 4.0 * volume, 1e-12);
+  }
+  // u_s = (0.5, 0, 0): power_x = Σ u_s (−χ/C_η)(u − u_s) dV = 0.5 · (−5)(0.5) V.
+  EXPECT_NEAR(term.masked().penal_power[0], -0.5 * 5.0 * 0.5 * volume, 1e-12);
+  EXPECT_NEAR(term.masked().penal_power[1], 0.0, 1e-14);
+  // A copy restored from the history continues the backward differences identically.
+  penal::Penalization copy(store, 0.1, 0.99, {0, 0, 0}, true);
+  copy.restore_history(term.history());
+  chi = 0.75;  // the solid grows
+  draw();
+  solver::PhysicalRhs later{u, n, 1.0, 0.5};
+  term.add_physical(later);
+  copy.add_physical(later);
+  EXPECT_NEAR(term.part(1).force_unst[0], (0.75 - 0.5) * 0.5 * volume / 0.5, 1e-12);
+  EXPECT_EQ(copy.part(1).force_unst[0], term.part(1).force_unst[0]);
+  // The same time again (a restart) keeps the corrections.
+  copy.add_physical(later);
+  EXPECT_EQ(copy.part(1).force_unst[0], term.part(1).force_unst[0]);
+  EXPECT_THROW(copy.restore_history({1.0, 2.0}), std::invalid_argument);
+}
+
 TEST(PenaltyTerm, MomentLeverIsPeriodized) {
   // A sphere centred on the x = 0 boundary, moments about its own centre: a uniform flow gives
   // a symmetric force distribution, hence no moment, only if the lever wraps with the sphere.

@@ -75,3 +75,25 @@ TEST(DtRule, RoundsLikeFortranEs71AndAppliesCaps) {
   EXPECT_THROW(DtRule::cfl(1.5), std::invalid_argument);
   EXPECT_THROW(DtRule::fixed(-1.0), std::invalid_argument);
 }
+
+TEST(DtRule, LandsOnOutputTimesAndEndsAtTmax) {
+  auto rule = DtRule::cfl(0.1);
+  rule.end_at(0.25);
+  EXPECT_DOUBLE_EQ(rule.land(0.2, 0.1), 0.05);  // never past Tmax, intelligent or not
+  EXPECT_DOUBLE_EQ(rule.land(0.1, 0.01), 0.01);
+  rule.land_on(0.25, 0.0);  // tsave
+  rule.land_on(0.01);       // tintegral
+  // FLUSI's insects_flow_BB_tethered_AB2 steps (its dt.t): 9.9e-3 from t = 1e-3 lands on 0.01,
+  EXPECT_NEAR(rule.land(0.001, 0.0099), 0.009, 1e-15);
+  // 1.4e-3 from 0.0197 on 0.02, and no step is longer than 0.98 tintegral.
+  EXPECT_NEAR(rule.land(0.0197, 0.0014), 0.0003, 1e-15);
+  EXPECT_DOUBLE_EQ(rule.land(0.0, 0.5), 0.98 * 0.01);
+  // A target within 1e-6 counts as reached: no step of round-off size.
+  EXPECT_DOUBLE_EQ(rule.land(0.02 - 1e-9, 0.001), 0.001);
+  // A fixed dt only ends at Tmax.
+  auto fixed = DtRule::fixed(0.007);
+  fixed.end_at(1.0);
+  fixed.land_on(0.01);
+  EXPECT_DOUBLE_EQ(fixed.land(0.005, 0.007), 0.007);
+  EXPECT_DOUBLE_EQ(fixed.land(0.996, 0.007), 1.0 - 0.996);
+}

@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# FLUSI flow regression: `wingbeat run` on FLUSI's own insects_flow_BB_tethered_AB2 and
+# insects_flow_BB_tethered_AB2_periodic parameter files (read from ../shared; copied to a
+# scratch folder with one added key, [Insects] body_redraw=flusi, because FLUSI's tethered
+# redraw loses the body points a wing once covered and its references carry that), at RANKS
+# ranks, against FLUSI's references: forces.t, forces_part1..3.t, energy.t, meanflow.t column
+# by column, and the key values of mask, usx, usy, usz, vorabs at t = 0 and 0.25.
+# (kinematics.t: FLUSI's flow rows hold the state of the step before their time; the
+# regression test_flusi_regression compares them at that time.)
+#
+# Two measures per quantity, both written to the JSON:
+#  - FLUSI's own rule (compare_timeseries.f90 / compare_key.f90): the relative error of every
+#    value where |ref| > 1e-4 and |diff| > 1e-7 (key values: absolute where |ref| < 1e-7); its
+#    maximum over everything is `flusi_max_rel_error`. Values near a zero crossing (a column
+#    changing sign, the min of vorabs) make this large when the absolute difference is tiny.
+#  - the normwise error relative to the quantity's scale: per vector (F, F_unst, M, M_unst; E,
+#    dissipation, penalization power as (tot, x, y, z); the mean flow) max |diff| / max |ref|
+#    over the rows and its components, per scalar column (the powers) the same over the column,
+#    per field max |diff| of its key values / max |field|; a quantity whose scale is below
+#    1e-10 (zero on both sides) is left out. A component that is small by near-symmetry (Fy
+#    of the whole insect, the difference of ±7.6 from the two wings) is then judged against
+#    the force it comes from. Its maximum is `flusi_max_scaled_error`; this test
+#    fails if it exceeds 1e-4, if a row time differs (the dt sequence must be FLUSI's), or if
+#    a file or row is missing.
+# Usage: flow_test.sh WINGBEAT RANKS MPIEXEC PYTHON SHARED_DIR JSON
+# Exit 77: shared data absent.
+set -euo pipefail
+exe=$1 ranks=$2 mpiexec=$3 python=$4 shared=$5 json=$6
+root="$shared/data/bumblebee/flusi_tests"
+[ -d "$root/insects_flow_BB_tethered_AB2" ] || { echo "no $root: shared data absent, test skipped"; exit 77; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cases="insects_flow_BB_tethered_AB2 insects_flow_BB_tethered_AB2_periodic"
+for case in $cases; do
+  mkdir "$work/$case"
+  cp "$root/$case/insect_test.ini" "$root/$case/kinematics.ini" "$work/$case/"
+  sed -i 's/^\[Insects\]/[Insects]\nbody_redraw=flusi;/' "$work/$case/insect_test.ini"
+  start=$(date +%s)
+  (cd "$work/$case" && "$mpiexec" -np "$ranks" --oversubscribe "$exe" run insect_test.ini > log 2>&1) ||
+    { cat "$work/$case/log"; exit 1; }
+  echo "$case: run in $(($(date +%s) - start)) s"
+done
+"$python" - "$work" "$root" "$json" "$ranks" $cases <<'PY'
+import json
+import sys
+
+import h5py
+import numpy as np
+
+work, root, out, ranks, cases = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5:]
+summary = {"ranks": ranks, "rule": "FLUSI: rel. error where |ref| > 1e-4 and |diff| > 1e-7", "cases": {}}
+flusi_max, scaled_max, problems = 0.0, 0.0, []
+
+
+# Column groups (1-based, time is column 0) judged together by the scaled measure.
+GROUPS = {15: [[1, 2, 3], [4, 5, 6], [7, 8, 9], [10, 11, 12], [13], [14]],
+          21: [[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [13, 14, 15, 16], [17, 18, 19, 20]],
+          4: [[1, 2, 3]]}
+
+
+def key_values(path, name):
+    with h5py.File(path) as f:
+        d = f[name][...].astype(np.float64)  # (nz, ny, nx)
+        L = f[name].attrs["domain_size"]
+    nz, ny, nx = d.shape
+    z, y, x = np.meshgrid(np.arange(nz) * L[2] / nz, np.arange(ny) * L[1] / ny, np.arange(nx) * L[0] / nx,
+                          indexing="ij")
+    return np.array([d.max(), d.min(), d.mean(), (d * d).mean(), ((x + y + z) * d).mean()])
+
+
+for case in cases:
+    run, ref_dir, result = f"{work}/{case}", f"{root}/{case}", {}
+    for name in ["forces.t", "forces_part1.t", "forces_part2.t", "forces_part3.t", "energy.t", "meanflow.t"]:
+        mine = np.loadtxt(f"{run}/{name}", comments="%", ndmin=2)
+        ref = np.loadtxt(f"{ref_dir}/{name}", comments="%", ndmin=2)
+        if mine.shape != ref.shape:
+            problems.append(f"{case}/{name}: {mine.shape} rows x columns vs FLUSI's {ref.shape}")
+            continue
+        if np.abs(mine[:, 0] - ref[:, 0]).max() > 1e-9:
+            problems.append(f"{case}/{name}: row times differ from FLUSI's")
+        diff = np.abs(mine - ref)[:, 1:]
+        ref_abs = np.abs(ref)[:, 1:]
+        judged = (ref_abs > 1e-4) & (diff > 1e-7)
+        rel = np.where(judged, diff / np.maximum(ref_abs, 1e-300), 0.0)
+        scaled = 0.0
+        for group in GROUPS[ref.shape[1]]:
+            cols = [c - 1 for c in group]
+            scale = ref_abs[:, cols].max()
+            if scale > 1e-10:
+                scaled = max(scaled, diff[:, cols].max() / scale)
+        i, j = np.unravel_index(rel.argmax(), rel.shape)
+        result[name] = {"flusi_rule_max_rel_error": float(rel.max()), "values_over_1e-4": int((rel > 1e-4).sum()),
+                        "values_judged": int(judged.sum()), "scaled_error": float(scaled),
+                        "worst_at": {"time": float(ref[i, 0]), "column": int(j + 2), "ref": float(ref[i, j + 1]),
+                                     "mine": float(mine[i, j + 1])}}
+    for t in ["000000", "000250"]:
+        for name in ["mask", "usx", "usy", "usz", "vorabs"]:
+            mine = key_values(f"{run}/{name}_{t}.h5", name)
+            ref = np.loadtxt(f"{ref_dir}/{name}_{t}.ref")[1:]
+            diff = np.abs(mine - ref)
+            rel = np.where(np.abs(ref) < 1e-7, diff, diff / np.maximum(np.abs(ref), 1e-300))
+            scale = max(abs(ref[0]), abs(ref[1]))
+            result[f"{name}_{t}"] = {"flusi_rule_max_rel_error": float(rel.max()),
+                                     "values_over_1e-4": int((rel > 1e-4).sum()), "values_judged": 5,
+                                     "scaled_error": float(diff.max() / scale) if scale > 1e-10 else 0.0,
+                                     "worst_key": ["max", "min", "mean", "mean_sq", "Q"][int(rel.argmax())]}
+    for name, r in result.items():
+        flusi_max = max(flusi_max, r["flusi_rule_max_rel_error"])
+        scaled_max = max(scaled_max, r["scaled_error"])
+        print(f"{case} {name:16s} FLUSI rule {r['flusi_rule_max_rel_error']:.2e} "
+              f"({r['values_over_1e-4']} of {r['values_judged']} values > 1e-4), scaled {r['scaled_error']:.2e}")
+    summary["cases"][case] = result
+summary["flusi_max_rel_error"] = flusi_max
+summary["flusi_max_scaled_error"] = scaled_max
+summary["problems"] = problems
+with open(out, "w") as f:
+    json.dump(summary, f, indent=1)
+print(f"flusi_max_rel_error (FLUSI's rule) {flusi_max:.3e}; flusi_max_scaled_error {scaled_max:.3e}; wrote {out}")
+for p in problems:
+    print("FAIL", p)
+if scaled_max > 1e-4:
+    print(f"FAIL: scaled error {scaled_max:.3e} above 1e-4")
+sys.exit(1 if problems or scaled_max > 1e-4 else 0)
+PY
