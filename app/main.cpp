@@ -5,10 +5,12 @@
 #include <cstring>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "fft/runtime.hpp"
 #include "io/ini_file.hpp"
 #include "io/schema.hpp"
+#include "post.hpp"
 #include "run.hpp"
 
 namespace {
@@ -17,6 +19,8 @@ const char* kUsage =
     "usage: wingbeat run PARAMS.ini [--strict] [--restart FILE|auto] [--dry-run]\n"
     "       wingbeat check PARAMS.ini [--strict]     validate and print the effective parameters\n"
     "       wingbeat schema                          the parameter table (Markdown)\n"
+    "       wingbeat post cycle-average FILE.t [--period T] [--t0 T] [--out OUT.t]\n"
+    "                                                per-wing-beat means of forces.t, normalized\n"
     "       wingbeat --help | --version\n"
     "Run with MPI as: mpirun -np N wingbeat run PARAMS.ini\n";
 
@@ -48,6 +52,12 @@ int main(int argc, char** argv) {
   if (command == "schema") {
     if (root()) std::printf("%s", wingbeat::io::schema_markdown().c_str());
     return 0;
+  }
+  if (command == "post") {
+    int code = 0;
+    if (root()) code = wingbeat::app::post(std::vector<std::string>(argv + 2, argv + argc));
+    MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    return code;
   }
   if (command != "run" && command != "check") return usage_error("unknown command '" + command + "'");
 

@@ -152,6 +152,13 @@ int run(const RunOptions& o) {
   // the state at the current time: its right-hand side is prepared first (masks drawn, loads
   // integrated), and the next step uses it, so this costs no extra evaluation.
   double prepared_seconds = 0.0;  // spent preparing; counted in the next step's time
+  // Per-term timers: each term's share of the right-hand sides, under the first word of its name.
+  std::vector<std::string> term_labels;
+  for (std::size_t k = 1; k < ns.term_names().size(); ++k) {
+    std::string word = ns.term_names()[k].substr(0, ns.term_names()[k].find_first_of(" :"));
+    term_labels.push_back("step/terms/" + word);
+  }
+  std::vector<double> term_seconds_before;
   auto write_due_outputs = [&](bool at_start) {
     auto& s = out.schedule();
     const bool by_time = due(ns.time(), s.next_series, c.saving.tintegral);
@@ -224,7 +231,11 @@ int run(const RunOptions& o) {
       timers.add("step/nonlinear", info.timings.nonlinear);
       timers.add("step/update", info.timings.update);
       timers.add("step/terms", info.timings.terms);
+      const auto& spent = ns.term_seconds();
+      for (std::size_t k = 0; k < spent.size() && k < term_labels.size(); ++k)
+        timers.add(term_labels[k], spent[k] - (k < term_seconds_before.size() ? term_seconds_before[k] : 0.0));
     }
+    term_seconds_before = ns.term_seconds();
     write_due_outputs(false);
     if (ns.step_count() % c.saving.it_log == 0) log_progress();
     const bool by_steps = c.saving.it_checkpoint > 0 && ns.step_count() % c.saving.it_checkpoint == 0;

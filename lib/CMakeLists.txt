@@ -39,3 +39,7 @@ wingbeat_layer(io SOURCES io/time_series.cpp io/ini_file.cpp io/schema.cpp io/pa
                io/run_control.cpp io/run_config.cpp io/run_outputs.cpp io/kinematics_file.cpp
                DEPS wingbeat::sponge wingbeat::insect HDF5::HDF5)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::io)
+
+# Post-processing of the run outputs (cycle averages); reads files only.
+wingbeat_layer(post SOURCES post/cycle_average.cpp DEPS)
+target_link_libraries(wingbeat_all INTERFACE wingbeat::post)

@@ -13,6 +13,7 @@ wingbeat_add_gtest(NAME test_penalization MPI SOURCES unit/test_penalization.cpp
 wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wingbeat::rigidbody)
 wingbeat_add_gtest(NAME test_insect SOURCES unit/test_insect.cpp LIBS wingbeat::insect)
 wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp LIBS wingbeat::io)
+wingbeat_add_gtest(NAME test_post SOURCES unit/test_post.cpp LIBS wingbeat::post)
 wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wingbeat::io)
 target_compile_definitions(test_parameters PRIVATE WINGBEAT_SHARED_DIR="${WINGBEAT_SHARED_DIR}")
 

@@ -39,3 +39,6 @@ wingbeat_add_verification(NAME poiseuille_dx TARGET poiseuille RANKS 1 ARGS --st
   --data poiseuille_dx.dat CHECKS "noslip_order_dx=1.0+-0.15")
 wingbeat_add_verification(NAME poiseuille_ceta TARGET poiseuille RANKS 1 ARGS --study ceta
   --data poiseuille_ceta.dat CHECKS "noslip_order_ceta=0.5+-0.1")
+
+add_executable(thin_wing thin_wing/thin_wing.cpp)
+target_link_libraries(thin_wing PRIVATE wingbeat::all wingbeat_warnings)

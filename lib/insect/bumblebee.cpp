@@ -148,4 +148,22 @@ const WingOutline& bumblebee_wing() {
   return w;
 }
 
+const WingExtent& wing_extent() {
+  static const WingExtent e = [] {
+    const WingOutline& w = bumblebee_wing();
+    WingExtent x{1e300, -1e300, 1e300, -1e300};
+    constexpr int kSamples = 3600;
+    for (int i = 0; i < kSamples; ++i) {
+      const double theta = (i + 0.5) / kSamples, phi = 2.0 * std::numbers::pi * theta - std::numbers::pi;
+      const double r = w.radius(theta), px = w.xc + r * std::cos(phi), py = w.yc + r * std::sin(phi);
+      x.x_min = std::min(x.x_min, px), x.x_max = std::max(x.x_max, px);
+      x.y_min = std::min(x.y_min, py), x.y_max = std::max(x.y_max, py);
+    }
+    constexpr double kMargin = 1e-3;
+    x.x_min -= kMargin, x.y_min -= kMargin, x.x_max += kMargin, x.y_max += kMargin;
+    return x;
+  }();
+  return e;
+}
+
 }  // namespace wingbeat::insect

@@ -26,4 +26,11 @@ struct WingOutline {
 };
 const WingOutline& bumblebee_wing();
 
+/// The bumblebee wing outline's extent in the wing frame (x chordwise, y spanwise), from 3600
+/// samples of the outline widened by 1e-3 (far more than the sampling can miss).
+struct WingExtent {
+  double x_min, x_max, y_min, y_max;
+};
+const WingExtent& wing_extent();
+
 }  // namespace wingbeat::insect

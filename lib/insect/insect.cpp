@@ -30,6 +30,7 @@ Vec3 Insect::relative(double x, double y, double z) const {
 }
 
 void Insect::draw_body(penal::MaskRegion& region) const {
+  if (!p_.body) return;
   const Mat3 body = rigidbody::global_to_body(p_.attitude);
   const double h = p_.smooth, safety = this->safety();
   region.draw([&](double x, double y, double z) {
@@ -46,6 +47,18 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
   const bool present[2] = {p_.left_wing, p_.right_wing};
   for (int w : {1, 0}) {  // right wing first, then left (FLUSI's order)
     if (!present[w]) continue;
+    // The wing's bounding box in global coordinates: its outline's extent in the wing frame,
+    // the thickness and the smoothing margin, through the wing's rotation (drawing only there).
+    const Vec3 lo_w{wing_extent().x_min - safety, wing_extent().y_min - safety, -half - safety};
+    const Vec3 hi_w{wing_extent().x_max + safety, wing_extent().y_max + safety, half + safety};
+    const Mat3 wing_to_global = body_to_global * s.wing[w].transpose();
+    const Vec3 hinge = p_.centre + body_to_global * pivots[w];
+    std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 xw{corner & 1 ? hi_w[0] : lo_w[0], corner & 2 ? hi_w[1] : lo_w[1], corner & 4 ? hi_w[2] : lo_w[2]};
+      const Vec3 x = hinge + wing_to_global * xw;
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], x[a]), hi[a] = std::max(hi[a], x[a]);
+    }
     region.draw([&](double x, double y, double z) {
       penal::SolidPoint out{0.0, {0, 0, 0}, 2 + w};
       const Vec3 xw = s.wing[w] * (s.body * relative(x, y, z) - pivots[w]);
@@ -59,7 +72,7 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
       const Vec3 us = body_to_global * (s.wing[w].transpose() * s.omega_wing[w].cross(xw));  // ω × x_w
       out.us = {us[0], us[1], us[2]};
       return out;
-    }, true);
+    }, true, lo, hi);
   }
 }
 

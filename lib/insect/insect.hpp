@@ -22,6 +22,7 @@ struct InsectParameters {
   double wing_thickness = 0.0;           ///< absolute (FLUSI default 4 dx)
   double smooth = 0.0;                   ///< smooth-step half-width h (FLUSI: max spacing)
   BodyDetails details = BodyDetails::all;
+  bool body = true;                      ///< false: wings only (FLUSI's BodyType=nobody)
   bool left_wing = true, right_wing = true;
   bool periodic = false;                 ///< periodize x − x_c into [−L/2, L/2)
   FourierKinematics left, right;

@@ -111,6 +111,7 @@ RunConfig RunConfig::from(const Parameters& p) {
                : details == "legs" ? insect::BodyDetails::legs
                : details == "antennae_proboscis" ? insect::BodyDetails::antennae_proboscis
                                                  : insect::BodyDetails::none;
+    ip.body = p.text("Insects", "BodyType") != "nobody";
     ip.left_wing = p.boolean("Insects", "LeftWing");
     ip.right_wing = p.boolean("Insects", "RightWing");
     ip.periodic = p.boolean("Penalization", "periodic");

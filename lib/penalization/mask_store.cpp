@@ -66,15 +66,42 @@ void MaskRegion::erase_colours_from(int first_colour) {
     }
 }
 
+void MaskRegion::draw_point(std::size_t p, const Drawer& drawer, bool ties_win) {
+  const auto& [i, j, k] = ijk_[p];
+  const SolidPoint s = drawer(i * g_.spacing(grid::X), j * g_.spacing(grid::Y), k * g_.spacing(grid::Z));
+  if (s.chi > chi_[p] || (ties_win && s.chi > 0.0 && s.chi == chi_[p])) {
+    chi_[p] = s.chi;
+    for (int c = 0; c < 3; ++c) us_[c][p] = s.us[c];
+    colour_[p] = static_cast<std::int8_t>(s.colour);
+  }
+}
+
 void MaskRegion::draw(const Drawer& drawer, bool ties_win) {
-  const double dx = g_.spacing(grid::X), dy = g_.spacing(grid::Y), dz = g_.spacing(grid::Z);
-  for (std::size_t p = 0; p < index_.size(); ++p) {
-    const auto& [i, j, k] = ijk_[p];
-    const SolidPoint s = drawer(i * dx, j * dy, k * dz);
-    if (s.chi > chi_[p] || (ties_win && s.chi > 0.0 && s.chi == chi_[p])) {
-      chi_[p] = s.chi;
-      for (int c = 0; c < 3; ++c) us_[c][p] = s.us[c];
-      colour_[p] = static_cast<std::int8_t>(s.colour);
+  for (std::size_t p = 0; p < index_.size(); ++p) draw_point(p, drawer, ties_win);
+}
+
+void MaskRegion::draw(const Drawer& drawer, bool ties_win, std::array<double, 3> lo, std::array<double, 3> hi) {
+  // Per axis, the region's offsets whose grid coordinate (or a periodic image of it) is in [lo, hi].
+  std::array<std::vector<char>, 3> inside;
+  for (int a = 0; a < 3; ++a) {
+    const int n = g_.n(grid::Axis(a));
+    const double d = g_.spacing(grid::Axis(a)), L = g_.length(grid::Axis(a));
+    inside[a].assign(extent_[a], 0);
+    for (int o = 0; o < extent_[a]; ++o) {
+      const double x = wrap(start_[a] + o, n) * d;
+      for (double image : {x - L, x, x + L})
+        if (image >= lo[a] && image <= hi[a]) inside[a][o] = 1;
+    }
+  }
+  const int nz = g_.n(grid::Z);
+  for (int zl = 0; zl < g_.z_count(); ++zl) {
+    const int plane = plane_of_z_[zl];
+    if (plane < 0 || !inside[2][offset(g_.z_begin() + zl, start_[2], nz)]) continue;
+    for (int dy = 0; dy < extent_[1]; ++dy) {
+      if (!inside[1][dy]) continue;
+      const std::size_t row = (static_cast<std::size_t>(plane) * extent_[1] + dy) * extent_[0];
+      for (int dx = 0; dx < extent_[0]; ++dx)
+        if (inside[0][dx]) draw_point(row + dx, drawer, ties_win);
     }
   }
 }

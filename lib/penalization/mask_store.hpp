@@ -38,6 +38,11 @@ class MaskRegion {
   /// equal χ takes over too (FLUSI's wings: `mask <= mask_wing`). Points where the drawer
   /// returns χ = 0 are left as they are.
   void draw(const Drawer& drawer, bool ties_win = false);
+  /// The same, restricted to the region's points inside the box [lo, hi] of global coordinates
+  /// (taken periodically; lo may be negative, hi beyond the box): a small moving part — a wing
+  /// — then costs its own bounding box, not the whole region. The drawer must return χ = 0
+  /// outside [lo, hi].
+  void draw(const Drawer& drawer, bool ties_win, std::array<double, 3> lo, std::array<double, 3> hi);
   void clear();
   /// Resets the points of colour >= first_colour (χ, u_s and colour to 0).
   void erase_colours_from(int first_colour);
@@ -73,6 +78,8 @@ class MaskRegion {
   std::vector<double> chi_;
   std::array<std::vector<double>, 3> us_;
   std::vector<std::int8_t> colour_;
+
+  void draw_point(std::size_t p, const Drawer& drawer, bool ties_win);
 };
 
 class MaskStore {

@@ -62,7 +62,7 @@ void NavierStokes::velocity_now(fft::VectorField& out) const {
 
 void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic) {
   double t0 = MPI_Wtime();
-  for (auto& term : terms_) term->before_rhs(t);
+  for_each_term([&](Term& term) { term.before_rhs(t); });
   timings.terms += MPI_Wtime() - t0;
   t0 = MPI_Wtime();
   // One spectral pass: a copy of û for its backward transform (c2r destroys its input) and
@@ -89,7 +89,7 @@ void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic)
   fft_.backward(rhs_);
   t0 = MPI_Wtime();
   timings.fft += t0 - t1;
-  for (auto& term : terms_) term->observe_vorticity(u_, rhs_, t);
+  for_each_term([&](Term& term) { term.observe_vorticity(u_, rhs_, t); });
   t1 = MPI_Wtime();
   timings.terms += t1 - t0;
 
@@ -112,14 +112,14 @@ void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic)
   t0 = MPI_Wtime();
   timings.nonlinear += t0 - t1;
   PhysicalRhs physical{u_, rhs_, scale, t, diagnostic};
-  for (auto& term : terms_) term->add_physical(physical);
+  for_each_term([&](Term& term) { term.add_physical(physical); });
   t1 = MPI_Wtime();
   timings.terms += t1 - t0;
 
   for (auto& f : rhs_) fft_.forward_unnormalized(f);  // normalized already through `scale`
   t0 = MPI_Wtime();
   timings.fft += t0 - t1;
-  for (auto& term : terms_) term->add_spectral(uhat_, rhs_, t);
+  for_each_term([&](Term& term) { term.add_spectral(uhat_, rhs_, t); });
   timings.terms += MPI_Wtime() - t0;
 }
 

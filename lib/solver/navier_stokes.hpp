@@ -5,6 +5,8 @@
 /// Fourier pseudospectral in space, AB2 with the exact viscous integrating factor in time
 /// (MODEL.md §6). One step costs 9 FFTs: 6 backward (u, ω), 3 forward (N).
 
+#include <mpi.h>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +66,10 @@ class NavierStokes {
   void set_velocity(fft::VectorField&& u_physical, double t = 0.0);
   void add_term(std::unique_ptr<Term> term) { terms_.push_back(std::move(term)); }
   std::vector<std::string> term_names() const;
+  /// Wall seconds this rank has spent in each added term's right-hand-side hooks so far (in the
+  /// order of adding; term_names() lists the nonlinear term first, then these), for the
+  /// per-term timers of the run.
+  const std::vector<double>& term_seconds() const { return term_seconds_; }
 
   /// Advances by one AB2 step (Euler on the first) with the dt the rule picks. A step whose
   /// CFL number would exceed max_cfl is not taken; one whose update is not finite is undone
@@ -118,6 +124,18 @@ class NavierStokes {
   bool rhs_fresh_ = false;       // rhs_, u_, umax_ are those of û at the current time
   StepTimings fresh_timings_;    // what prepare_rhs() spent, reported by the step using it
   std::vector<std::unique_ptr<Term>> terms_;
+  std::vector<double> term_seconds_;
+
+  /// Calls f on every term, adding the time each takes to term_seconds_.
+  template <class F>
+  void for_each_term(F&& f) {
+    term_seconds_.resize(terms_.size(), 0.0);
+    for (std::size_t k = 0; k < terms_.size(); ++k) {
+      const double t0 = MPI_Wtime();
+      f(*terms_[k]);
+      term_seconds_[k] += MPI_Wtime() - t0;
+    }
+  }
 };
 
 }  // namespace wingbeat::solver

@@ -1,0 +1,103 @@
+// `wingbeat post cycle-average FILE`: per-wing-beat means of a forces file, normalized as the
+// paper plots them. The numbers come from lib/post; this file parses and prints.
+#include "post.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "io/time_series.hpp"
+#include "post/cycle_average.hpp"
+
+namespace wingbeat::app {
+
+namespace {
+
+constexpr const char* kPostUsage =
+    "usage: wingbeat post cycle-average FILE.t [--period T] [--t0 T] [--out OUT.t]\n"
+    "  per-beat means (trapezoidal, beats [t0 + kT, t0 + (k+1)T], default T = 1, t0 = 0) of every column;\n"
+    "  for forces.t / forces_partN.t also (F + F_unst)/mg, (M + M_unst)/(mgR) and powers in W/kg.\n"
+    "  Writes OUT.t (default FILE_cycles.t).\n";
+
+double number(const std::string& key, const std::string& value) {
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0') throw std::invalid_argument(key + " " + value + ": not a number");
+  return v;
+}
+
+}  // namespace
+
+int post(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] != "cycle-average") {
+    std::fprintf(stderr, "wingbeat post: %s\n%s", args.empty() ? "no post command given" : ("unknown post command '" + args[0] + "'").c_str(), kPostUsage);
+    return 2;
+  }
+  std::string file, out;
+  double period = 1.0, t0 = 0.0;
+  try {
+    for (std::size_t i = 1; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      const bool has_value = i + 1 < args.size();
+      if (a == "--period" && has_value) period = number(a, args[++i]);
+      else if (a == "--t0" && has_value) t0 = number(a, args[++i]);
+      else if (a == "--out" && has_value) out = args[++i];
+      else if (!a.empty() && a[0] != '-' && file.empty()) file = a;
+      else throw std::invalid_argument("unexpected argument '" + a + "'");
+    }
+    if (file.empty()) throw std::invalid_argument("no .t file given");
+    if (!(period > 0.0)) throw std::invalid_argument("--period " + std::to_string(period) + ": must be > 0");
+    if (out.empty()) out = (file.size() > 2 && file.substr(file.size() - 2) == ".t" ? file.substr(0, file.size() - 2) : file) + "_cycles.t";
+
+    const post::TimeSeries series = post::read_time_series(file);
+    const auto cycles = post::cycle_means(series, period, t0);
+    const std::size_t n = series.rows.front().size();
+    const bool forces = n == 15;  // FLUSI's forces columns (MODEL.md §8.2)
+    const post::Bumblebee bee;
+    const double mg = bee.weight(), wkg = bee.watts_per_kg();
+
+    std::vector<std::string> columns{"cycle", "t_begin", "t_end"};
+    for (std::size_t c = 1; c < n; ++c)
+      columns.push_back("mean_" + (c < series.columns.size() ? series.columns[c] : "col" + std::to_string(c + 1)));
+    if (forces)
+      for (const char* name : {"Fx/mg", "Fy/mg", "Fz/mg", "Mx/mgR", "My/mgR", "Mz/mgR", "P_aero_W/kg", "P_inert_W/kg"})
+        columns.push_back(name);
+    io::TimeSeriesFile table(out, columns);
+
+    std::printf("%s: %zu complete beat(s) of T = %g from t0 = %g\n", file.c_str(), cycles.size(), period, t0);
+    if (forces) {
+      std::printf("normalization (m = %.0f mg, R = %.1f mm, f = %.0f Hz, rho_air = %.3f kg/m^3, g = %.2f m/s^2):\n"
+                  "  mg = %.4f rho R^4 f^2, mgR = %.4f rho R^5 f^2, 1 rho R^5 f^3 of power = %.4f W/kg\n"
+                  "forces and moments include the unsteady corrections (F + F_unst, M + M_unst); global axes\n"
+                  "(x downstream: thrust = -Fx; z up: lift = Fz)\n",
+                  bee.mass_kg * 1e6, bee.wing_length_m * 1e3, bee.frequency_hz, bee.air_density, bee.gravity, mg, mg, wkg);
+      std::printf("%6s %8s %8s %9s %9s %9s %9s %9s %9s %12s %12s\n", "cycle", "t_begin", "t_end", "Fx/mg", "Fy/mg",
+                  "Fz/mg", "Mx/mgR", "My/mgR", "Mz/mgR", "P_aero W/kg", "P_inert W/kg");
+    }
+    for (const auto& c : cycles) {
+      std::vector<double> row{static_cast<double>(c.cycle), c.t_begin, c.t_end};
+      row.insert(row.end(), c.means.begin(), c.means.end());
+      if (forces) {
+        const auto& m = c.means;  // m[k] is column k + 1: F 0-2, F_unst 3-5, M 6-8, M_unst 9-11, P 12, P_in 13
+        const double norm[8] = {(m[0] + m[3]) / mg, (m[1] + m[4]) / mg, (m[2] + m[5]) / mg, (m[6] + m[9]) / mg,
+                                (m[7] + m[10]) / mg, (m[8] + m[11]) / mg, m[12] * wkg, m[13] * wkg};
+        row.insert(row.end(), norm, norm + 8);
+        std::printf("%6d %8.3f %8.3f %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %12.2f %12.2f\n", c.cycle, c.t_begin, c.t_end,
+                    norm[0], norm[1], norm[2], norm[3], norm[4], norm[5], norm[6], norm[7]);
+      } else {
+        std::printf("%6d %8.3f %8.3f", c.cycle, c.t_begin, c.t_end);
+        for (double v : c.means) std::printf(" %12.5e", v);
+        std::printf("\n");
+      }
+      table.append(row);
+    }
+    table.flush();
+    std::printf("wrote %s\n", out.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wingbeat post cycle-average: %s\n%s", e.what(), kPostUsage);
+    return 2;
+  }
+}
+
+}  // namespace wingbeat::app

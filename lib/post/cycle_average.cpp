@@ -1,0 +1,102 @@
+#include "post/cycle_average.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace wingbeat::post {
+
+TimeSeries read_time_series(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  TimeSeries s;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::istringstream ss(line);
+    if (line.find('%') != std::string::npos) {
+      if (s.columns.empty() && s.rows.empty()) {
+        std::string name;
+        ss >> name;  // the "%"
+        while (ss >> name) s.columns.push_back(name);
+      }
+      continue;
+    }
+    std::vector<double> row;
+    std::string token;
+    while (ss >> token) {
+      char* end = nullptr;
+      const double v = std::strtod(token.c_str(), &end);
+      if (end == token.c_str() || *end != '\0')
+        throw std::runtime_error(path + ":" + std::to_string(number) + ": '" + token + "' is not a number");
+      row.push_back(v);
+    }
+    if (!s.rows.empty() && row.size() != s.rows.front().size())
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": " + std::to_string(row.size()) +
+                               " columns, the first row has " + std::to_string(s.rows.front().size()));
+    if (!s.rows.empty() && !(row[0] > s.rows.back()[0]))
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": time " + token +
+                               " does not increase (a restarted run's file should have been truncated)");
+    s.rows.push_back(std::move(row));
+  }
+  if (s.rows.empty()) throw std::runtime_error(path + ": no rows");
+  return s;
+}
+
+double Bumblebee::weight() const {
+  return mass_kg * gravity / (air_density * std::pow(wing_length_m, 4) * frequency_hz * frequency_hz);
+}
+
+double Bumblebee::watts_per_kg() const {
+  return air_density * std::pow(wing_length_m, 5) * std::pow(frequency_hz, 3) / mass_kg;
+}
+
+namespace {
+
+/// Column c of the series at time t, linearly interpolated (t within the series).
+double value_at(const TimeSeries& s, std::size_t c, double t, std::size_t& hint) {
+  while (hint + 1 < s.rows.size() && s.rows[hint + 1][0] < t) ++hint;
+  const auto& a = s.rows[hint];
+  if (hint + 1 == s.rows.size()) return a[c];
+  const auto& b = s.rows[hint + 1];
+  const double w = (t - a[0]) / (b[0] - a[0]);
+  return (1.0 - w) * a[c] + w * b[c];
+}
+
+}  // namespace
+
+std::vector<CycleMean> cycle_means(const TimeSeries& s, double period, double t0) {
+  if (!(period > 0.0)) throw std::invalid_argument("cycle period must be > 0");
+  const std::size_t columns = s.rows.front().size();
+  const double first = s.rows.front()[0], last = s.rows.back()[0];
+  const double tolerance = 1e-9 * period;
+  std::vector<CycleMean> out;
+  for (int k = 0;; ++k) {
+    const double a = t0 + k * period, b = a + period;
+    if (b > last + tolerance) break;
+    if (a < first - tolerance) continue;
+    CycleMean m{k + 1, a, b, std::vector<double>(columns - 1, 0.0)};
+    std::size_t hint = 0;
+    for (std::size_t c = 1; c < columns; ++c) {
+      // The beat's knots: its two ends and every row strictly inside.
+      double integral = 0.0, t_prev = a, v_prev = value_at(s, c, a, hint);
+      for (const auto& row : s.rows) {
+        if (row[0] <= a + tolerance || row[0] >= b - tolerance) continue;
+        integral += 0.5 * (v_prev + row[c]) * (row[0] - t_prev);
+        t_prev = row[0], v_prev = row[c];
+      }
+      integral += 0.5 * (v_prev + value_at(s, c, std::min(b, last), hint)) * (b - t_prev);
+      m.means[c - 1] = integral / period;
+      hint = 0;
+    }
+    out.push_back(std::move(m));
+  }
+  if (out.empty())
+    throw std::invalid_argument("the series (t = " + std::to_string(first) + " ... " + std::to_string(last) +
+                                ") covers no complete period of " + std::to_string(period) + " from t0 = " +
+                                std::to_string(t0));
+  return out;
+}
+
+}  // namespace wingbeat::post

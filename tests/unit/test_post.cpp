@@ -1,0 +1,79 @@
+// Cycle averages: exact means of known signals on uneven rows, the paper's normalizations, and
+// the errors a bad .t file gets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include "post/cycle_average.hpp"
+
+using namespace wingbeat::post;
+
+namespace {
+
+std::string write_file(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST(CycleAverage, MeansOfALinearSignalOnUnevenRowsAreExact) {
+  // f = 3 + 2t on rows at uneven times that do not fall on the beat boundaries: the trapezoidal
+  // rule with interpolated ends is exact for linear data, the mean over [k, k+1] is 4 + 2k.
+  TimeSeries s{{"time", "f", "g"}, {}};
+  for (double t = 0.0; t < 2.95; t += 0.037 + 0.02 * std::sin(7 * t)) s.rows.push_back({t, 3 + 2 * t, -1.0});
+  const auto c = cycle_means(s, 1.0);
+  ASSERT_EQ(c.size(), 2u);  // [0,1], [1,2]; [2,3] is not complete if the last row is before 3
+  for (const auto& m : c) {
+    EXPECT_NEAR(m.means[0], 4.0 + 2.0 * (m.cycle - 1), 1e-12);
+    EXPECT_NEAR(m.means[1], -1.0, 1e-14);
+  }
+}
+
+TEST(CycleAverage, SinusoidAveragesToItsMeanAndPeriodAndOffsetAreHonoured) {
+  TimeSeries s{{"time", "f"}, {}};
+  const int n = 2000;
+  for (int i = 0; i <= n; ++i) {
+    const double t = 4.0 * i / n;
+    s.rows.push_back({t, 0.5 + std::cos(2 * std::numbers::pi * t / 2.0)});
+  }
+  const auto c = cycle_means(s, 2.0, 0.0);
+  ASSERT_EQ(c.size(), 2u);
+  for (const auto& m : c) EXPECT_NEAR(m.means[0], 0.5, 1e-12);
+  const auto shifted = cycle_means(s, 2.0, 0.5);
+  ASSERT_EQ(shifted.size(), 1u);
+  EXPECT_DOUBLE_EQ(shifted[0].t_begin, 0.5);
+  EXPECT_NEAR(shifted[0].means[0], 0.5, 1e-6);  // second-order error of the trapezoidal rule
+  EXPECT_THROW(cycle_means(s, 10.0), std::invalid_argument);
+  EXPECT_THROW(cycle_means(s, 0.0), std::invalid_argument);
+}
+
+TEST(CycleAverage, NormalizationsOfTheModelBumblebee) {
+  const Bumblebee bee;
+  EXPECT_NEAR(bee.weight(), 1.998, 1e-3);  // MODEL.md §4: mg = 2.00 in rho R^4 f^2
+  // 1.225 * 0.0132^5 * 152^3 / 175e-6
+  EXPECT_NEAR(bee.watts_per_kg(), 1.225 * std::pow(0.0132, 5) * std::pow(152.0, 3) / 175e-6, 1e-12);
+}
+
+TEST(CycleAverage, ReadsFlusiFilesAndNamesTheLineOfABadOne) {
+  const auto good = write_file("good.t", "%  time  Fx\n 0.0 1.0\n 0.5 2.0E+00\n 1.0 3.0\n");
+  const auto s = read_time_series(good);
+  EXPECT_EQ(s.columns, (std::vector<std::string>{"time", "Fx"}));
+  ASSERT_EQ(s.rows.size(), 3u);
+  EXPECT_DOUBLE_EQ(cycle_means(s, 1.0)[0].means[0], 2.0);
+  const auto ragged = write_file("ragged.t", "% time Fx\n0 1\n1 2 3\n");
+  try {
+    read_time_series(ragged);
+    FAIL() << "no error for a ragged row";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("ragged.t:3"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_time_series(write_file("word.t", "% t f\n0 x\n")), std::runtime_error);
+  EXPECT_THROW(read_time_series(write_file("back.t", "% t f\n1 0\n0.5 0\n")), std::runtime_error);
+  EXPECT_THROW(read_time_series(testing::TempDir() + "missing.t"), std::runtime_error);
+}
