@@ -34,6 +34,8 @@ add_test(NAME app_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs
          $<TARGET_FILE:wingbeat> ${MPIEXEC_EXECUTABLE})
 set_tests_properties(app_bad_inputs PROPERTIES LABELS "app;mpi" PROCESSORS 2
   ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1" TIMEOUT 300)
+add_test(NAME app_post COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/post_test.sh $<TARGET_FILE:wingbeat>)
+set_tests_properties(app_post PROPERTIES LABELS "app")
 add_test(NAME app_docs_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/docs_schema_test.sh
          $<TARGET_FILE:wingbeat> ${PROJECT_SOURCE_DIR}/docs/usage.md)
 set_tests_properties(app_docs_schema PROPERTIES LABELS "app")

@@ -42,3 +42,16 @@ wingbeat_add_verification(NAME poiseuille_ceta TARGET poiseuille RANKS 1 ARGS --
 
 add_executable(thin_wing thin_wing/thin_wing.cpp)
 target_link_libraries(thin_wing PRIVATE wingbeat::all wingbeat_warnings)
+# The thin-wing study (docs/verification.md): CI runs 48³, 64³, 96³ (reference) over t = 0 … 0.3
+# (about a minute in release); the full study (label slow, ~20 min on 2 cores) adds 128³ and
+# 192³. These grids are coarser than the paper's 192³ … 1024³ and not yet in the asymptotic
+# range, so CI asserts that the errors fall with the grid and reports the orders; the full study
+# also asserts the issue's target order 1.3 against its finest grid (measured 1.48 … 2.28).
+set(thin_wing_args --kinematics ${PROJECT_SOURCE_DIR}/app/cases/bumblebee_kinematics.ini --t-end 0.3
+    --window 0.1,0.3)
+wingbeat_add_verification(NAME thin_wing TARGET thin_wing RANKS 2 TIMEOUT 1200
+  ARGS ${thin_wing_args} --n 48,64,96 --data thin_wing
+  CHECKS "error_shrink_min>=1")
+wingbeat_add_verification(NAME thin_wing_full TARGET thin_wing RANKS 2 TIMEOUT 5400 LABELS slow
+  ARGS ${thin_wing_args} --n 48,64,96,128,192 --data thin_wing_full
+  CHECKS "error_shrink_min>=1" "force_order_x>=1.3" "force_order_y>=1.3" "force_order_z>=1.3")

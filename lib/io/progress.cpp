@@ -33,13 +33,16 @@ std::string Timers::report(MPI_Comm comm, double points, long steps, double loop
   MPI_Comm_size(comm, &ranks);
   std::string out;
   char b[256];
-  std::snprintf(b, sizeof b, "%-14s %8s %12s %12s %12s\n", "timer", "count", "mean [ms]", "min tot [s]", "max tot [s]");
+  int width = 14;
+  for (const auto& entry : entries_) width = std::max(width, static_cast<int>(entry.first.size()));
+  std::snprintf(b, sizeof b, "%-*s %8s %12s %12s %12s\n", width, "timer", "count", "mean [ms]", "min tot [s]",
+                "max tot [s]");
   out += b;
   for (const auto& [name, e] : entries_) {  // every rank holds the same names in the same order
     double mn = e.total, mx = e.total;
     MPI_Allreduce(MPI_IN_PLACE, &mn, 1, MPI_DOUBLE, MPI_MIN, comm);
     MPI_Allreduce(MPI_IN_PLACE, &mx, 1, MPI_DOUBLE, MPI_MAX, comm);
-    std::snprintf(b, sizeof b, "%-14s %8ld %12.3f %12.3f %12.3f\n", name.c_str(), e.count,
+    std::snprintf(b, sizeof b, "%-*s %8ld %12.3f %12.3f %12.3f\n", width, name.c_str(), e.count,
                   e.count ? 1e3 * e.total / e.count : 0.0, mn, mx);
     out += b;
   }

@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -128,6 +129,23 @@ double slope(const std::vector<double>& h, const std::vector<double>& e) {
   return (m * sxy - sx * sy) / (m * sxx - sx * sx);
 }
 
+/// The order p of F(h) = F* + C h^p through three grids h1 > h2 > h3 (any ratios), from the
+/// ratio of successive differences (F2 − F1)/(F3 − F2) = (h1^p − h2^p)/(h2^p − h3^p), by
+/// bisection on p in [0.05, 8]; NaN when the differences change sign (not in the asymptotic
+/// range) or no p fits.
+double observed_order(double h1, double h2, double h3, double f1, double f2, double f3) {
+  const double q = (f2 - f1) / (f3 - f2);
+  if (!(q > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  auto g = [&](double p) { return (std::pow(h1, p) - std::pow(h2, p)) / (std::pow(h2, p) - std::pow(h3, p)) - q; };
+  double a = 0.05, b = 8.0;
+  if (g(a) * g(b) > 0.0) return std::numeric_limits<double>::quiet_NaN();
+  for (int i = 0; i < 100; ++i) {
+    const double m = 0.5 * (a + b);
+    (g(a) * g(m) <= 0.0 ? b : a) = m;
+  }
+  return 0.5 * (a + b);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -199,6 +217,18 @@ int main(int argc, char** argv) {
     for (const auto& x : errors) e.push_back(x[c]);
     s.add(std::string("force_order_") + axis[c], slope(h, e), "least-squares slope, paper ~1.5");
   }
+  // Without the reference: the order seen by the three finest grids, and how much each error
+  // shrinks from one grid to the next (the smallest ratio over components and grid pairs).
+  const std::size_t m = runs.size();
+  for (int c = 0; c < 3; ++c)
+    s.add(std::string("observed_order_") + axis[c],
+          observed_order(runs[m - 3].dx, runs[m - 2].dx, runs[m - 1].dx, runs[m - 3].mean[c], runs[m - 2].mean[c],
+                         runs[m - 1].mean[c]),
+          "three finest grids, no reference (NaN: not monotone)");
+  double shrink = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < errors.size(); ++k)
+    for (int c = 0; c < 3; ++c) shrink = std::min(shrink, errors[k][c] / errors[k + 1][c]);
+  s.add("error_shrink_min", shrink, "min over components of error(n_k) / error(n_k+1); > 1: errors fall");
   for (const auto& r : runs) {
     const std::string n = std::to_string(r.n);
     for (int c = 0; c < 3; ++c) s.add("mean_F" + std::string(1, axis[c]) + "_n" + n, r.mean[c]);
