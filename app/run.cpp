@@ -154,10 +154,9 @@ int run(const RunOptions& o) {
   double prepared_seconds = 0.0;  // spent preparing; counted in the next step's time
   // Per-term timers: each term's share of the right-hand sides, under the first word of its name.
   std::vector<std::string> term_labels;
-  for (std::size_t k = 1; k < ns.term_names().size(); ++k) {
-    std::string word = ns.term_names()[k].substr(0, ns.term_names()[k].find_first_of(" :"));
-    term_labels.push_back("step/terms/" + word);
-  }
+  const auto names = ns.term_names();
+  for (std::size_t k = 1; k < names.size(); ++k)  // names[0] is the nonlinear term, not an added one
+    term_labels.push_back("step/terms/" + names[k].substr(0, names[k].find_first_of(" :")));
   std::vector<double> term_seconds_before;
   auto write_due_outputs = [&](bool at_start) {
     auto& s = out.schedule();
@@ -172,7 +171,7 @@ int run(const RunOptions& o) {
     const double t1 = MPI_Wtime();
     if (by_time || by_steps) {
       out.write_series(ns, last, last_step_seconds);
-      if (physics.penalization) out.write_loads();
+      out.write_loads();  // nothing without solids
     }
     while (due(ns.time(), s.next_series, c.saving.tintegral)) s.next_series += c.saving.tintegral;
     if (snapshot) {

@@ -42,7 +42,7 @@ set_tests_properties(app_docs_schema PROPERTIES LABELS "app")
 
 # FLUSI regression (label regression): reads FLUSI's references in ../shared in place.
 add_executable(test_flusi_regression regression/test_flusi_kinematics.cpp)
-target_link_libraries(test_flusi_regression PRIVATE wingbeat::io wingbeat_test_main GTest::gtest wingbeat_warnings)
+target_link_libraries(test_flusi_regression PRIVATE wingbeat::io wingbeat::post wingbeat_test_main GTest::gtest wingbeat_warnings)
 target_compile_definitions(test_flusi_regression PRIVATE WINGBEAT_SHARED_DIR="${WINGBEAT_SHARED_DIR}")
 add_test(NAME test_flusi_regression COMMAND test_flusi_regression)
 set_tests_properties(test_flusi_regression PROPERTIES LABELS "regression" ENVIRONMENT "OMP_NUM_THREADS=1")

@@ -63,25 +63,38 @@ double dissipation(const grid::Grid& g, const fft::VectorField& uhat, double nu)
   return d[0] + d[1] + d[2];
 }
 
-std::array<double, 3> vorticity_dissipation_components(const grid::Grid& g, const fft::VectorField& uhat,
-                                                       double nu) {
+namespace {
+
+/// ⟨ω_c²⟩ per component with ω̂ = i k × û, in one pass over the spectrum (Parseval).
+std::array<double, 3> mean_square_vorticity(const grid::Grid& g, const fft::VectorField& uhat) {
   const auto& kx = g.k(2);
   const int nk = g.nkx(), nx = g.n(grid::X);
   const fft::Complex *ux = uhat[0].spectral(), *uy = uhat[1].spectral(), *uz = uhat[2].spectral();
-  std::array<double, 3> w{};
-  for (int c = 0; c < 3; ++c)
-    w[c] = nu * global_sum(sum_over_rows(g, [&](const SpectralRow& r) {
-                             double row = 0.0;
-                             for (int i = 0; i < nk; ++i) {
-                               const std::size_t j = r.offset + i;
-                               const fft::Complex wc = c == 0   ? r.ky * uz[j] - r.kz * uy[j]
-                                                       : c == 1 ? r.kz * ux[j] - kx[i] * uz[j]
-                                                                : kx[i] * uy[j] - r.ky * ux[j];
-                               row += half_spectrum_weight(i, nx) * std::norm(wc);
-                             }
-                             return row;
-                           }),
-                           g.comm());
+  double w0 = 0.0, w1 = 0.0, w2 = 0.0;
+  const int n0 = g.s0_count(), n1 = g.s1_count();
+#pragma omp parallel for collapse(2) reduction(+ : w0, w1, w2) schedule(static)
+  for (int a = 0; a < n0; ++a)
+    for (int b = 0; b < n1; ++b) {
+      const SpectralRow r = spectral_row(g, a, b);
+      for (int i = 0; i < nk; ++i) {
+        const std::size_t j = r.offset + i;
+        const double weight = half_spectrum_weight(i, nx);
+        w0 += weight * std::norm(r.ky * uz[j] - r.kz * uy[j]);
+        w1 += weight * std::norm(r.kz * ux[j] - kx[i] * uz[j]);
+        w2 += weight * std::norm(kx[i] * uy[j] - r.ky * ux[j]);
+      }
+    }
+  std::array<double, 3> w{w0, w1, w2};
+  MPI_Allreduce(MPI_IN_PLACE, w.data(), 3, MPI_DOUBLE, MPI_SUM, g.comm());
+  return w;
+}
+
+}  // namespace
+
+std::array<double, 3> vorticity_dissipation_components(const grid::Grid& g, const fft::VectorField& uhat,
+                                                       double nu) {
+  auto w = mean_square_vorticity(g, uhat);
+  for (double& x : w) x *= nu;
   return w;
 }
 
@@ -94,21 +107,8 @@ std::array<double, 3> mean_velocity(const grid::Grid& g, const fft::VectorField&
 }
 
 double enstrophy(const grid::Grid& g, const fft::VectorField& uhat) {
-  const auto& kx = g.k(2);
-  const int nk = g.nkx(), nx = g.n(grid::X);
-  const fft::Complex *ux = uhat[0].spectral(), *uy = uhat[1].spectral(), *uz = uhat[2].spectral();
-  const double local = sum_over_rows(g, [&](const SpectralRow& r) {
-    double row = 0.0;
-    for (int i = 0; i < nk; ++i) {
-      const std::size_t j = r.offset + i;
-      const double wx = std::norm(r.ky * uz[j] - r.kz * uy[j]);
-      const double wy = std::norm(r.kz * ux[j] - kx[i] * uz[j]);
-      const double wz = std::norm(kx[i] * uy[j] - r.ky * ux[j]);
-      row += half_spectrum_weight(i, nx) * (wx + wy + wz);
-    }
-    return row;
-  });
-  return 0.5 * global_sum(local, g.comm());
+  const auto w = mean_square_vorticity(g, uhat);
+  return 0.5 * (w[0] + w[1] + w[2]);
 }
 
 double max_magnitude(const grid::Grid& g, const fft::VectorField& u) {

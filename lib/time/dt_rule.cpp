@@ -49,7 +49,6 @@ double DtRule::land(double t, double dt) const {
       const double next = std::ceil(t / l.interval) * l.interval;
       if (t + dt > next && std::abs(t - next) >= kReached) dt = next - t;
     }
-    if (tmax_ > 0.0 && !landings_.empty() && t + dt > tmax_ && std::abs(t - tmax_) >= kReached) dt = tmax_ - t;
   }
   if (tmax_ > 0.0 && dt > tmax_ - t && tmax_ - t > 0.0) dt = tmax_ - t;
   return dt;

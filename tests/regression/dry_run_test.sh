@@ -13,23 +13,18 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 (cd "$work" && "$mpiexec" -np "$ranks" --oversubscribe "$exe" run "$case_dir/insect_test.ini" --dry-run > log 2>&1) ||
   { cat "$work/log"; exit 1; }
-"$python" - "$work" "$case_dir" <<'PY'
+"$python" - "$work" "$case_dir" "$(cd "$(dirname "$0")" && pwd)" <<'PY'
 import sys
-import h5py
 import numpy as np
 run, ref_dir = sys.argv[1], sys.argv[2]
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, sys.argv[3])
+from flusi_keys import key_errors, key_values, reference
 fails = checked = 0
 worst = 0.0
 for name in ["mask", "usx", "usy", "usz"]:
-    with h5py.File(f"{run}/{name}_000000.h5") as f:
-        d = f[name][...].astype(np.float64)  # (nz, ny, nx)
-        L = f[name].attrs["domain_size"]
-    nz, ny, nx = d.shape
-    z, y, x = np.meshgrid(np.arange(nz) * L[2] / nz, np.arange(ny) * L[1] / ny, np.arange(nx) * L[0] / nx, indexing="ij")
-    mine = [d.max(), d.min(), d.mean(), (d * d).mean(), ((x + y + z) * d).mean()]
-    ref = np.loadtxt(f"{ref_dir}/{name}_000000.ref")[1:]
-    for m, r in zip(mine, ref):
-        err = abs(m - r) if abs(r) < 1e-7 else abs(m - r) / abs(r)
+    mine, ref = key_values(f"{run}/{name}_000000.h5", name), reference(f"{ref_dir}/{name}_000000.ref")
+    for m, r, err in zip(mine, ref, key_errors(mine, ref)):
         worst = max(worst, err)
         checked += 1
         if err >= 1e-4:

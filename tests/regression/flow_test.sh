@@ -40,14 +40,17 @@ for case in $cases; do
     { cat "$work/$case/log"; exit 1; }
   echo "$case: run in $(($(date +%s) - start)) s"
 done
-"$python" - "$work" "$root" "$json" "$ranks" $cases <<'PY'
+"$python" - "$(cd "$(dirname "$0")" && pwd)" "$work" "$root" "$json" "$ranks" $cases <<'PY'
 import json
 import sys
 
-import h5py
 import numpy as np
 
-work, root, out, ranks, cases = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5:]
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, sys.argv[1])
+from flusi_keys import key_errors, key_values, reference
+
+work, root, out, ranks, cases = sys.argv[2], sys.argv[3], sys.argv[4], int(sys.argv[5]), sys.argv[6:]
 summary = {"ranks": ranks, "rule": "FLUSI: rel. error where |ref| > 1e-4 and |diff| > 1e-7", "cases": {}}
 flusi_max, scaled_max, problems = 0.0, 0.0, []
 
@@ -56,16 +59,6 @@ flusi_max, scaled_max, problems = 0.0, 0.0, []
 GROUPS = {15: [[1, 2, 3], [4, 5, 6], [7, 8, 9], [10, 11, 12], [13], [14]],
           21: [[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [13, 14, 15, 16], [17, 18, 19, 20]],
           4: [[1, 2, 3]]}
-
-
-def key_values(path, name):
-    with h5py.File(path) as f:
-        d = f[name][...].astype(np.float64)  # (nz, ny, nx)
-        L = f[name].attrs["domain_size"]
-    nz, ny, nx = d.shape
-    z, y, x = np.meshgrid(np.arange(nz) * L[2] / nz, np.arange(ny) * L[1] / ny, np.arange(nx) * L[0] / nx,
-                          indexing="ij")
-    return np.array([d.max(), d.min(), d.mean(), (d * d).mean(), ((x + y + z) * d).mean()])
 
 
 for case in cases:
@@ -95,10 +88,8 @@ for case in cases:
                                      "mine": float(mine[i, j + 1])}}
     for t in ["000000", "000250"]:
         for name in ["mask", "usx", "usy", "usz", "vorabs"]:
-            mine = key_values(f"{run}/{name}_{t}.h5", name)
-            ref = np.loadtxt(f"{ref_dir}/{name}_{t}.ref")[1:]
-            diff = np.abs(mine - ref)
-            rel = np.where(np.abs(ref) < 1e-7, diff, diff / np.maximum(np.abs(ref), 1e-300))
+            mine, ref = key_values(f"{run}/{name}_{t}.h5", name), reference(f"{ref_dir}/{name}_{t}.ref")
+            diff, rel = np.abs(mine - ref), key_errors(mine, ref)
             scale = max(abs(ref[0]), abs(ref[1]))
             result[f"{name}_{t}"] = {"flusi_rule_max_rel_error": float(rel.max()),
                                      "values_over_1e-4": int((rel > 1e-4).sum()), "values_judged": 5,

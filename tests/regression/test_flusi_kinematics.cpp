@@ -13,7 +13,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -23,6 +22,7 @@
 #include "insect/kinematics.hpp"
 #include "io/ini_file.hpp"
 #include "io/kinematics_file.hpp"
+#include "post/cycle_average.hpp"
 
 using namespace wingbeat;
 namespace fs = std::filesystem;
@@ -30,16 +30,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::vector<std::vector<double>> read_rows(const fs::path& file) {
-  std::vector<std::vector<double>> rows;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '%') continue;
-    std::istringstream ss(line);
-    std::vector<double> row;
-    for (double v; ss >> v;) row.push_back(v);
-    rows.push_back(row);
-  }
-  return rows;
+  return post::read_time_series(file.string()).rows;  // FLUSI's .t format
 }
 
 std::vector<double> vector3(const io::IniFile& ini, const std::string& key) {

@@ -70,4 +70,12 @@ inline double fitted_order(const std::vector<double>& h, const std::vector<doubl
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
+/// "32,48,64" -> {32, 48, 64} (command-line lists of sizes or numbers).
+inline std::vector<double> parse_list(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) v.push_back(std::stod(item));
+  return v;
+}
+
 }  // namespace wingbeat::verification

@@ -262,8 +262,7 @@ void run_ranks(Summary& s) {
 
 std::vector<int> parse_sizes(const std::string& text) {
   std::vector<int> sizes;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) sizes.push_back(std::stoi(item));
+  for (double n : verification::parse_list(text)) sizes.push_back(static_cast<int>(n));
   return sizes;
 }
 

@@ -20,7 +20,6 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,13 +56,6 @@ struct GridRun {
   std::array<double, 3> mean{};  // window means of F + F_unst
   post::TimeSeries forces;       // time, Fx, Fy, Fz
 };
-
-std::vector<double> numbers(const std::string& list) {
-  std::vector<double> v;
-  std::stringstream ss(list);
-  for (std::string item; std::getline(ss, item, ',');) v.push_back(std::stod(item));
-  return v;
-}
 
 GridRun run_grid(int n, const insect::FourierKinematics& kinematics, const Options& o) {
   GridRun r;
@@ -118,17 +110,6 @@ GridRun run_grid(int n, const insect::FourierKinematics& kinematics, const Optio
   return r;
 }
 
-/// Least-squares slope of log(e) against log(h).
-double slope(const std::vector<double>& h, const std::vector<double>& e) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double m = static_cast<double>(h.size());
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    const double x = std::log(h[i]), y = std::log(e[i]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  return (m * sxy - sx * sy) / (m * sxx - sx * sx);
-}
-
 /// The order p of F(h) = F* + C h^p through three grids h1 > h2 > h3 (any ratios), from the
 /// ratio of successive differences (F2 − F1)/(F3 − F2) = (h1^p − h2^p)/(h2^p − h3^p), by
 /// bisection on p in [0.05, 8]; NaN when the differences change sign (not in the asymptotic
@@ -162,9 +143,9 @@ int main(int argc, char** argv) {
     else if (a == "--cfl") o.cfl = std::stod(v);
     else if (a == "--n") {
       o.grids.clear();
-      for (double x : numbers(v)) o.grids.push_back(static_cast<int>(x));
+      for (double x : verification::parse_list(v)) o.grids.push_back(static_cast<int>(x));
     } else if (a == "--window") {
-      const auto w = numbers(v);
+      const auto w = verification::parse_list(v);
       if (w.size() != 2) throw std::invalid_argument("--window needs BEGIN,END");
       o.window_begin = w[0], o.window_end = w[1];
     } else {
@@ -215,7 +196,7 @@ int main(int argc, char** argv) {
   for (int c = 0; c < 3; ++c) {
     std::vector<double> e;
     for (const auto& x : errors) e.push_back(x[c]);
-    s.add(std::string("force_order_") + axis[c], slope(h, e), "least-squares slope, paper ~1.5");
+    s.add(std::string("force_order_") + axis[c], verification::fitted_order(h, e), "least-squares slope, paper ~1.5");
   }
   // Without the reference: the order seen by the three finest grids, and how much each error
   // shrinks from one grid to the next (the smallest ratio over components and grid pairs).
