@@ -1,20 +1,74 @@
 #!/usr/bin/env bash
-# The test command: installs what is missing, builds with coverage instrumentation, runs every
-# CTest except label `slow`, and prints a line-coverage summary of lib/.
+# The test command: installs what is missing, then runs every CTest except label `slow`:
+#   coverage  unit, app and regression tests in a gcov build (warnings as errors), line coverage of lib/
+#   noshared  the tests that read ../shared (label `shared`), with the folder pointed at a missing
+#             path: each must skip, as in a clone that has no ../shared beside it
+#   verify    the verification studies (label `verification`) in an optimized build: instrumented,
+#             they ran 2-6x slower and measured nothing more
+# and prints the time of each stage at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+root=$(pwd)
+shared=${WINGBEAT_SHARED_DIR:-$root/../shared}
+jobs=$(nproc)
+
+stage_names=()
+stage_seconds=()
+stage_start=$SECONDS
+end_stage() {  # records the time since the last call under the name $1
+  stage_names+=("$1")
+  stage_seconds+=($((SECONDS - stage_start)))
+  stage_start=$SECONDS
+}
+print_stage_times() {
+  echo "== stage times (s) =="
+  local i
+  for i in "${!stage_names[@]}"; do printf '  %-22s %5d\n' "${stage_names[$i]}" "${stage_seconds[$i]}"; done
+  printf '  %-22s %5d\n' total "$SECONDS"
+}
+trap print_stage_times EXIT
 
 bash ci/setup.sh
+end_stage setup
 
-preset=coverage
-build=build/$preset
-cmake --preset "$preset" -DWINGBEAT_SHARED_DIR="$(pwd)/../shared" >/dev/null
-cmake --build "$build" -j "$(nproc)"
+# --- coverage: unit, app, regression -------------------------------------------------------------
+cov=build/coverage
+cmake --preset coverage -DWINGBEAT_SHARED_DIR="$shared" >/dev/null
+cmake --build "$cov" -j "$jobs"
+end_stage coverage-build
+find "$cov" -name '*.gcda' -delete  # old counters would mix into this run's coverage
+ctest --test-dir "$cov" -LE 'slow|verification' -j "$jobs" --output-on-failure --timeout 1200
+end_stage coverage-tests
 
-# Old counters would mix into this run's coverage.
-find "$build" -name '*.gcda' -delete
+# --- noshared: the same binaries, the shared folder missing --------------------------------------
+# Only the configure-time path changes (the tests read it from their environment), so nothing is
+# rebuilt; the path is restored afterwards, whatever happens.
+missing=$root/build/no-such-shared-folder
+restore_shared() { cmake "$cov" -DWINGBEAT_SHARED_DIR="$shared" >/dev/null; }
+cmake "$cov" -DWINGBEAT_SHARED_DIR="$missing" >/dev/null
+trap 'restore_shared; print_stage_times' EXIT
+log=$cov/noshared.log
+ctest --test-dir "$cov" -L shared -j "$jobs" --output-on-failure | tee "$log"
+total=$(ctest --test-dir "$cov" -N -L shared | sed -n 's/^Total Tests: //p')
+skipped=$(grep -c '(Skipped)' "$log" || true)
+if [ "$total" -lt 1 ] || [ "$skipped" -ne "$total" ]; then
+  echo "noshared: $skipped of $total tests labelled 'shared' skipped without the shared folder; all must" >&2
+  exit 1
+fi
+echo "noshared: all $total tests that read the shared folder skipped without it"
+restore_shared
+trap print_stage_times EXIT
+end_stage noshared
 
-ctest --test-dir "$build" -LE slow -j "$(nproc)" --output-on-failure --timeout 1200
+echo "== line coverage of lib/ (full table: $cov/coverage.txt) =="
+gcovr --root . --filter 'lib/' --print-summary -o "$cov/coverage.txt" "$cov"
+end_stage coverage-report
 
-echo "== line coverage of lib/ (full table: $build/coverage.txt) =="
-gcovr --root . --filter 'lib/' --print-summary -o "$build/coverage.txt" "$build"
+# --- verify: the verification studies, optimized ------------------------------------------------
+ver=build/ci-verification
+cmake --preset release -B "$ver" -DWINGBEAT_WERROR=ON -DWINGBEAT_BUILD_BENCHMARKS=OFF \
+  -DWINGBEAT_SHARED_DIR="$shared" >/dev/null
+cmake --build "$ver" -j "$jobs" --target taylor_green poiseuille thin_wing rigid_body wingbeat_json_check
+end_stage verify-build
+ctest --test-dir "$ver" -L verification -LE slow -j "$jobs" --output-on-failure --timeout 1200
+end_stage verify-tests

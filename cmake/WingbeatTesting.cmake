@@ -11,10 +11,27 @@ function(wingbeat_mpi_command out ranks)
       ${MPIEXEC_PREFLAGS} ${ARGN} PARENT_SCOPE)
 endfunction()
 
-# wingbeat_add_gtest(NAME <name> SOURCES ... LIBS ... [MPI] [LABELS ...])
-# Builds a GoogleTest program; MPI ones are registered as <name>_np1 and <name>_np2.
+# Exit code of a test that found its data absent (a GoogleTest program whose every test skipped,
+# or a script): CTest shows it as skipped.
+set(WINGBEAT_SKIP_CODE 77)
+
+# wingbeat_add_shared_test(<test>...): marks tests that read the shared folder (FLUSI's files and
+# references, WINGBEAT_SHARED_DIR): label `shared`, the folder in their environment, skip on 77.
+# ci/test.sh reconfigures with a missing folder and runs `ctest -L shared` to see them skip.
+function(wingbeat_add_shared_test)
+  foreach(t ${ARGN})
+    set_property(TEST ${t} APPEND PROPERTY LABELS shared)
+    set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "WINGBEAT_SHARED_DIR=${WINGBEAT_SHARED_DIR}")
+    set_property(TEST ${t} PROPERTY SKIP_RETURN_CODE ${WINGBEAT_SKIP_CODE})
+  endforeach()
+endfunction()
+
+# wingbeat_add_gtest(NAME <name> SOURCES ... LIBS ... [MPI] [LABELS ...] [SHARED_FILTER <gtest filter>])
+# Builds a GoogleTest program; MPI ones are registered as <name>_np1 and <name>_np2. With
+# SHARED_FILTER (non-MPI only), the tests it matches read the shared folder and are registered
+# apart, as <name>_shared, so that they can show as skipped while the rest run.
 function(wingbeat_add_gtest)
-  cmake_parse_arguments(T "MPI" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "MPI" "NAME;SHARED_FILTER" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} wingbeat_test_main GTest::gtest wingbeat_warnings)
   if(T_MPI)
@@ -25,6 +42,12 @@ function(wingbeat_add_gtest)
         LABELS "unit;mpi;${T_LABELS}" PROCESSORS ${ranks}
         ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
     endforeach()
+  elseif(T_SHARED_FILTER)
+    add_test(NAME ${T_NAME} COMMAND ${T_NAME} --gtest_filter=-${T_SHARED_FILTER})
+    add_test(NAME ${T_NAME}_shared COMMAND ${T_NAME} --gtest_filter=${T_SHARED_FILTER})
+    set_tests_properties(${T_NAME} ${T_NAME}_shared PROPERTIES LABELS "unit;${T_LABELS}"
+      ENVIRONMENT "OMP_NUM_THREADS=1")
+    wingbeat_add_shared_test(${T_NAME}_shared)
   else()
     add_test(NAME ${T_NAME} COMMAND ${T_NAME})
     set_tests_properties(${T_NAME} PROPERTIES LABELS "unit;${T_LABELS}"

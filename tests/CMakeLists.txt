@@ -3,6 +3,8 @@
 add_library(wingbeat_test_main STATIC support/mpi_gtest_main.cpp)
 target_link_libraries(wingbeat_test_main PUBLIC wingbeat::fft GTest::gtest PRIVATE wingbeat_warnings)
 target_include_directories(wingbeat_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+# shared_data.hpp's fallback when run by hand; CTest passes WINGBEAT_SHARED_DIR at run time instead.
+target_compile_definitions(wingbeat_test_main PUBLIC WINGBEAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 wingbeat_add_gtest(NAME test_time SOURCES unit/test_time.cpp LIBS wingbeat::time)
 wingbeat_add_gtest(NAME test_grid_fft MPI SOURCES unit/test_grid.cpp unit/test_fft.cpp
@@ -14,8 +16,8 @@ wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wing
 wingbeat_add_gtest(NAME test_insect SOURCES unit/test_insect.cpp LIBS wingbeat::insect)
 wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp LIBS wingbeat::io)
 wingbeat_add_gtest(NAME test_post SOURCES unit/test_post.cpp LIBS wingbeat::post)
-wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wingbeat::io)
-target_compile_definitions(test_parameters PRIVATE WINGBEAT_SHARED_DIR="${WINGBEAT_SHARED_DIR}")
+wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wingbeat::io
+                   SHARED_FILTER "FlusiFiles.*")
 
 # Tests of the wingbeat program itself (label app): restart, outputs, stopping, bad input.
 set(WINGBEAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and h5py (Debian's)")
@@ -43,28 +45,30 @@ set_tests_properties(app_docs_schema PROPERTIES LABELS "app")
 # FLUSI regression (label regression): reads FLUSI's references in ../shared in place.
 add_executable(test_flusi_regression regression/test_flusi_kinematics.cpp)
 target_link_libraries(test_flusi_regression PRIVATE wingbeat::io wingbeat::post wingbeat_test_main GTest::gtest wingbeat_warnings)
-target_compile_definitions(test_flusi_regression PRIVATE WINGBEAT_SHARED_DIR="${WINGBEAT_SHARED_DIR}")
 add_test(NAME test_flusi_regression COMMAND test_flusi_regression)
 set_tests_properties(test_flusi_regression PROPERTIES LABELS "regression" ENVIRONMENT "OMP_NUM_THREADS=1")
+wingbeat_add_shared_test(test_flusi_regression)
 add_executable(test_flusi_mask regression/test_flusi_mask.cpp)
 target_link_libraries(test_flusi_mask PRIVATE wingbeat::io wingbeat_test_main GTest::gtest wingbeat_warnings)
-target_compile_definitions(test_flusi_mask PRIVATE WINGBEAT_SHARED_DIR="${WINGBEAT_SHARED_DIR}")
 foreach(ranks 1 2)
   wingbeat_mpi_command(cmd ${ranks} $<TARGET_FILE:test_flusi_mask>)
   add_test(NAME test_flusi_mask_np${ranks} COMMAND ${cmd})
   set_tests_properties(test_flusi_mask_np${ranks} PROPERTIES LABELS "regression;mpi" PROCESSORS ${ranks}
     ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+  wingbeat_add_shared_test(test_flusi_mask_np${ranks})
 endforeach()
 foreach(ranks 1 2)
   add_test(NAME app_flow_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/flow_test.sh
            $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} ${WINGBEAT_SHARED_DIR}
            ${CMAKE_BINARY_DIR}/flusi_flow_regression_np${ranks}.json)
   set_tests_properties(app_flow_flusi_np${ranks} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}
-    SKIP_RETURN_CODE 77 ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+    ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+  wingbeat_add_shared_test(app_flow_flusi_np${ranks})
 endforeach()
 foreach(ranks 1 2)
   add_test(NAME app_dry_run_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/dry_run_test.sh
            $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} ${WINGBEAT_SHARED_DIR})
   set_tests_properties(app_dry_run_flusi_np${ranks} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}
-    SKIP_RETURN_CODE 77 ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+    ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+  wingbeat_add_shared_test(app_dry_run_flusi_np${ranks})
 endforeach()

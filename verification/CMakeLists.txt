@@ -6,6 +6,9 @@ target_link_libraries(wingbeat_json_check PRIVATE wingbeat_warnings)
 
 add_executable(taylor_green taylor_green/taylor_green.cpp)
 target_link_libraries(taylor_green PRIVATE wingbeat::all wingbeat_warnings)
+# The project's own copy of the published reference rows (not ../shared): a clone runs it alone.
+set(WINGBEAT_TGV_REFERENCE ${CMAKE_CURRENT_SOURCE_DIR}/reference/taylor_green_re1600.csv)
+target_compile_definitions(taylor_green PRIVATE WINGBEAT_TGV_REFERENCE="${WINGBEAT_TGV_REFERENCE}")
 
 wingbeat_add_verification(NAME taylor_green_tg2d TARGET taylor_green RANKS 2 ARGS --case tg2d
   CHECKS "tg2d_max_rel_error<=1e-12" "tg2d_max_rel_error_np1<=1e-12" "tg2d_max_rel_error_np2<=1e-12")
@@ -19,7 +22,7 @@ wingbeat_add_verification(NAME taylor_green_ranks TARGET taylor_green RANKS 2 AR
 # with the grid, and the resolved early phase (t = 5) instead of a band widened to pass.
 wingbeat_add_verification(NAME taylor_green_tgv1600 TARGET taylor_green RANKS 2 TIMEOUT 900
   ARGS --case tgv1600 --n 64,128
-       --reference ${WINGBEAT_SHARED_DIR}/data/reference/tgv_re1600_512.csv
+       --reference ${WINGBEAT_TGV_REFERENCE}
   CHECKS "tgv1600_128_peak_eps=0.012858+-0.000386" "tgv1600_peak_t_error_ratio<=0.5"
          "tgv1600_128_eps_relerr_t5<=0.01")
 

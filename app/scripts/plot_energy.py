@@ -40,12 +40,9 @@ ax_e.set_ylabel("E = ½⟨|u|²⟩")
 ax_e.set_title("kinetic energy")
 ax_d.plot(t, diss, label="2ν Σ|k|²E_k (energy.t)")
 ax_d.plot(t[1:-1], -(energy[2:] - energy[:-2]) / (t[2:] - t[:-2]), "--", label="−dE/dt")
-if len(sys.argv) > 3:
-    try:
-        ref = np.loadtxt(sys.argv[3], delimiter=",", comments="#", skiprows=5)
-        ax_d.plot(ref[:, 0], ref[:, 2], "ko", label="512³ reference (TGV Re=1600)")
-    except OSError:
-        pass
+if len(sys.argv) > 3:  # e.g. verification/reference/taylor_green_re1600.csv; a bad path is an error
+    ref = np.genfromtxt([r for r in open(sys.argv[3]) if r.strip() and r[0] != "#"], delimiter=",", names=True)
+    ax_d.plot(ref["t"], ref["eps"], "ko", label="512³ reference (TGV Re=1600)")
 ax_d.set_xlim(0, t[-1] * 1.02)
 ax_d.set_xlabel("t")
 ax_d.set_ylabel("ε")

@@ -23,6 +23,7 @@
 #include "io/ini_file.hpp"
 #include "io/kinematics_file.hpp"
 #include "post/cycle_average.hpp"
+#include "shared_data.hpp"
 
 using namespace wingbeat;
 namespace fs = std::filesystem;
@@ -58,7 +59,7 @@ double state_time(const std::vector<std::vector<double>>& dt_rows, double label)
 }  // namespace
 
 TEST(FlusiRegression, WingKinematicsMatchFlusisKinematicsT) {
-  const fs::path root = fs::path(WINGBEAT_SHARED_DIR) / "data" / "bumblebee" / "flusi_tests";
+  const fs::path root = test::shared_dir() / "data" / "bumblebee" / "flusi_tests";
   if (!fs::exists(root)) GTEST_SKIP() << "no " << root << ": shared data absent, FLUSI regression skipped";
   const double deg = std::numbers::pi / 180.0;
   int cases = 0;

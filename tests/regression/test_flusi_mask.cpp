@@ -26,6 +26,7 @@
 #include "io/ini_file.hpp"
 #include "io/kinematics_file.hpp"
 #include "penalization/mask_store.hpp"
+#include "shared_data.hpp"
 
 using namespace wingbeat;
 namespace fs = std::filesystem;
@@ -73,7 +74,7 @@ std::array<double, 5> key_values(const grid::Grid& g, const std::vector<double>&
 }  // namespace
 
 TEST(FlusiRegression, BumblebeeMaskAndSolidVelocityMatchFlusisKeyValues) {
-  const fs::path dir = fs::path(WINGBEAT_SHARED_DIR) / "data" / "bumblebee" / "flusi_tests" / "insects_mask_BB_tethered";
+  const fs::path dir = test::shared_dir() / "data" / "bumblebee" / "flusi_tests" / "insects_mask_BB_tethered";
   if (!fs::exists(dir)) GTEST_SKIP() << "no " << dir << ": shared data absent, FLUSI regression skipped";
   const io::IniFile ini = io::IniFile::read((dir / "insect_test.ini").string());
   const double deg = std::numbers::pi / 180.0;

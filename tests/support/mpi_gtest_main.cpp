@@ -1,5 +1,6 @@
 // GoogleTest entry point for MPI programs: all ranks run every test; only rank 0 prints,
-// and the exit code is failure if any rank failed.
+// and the exit code is failure if any rank failed. A program whose every test skipped (the data
+// in ../shared absent) exits 77, which CTest reports as skipped (SKIP_RETURN_CODE), not passed.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -16,5 +17,8 @@ int main(int argc, char** argv) {
   }
   int failed = RUN_ALL_TESTS() != 0 ? 1 : 0;
   MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  return failed;
+  const auto& unit = *::testing::UnitTest::GetInstance();
+  const bool all_skipped = unit.test_to_run_count() > 0 && unit.skipped_test_count() == unit.test_to_run_count();
+  constexpr int skipped_exit_code = 77;
+  return failed != 0 ? 1 : (all_skipped ? skipped_exit_code : 0);
 }

@@ -8,6 +8,7 @@
 #include "io/parameters.hpp"
 #include "io/run_config.hpp"
 #include "io/schema.hpp"
+#include "shared_data.hpp"
 
 using namespace wingbeat::io;
 
@@ -124,7 +125,7 @@ TEST(Schema, EverySupportedKeyHasADocAndAValidDefault) {
 
 // FLUSI's own files must read unchanged (ECOSYSTEM.md §1). They live in ../shared, read in place.
 TEST(FlusiFiles, EveryIniUnderSharedBumblebeeParses) {
-  const std::filesystem::path root = std::filesystem::path(WINGBEAT_SHARED_DIR) / "data" / "bumblebee";
+  const std::filesystem::path root = wingbeat::test::shared_dir() / "data" / "bumblebee";
   if (!std::filesystem::exists(root)) GTEST_SKIP() << "no " << root << ": shared data absent, test skipped";
   int files = 0, parameter_files = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {

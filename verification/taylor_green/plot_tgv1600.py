@@ -17,11 +17,9 @@ for run in runs:
     label = run.rsplit("_", 1)[-1].removesuffix(".t") + "³"
     line, = ax.plot(t, eps, label=f"{label}: −dE/dt")
     ax.plot(t, eps_z, "--", color=line.get_color(), label=f"{label}: 2νZ")
-try:
-    ref = np.loadtxt(reference, delimiter=",", comments="#", skiprows=5)
-    ax.plot(ref[:, 0], ref[:, 2], "ko", label="512³ reference")
-except OSError:
-    pass
+# The project's own reference rows: '#' comments, then the header t,E,eps,Z.
+ref = np.genfromtxt([r for r in open(reference) if r.strip() and r[0] != "#"], delimiter=",", names=True)
+ax.plot(ref["t"], ref["eps"], "ko", label="512³ reference")
 ax.set_xlim(0, max(np.loadtxt(r, comments="%")[-1, 0] for r in runs) + 0.5)
 ax.set_xlabel("t")
 ax.set_ylabel("ε")

@@ -4,6 +4,7 @@
 //   tgv1600  3-D TGV Re = 1600 at the requested sizes: ε(t) against the 512³ reference
 //   ranks    20 steps at 32³ on 1 rank and on all ranks: the difference
 // Usage: taylor_green --case NAME [--n 64,128] [--cfl 0.25] [--reference CSV] [--json FILE]
+// (--reference defaults to the project's verification/reference/taylor_green_re1600.csv)
 #include <mpi.h>
 
 #include <algorithm>
@@ -113,17 +114,34 @@ struct ReferenceRow {
   double t, E, eps, Z;
 };
 
+/// The reference rows (verification/reference/taylor_green_re1600.csv: "t,E,eps,Z" after '#'
+/// comments). A missing, unreadable or short file is an error, never a comparison skipped.
 std::vector<ReferenceRow> read_reference(const std::string& file) {
   std::vector<ReferenceRow> rows;
   std::ifstream in(file);
+  if (!in) throw std::runtime_error("tgv1600: cannot read the reference file '" + file + "'");
   std::string line;
+  int number = 0;
+  bool header = false;
   while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 't') continue;
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {  // the column names, checked so that a reordered file cannot be misread
+      if (line != "t,E,eps,Z")
+        throw std::runtime_error(file + ":" + std::to_string(number) + ": expected the header 't,E,eps,Z', found '" +
+                                 line + "'");
+      header = true;
+      continue;
+    }
     std::replace(line.begin(), line.end(), ',', ' ');
     std::istringstream ss(line);
     ReferenceRow r{};
-    if (ss >> r.t >> r.E >> r.eps >> r.Z) rows.push_back(r);
+    if (!(ss >> r.t >> r.E >> r.eps >> r.Z) || !std::isfinite(r.t) || !std::isfinite(r.eps) || r.eps <= 0)
+      throw std::runtime_error(file + ":" + std::to_string(number) + ": expected four finite numbers t,E,eps,Z "
+                               "with eps > 0");
+    rows.push_back(r);
   }
+  if (rows.size() < 2) throw std::runtime_error(file + ": fewer than two reference rows");
   return rows;
 }
 
@@ -149,19 +167,13 @@ std::pair<double, double> peak(const std::vector<double>& t, const std::vector<d
   return {tp, y1 + a * (tp - x1) * (tp - x1) + (b + 2 * a * x1) * (tp - x1)};
 }
 
-void run_tgv1600(Summary& s, const std::vector<int>& sizes, const std::string& reference_file,
+void run_tgv1600(Summary& s, const std::vector<int>& sizes, const std::vector<ReferenceRow>& reference,
                  double cfl) {
   const double nu = 1.0 / 1600.0, tmax = 10.0;
-  const auto reference = read_reference(reference_file);
-  if (reference.empty())
-    say("  tgv1600: reference '%s' not found: skipping the comparison at fixed times (peak keys "
-        "are still measured)\n", reference_file.c_str());
   // Peak time of the reference: its row of largest ε (8.97 in the 512³ file).
-  double t_ref_peak = NAN;
-  if (!reference.empty())
-    t_ref_peak = std::max_element(reference.begin(), reference.end(), [](auto& a, auto& b) {
-                   return a.eps < b.eps;
-                 })->t;
+  const double t_ref_peak = std::max_element(reference.begin(), reference.end(), [](auto& a, auto& b) {
+                              return a.eps < b.eps;
+                            })->t;
   std::vector<double> peak_time_errors;
   for (int n : sizes) {
     grid::Grid g(cube(n), MPI_COMM_WORLD);
@@ -218,7 +230,7 @@ void run_tgv1600(Summary& s, const std::vector<int>& sizes, const std::string& r
     }
   }
   // Does the peak time converge towards the reference as the grid is refined?
-  if (peak_time_errors.size() >= 2 && std::isfinite(t_ref_peak))
+  if (peak_time_errors.size() >= 2)
     s.add("tgv1600_peak_t_error_ratio", peak_time_errors.back() / peak_time_errors.front(),
           "|t_peak - t_ref| finest / coarsest grid; < 1 when converging");
 }
@@ -270,7 +282,7 @@ std::vector<int> parse_sizes(const std::string& text) {
 
 int main(int argc, char** argv) {
   fft::Runtime runtime(&argc, &argv);
-  std::string which = "all", json, reference = "../shared/data/reference/tgv_re1600_512.csv";
+  std::string which = "all", json, reference = WINGBEAT_TGV_REFERENCE;
   std::vector<int> sizes{64, 128};
   double cfl = 0.25;
   for (int i = 1; i < argc; ++i) {
@@ -294,7 +306,16 @@ int main(int argc, char** argv) {
   const bool all = which == "all";
   if (all || which == "tg2d") run_tg2d(summary);
   if (all || which == "ab2") run_ab2(summary);
-  if (all || which == "tgv1600") run_tgv1600(summary, sizes, reference, cfl);
+  if (all || which == "tgv1600") {
+    std::vector<ReferenceRow> rows;
+    try {  // before any run: a bad reference must not cost minutes of solver time first
+      rows = read_reference(reference);
+    } catch (const std::runtime_error& e) {
+      say("%s\n", e.what());
+      return 2;
+    }
+    run_tgv1600(summary, sizes, rows, cfl);
+  }
   if (all || which == "ranks") run_ranks(summary);
   if (world_rank() == 0) {
     summary.print();
