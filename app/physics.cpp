@@ -31,18 +31,11 @@ Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Tran
       ip.wing_thickness = p.wing_thickness_in_dx ? p.wing_thickness_value * g.spacing(grid::Y) : p.wing_thickness_value;
       ip.smooth = std::max({g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)});  // FLUSI: 1.0 max(dx)
       physics.insect = std::make_unique<insect::Insect>(ip, std::array<double, 3>{g.length(grid::X), g.length(grid::Y), g.length(grid::Z)});
-      // The insect's box: hinge + span around the body, plus the smoothing margin.
-      const double reach = std::max(0.9, std::max(ip.pivot_left.norm(), ip.pivot_right.norm()) + 1.01) +
-                           physics.insect->safety() + 2.0 * ip.smooth;
-      std::array<int, 3> start{}, extent{};
-      for (int a = 0; a < 3; ++a) {
-        const double d = g.spacing(grid::Axis(a));
-        start[a] = static_cast<int>(std::floor((ip.centre[a] - reach) / d));
-        extent[a] = static_cast<int>(std::ceil(2.0 * reach / d)) + 2;
-      }
-      auto& region = physics.mask->add_region("insect", start, extent);
+      const std::array<double, 3> spacing{g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)};
+      const auto box = physics.insect->index_box(spacing);
+      auto& region = physics.mask->add_region("insect", box[0], box[1]);
       auto it = std::make_unique<insect::InsectTerm>(*physics.insect, region, penalization, p.wing_inertia,
-                                                     p.body_redraw);
+                                                     p.body_redraw, p.free_flight, spacing);
       physics.insect_term = it.get();
       ns.add_term(std::move(it));
     }

@@ -92,17 +92,12 @@ int run(const RunOptions& o) {
     ns.set_velocity(std::move(u));
   } else {
     resumed = io::read_checkpoint(restart, ns);
-    // The penalization's backward differences (unsteady corrections) continue from the
-    // checkpoint's history; the fluid does not depend on them, a free-flying body will.
-    if (physics.penalization) {
-      const auto h = resumed.layers.find("penalization");
-      if (h == resumed.layers.end())
-        throw io::InputError(restart + ": no layers/penalization (a checkpoint of a run without solids?)");
-      try {
-        physics.penalization->restore_history(h->second);
-      } catch (const std::invalid_argument& e) {
-        throw io::InputError(restart + ": layers/penalization: " + e.what());
-      }
+    // Every term with state of its own (the penalization's backward differences, a free
+    // body's STATE and history) continues from the checkpoint's layers.
+    try {
+      ns.restore_term_states(resumed.layers);
+    } catch (const std::invalid_argument& e) {
+      throw io::InputError(restart + ": " + e.what());
     }
     say("restarting from " + restart + " at step " + std::to_string(ns.step_count()) + ", t = " +
         std::to_string(ns.time()));
@@ -163,16 +158,17 @@ int run(const RunOptions& o) {
     const bool by_time = due(ns.time(), s.next_series, c.saving.tintegral);
     const bool by_steps = !at_start && ns.step_count() % c.saving.itdrag == 0;
     const bool snapshot = ns.time() >= c.saving.tsave_first && due(ns.time(), s.next_snapshot, c.saving.tsave);
-    if (by_time || by_steps || snapshot) {
+    // FLUSI's AB2_rigid_solid integrates the loads for the body every step and writes them
+    // (forces*.t, rigidsolidsolver.t) every step; the other series keep their interval.
+    const bool loads = by_time || by_steps || c.physics.free_flight.has_value();
+    if (loads || snapshot) {
       const double tp = MPI_Wtime();
       ns.prepare_rhs();
       prepared_seconds = MPI_Wtime() - tp;
     }
     const double t1 = MPI_Wtime();
-    if (by_time || by_steps) {
-      out.write_series(ns, last, last_step_seconds);
-      out.write_loads();  // nothing without solids
-    }
+    if (by_time || by_steps) out.write_series(ns, last, last_step_seconds);
+    if (loads) out.write_loads();  // nothing without solids
     while (due(ns.time(), s.next_series, c.saving.tintegral)) s.next_series += c.saving.tintegral;
     if (snapshot) {
       out.write_snapshot(ns);

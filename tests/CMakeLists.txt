@@ -22,7 +22,7 @@ wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wi
 # Tests of the wingbeat program itself (label app): restart, outputs, stopping, bad input.
 set(WINGBEAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and h5py (Debian's)")
 foreach(ranks 1 2)
-  foreach(script restart fields stop penalization)
+  foreach(script restart fields stop penalization free_fall)
     set(args $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE})
     if(NOT script STREQUAL "stop")
       list(APPEND args ${WINGBEAT_PYTHON})
@@ -64,6 +64,14 @@ foreach(ranks 1 2)
   set_tests_properties(app_flow_flusi_np${ranks} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}
     ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
   wingbeat_add_shared_test(app_flow_flusi_np${ranks})
+endforeach()
+foreach(ranks 1 2)
+  add_test(NAME app_freeflight_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/freeflight_test.sh
+           $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} ${WINGBEAT_SHARED_DIR}
+           ${CMAKE_BINARY_DIR}/flusi_freeflight_regression_np${ranks}.json)
+  set_tests_properties(app_freeflight_flusi_np${ranks} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}
+    ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+  wingbeat_add_shared_test(app_freeflight_flusi_np${ranks})
 endforeach()
 foreach(ranks 1 2)
   add_test(NAME app_dry_run_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/dry_run_test.sh

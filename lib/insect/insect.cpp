@@ -1,17 +1,47 @@
 #include "insect/insect.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include "insect/body_shapes.hpp"
 #include "penalization/smooth_step.hpp"
 
 namespace wingbeat::insect {
 
-Insect::Insect(const InsectParameters& p, std::array<double, 3> box) : p_(p), box_(box) {}
+Insect::Insect(const InsectParameters& p, std::array<double, 3> box) : p_(p), box_(box) {
+  pose_.centre = p.centre;
+  pose_.body = rigidbody::global_to_body(p.attitude);
+}
+
+Vec3 Insect::hinge(Side side) const {
+  return pose_.centre + pose_.body.transpose() * (side == Side::left ? p_.pivot_left : p_.pivot_right);
+}
+
+double Insect::reach() const {
+  const double margin = safety() + 2.0 * p_.smooth;
+  double body = 0.0;
+  if (p_.shape == BodyShape::bumblebee) body = 0.9;  // BB1: the trunk, head and legs lie within 0.9 R of x_c
+  if (p_.shape == BodyShape::coin) body = std::hypot(0.5, 0.5, p_.wing_thickness);  // the pre-test's box
+  double wings = 0.0;
+  if (p_.left_wing) wings = std::max(wings, p_.pivot_left.norm() + 1.01);  // span 1 R beyond the hinge
+  if (p_.right_wing) wings = std::max(wings, p_.pivot_right.norm() + 1.01);
+  return std::max(body, wings) + margin;
+}
+
+std::array<std::array<int, 3>, 2> Insect::index_box(const std::array<double, 3>& spacing) const {
+  const double r = reach();
+  std::array<std::array<int, 3>, 2> box{};
+  for (int a = 0; a < 3; ++a) {
+    box[0][a] = static_cast<int>(std::floor((pose_.centre[a] - r) / spacing[a]));
+    box[1][a] = static_cast<int>(std::ceil(2.0 * r / spacing[a])) + 2;
+  }
+  return box;
+}
 
 InsectState Insect::state(double t) const {
   InsectState s;
-  s.body = rigidbody::global_to_body(p_.attitude);
+  s.body = pose_.body;
   const FourierKinematics* k[2] = {&p_.left, &p_.right};
   const Side sides[2] = {Side::left, Side::right};
   for (int w = 0; w < 2; ++w) {
@@ -23,18 +53,28 @@ InsectState Insect::state(double t) const {
 }
 
 Vec3 Insect::relative(double x, double y, double z) const {
-  Vec3 r{x - p_.centre[0], y - p_.centre[1], z - p_.centre[2]};
+  const Vec3& c = pose_.centre;
+  Vec3 r{x - c[0], y - c[1], z - c[2]};
   if (p_.periodic)
-    for (int a = 0; a < 3; ++a) r[a] = penal::periodic_offset(r[a] + p_.centre[a], p_.centre[a], box_[a]);
+    for (int a = 0; a < 3; ++a) r[a] = penal::periodic_offset(r[a] + c[a], c[a], box_[a]);
   return r;
 }
 
 void Insect::draw_body(penal::MaskRegion& region) const {
-  if (!p_.body) return;
-  const Mat3 body = rigidbody::global_to_body(p_.attitude);
+  if (p_.shape == BodyShape::none) return;
+  const Mat3& body = pose_.body;
+  const Mat3 to_global = body.transpose();
   const double h = p_.smooth, safety = this->safety();
   region.draw([&](double x, double y, double z) {
-    return penal::SolidPoint{bumblebee_body(body * relative(x, y, z), h, safety, p_.details), {0, 0, 0}, 1};
+    const Vec3 xb = body * relative(x, y, z);
+    penal::SolidPoint out{p_.shape == BodyShape::coin ? coin_body(xb, p_.wing_thickness, h, safety)
+                                                      : bumblebee_body(xb, h, safety, p_.details),
+                          {0, 0, 0}, 1};
+    if (pose_.moving && out.chi > 0.0) {  // u_s = M^T (Ω_b × x_b) + v_c (FLUSI's draw_insect_body)
+      const Vec3 us = to_global * pose_.omega.cross(xb) + pose_.velocity;
+      out.us = {us[0], us[1], us[2]};
+    }
+    return out;
   });
 }
 
@@ -52,7 +92,7 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
     const Vec3 lo_w{wing_extent().x_min - safety, wing_extent().y_min - safety, -half - safety};
     const Vec3 hi_w{wing_extent().x_max + safety, wing_extent().y_max + safety, half + safety};
     const Mat3 wing_to_global = body_to_global * s.wing[w].transpose();
-    const Vec3 hinge = p_.centre + body_to_global * pivots[w];
+    const Vec3 hinge = pose_.centre + body_to_global * pivots[w];
     std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
     for (int corner = 0; corner < 8; ++corner) {
       const Vec3 xw{corner & 1 ? hi_w[0] : lo_w[0], corner & 2 ? hi_w[1] : lo_w[1], corner & 4 ? hi_w[2] : lo_w[2]};
@@ -69,7 +109,10 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
                            (2.0 * std::numbers::pi);
       const double R = std::hypot(xw[0] - outline.xc, xw[1] - outline.yc);
       out.chi = penal::smooth_step(R, outline.radius(theta), h) * penal::smooth_step(std::abs(xw[2]), half, h);
-      const Vec3 us = body_to_global * (s.wing[w].transpose() * s.omega_wing[w].cross(xw));  // ω × x_w
+      // v_b = M_wing^T (ω_w × x_w), plus the body's motion M_body v_c + Ω_b × x_b (FLUSI's order)
+      Vec3 vb = s.wing[w].transpose() * s.omega_wing[w].cross(xw);
+      if (pose_.moving) vb += s.body * pose_.velocity + pose_.omega.cross(s.body * relative(x, y, z));
+      const Vec3 us = body_to_global * vb;
       out.us = {us[0], us[1], us[2]};
       return out;
     }, true, lo, hi);

@@ -14,6 +14,10 @@
 
 namespace wingbeat::insect {
 
+/// The body's shape (FLUSI's BodyType): the bumblebee (BB1), FLUSI's coin (a flat disc of
+/// diameter 1 and thickness WingThickness about z_b, MODEL.md §1.4), or none (wings only).
+enum class BodyShape { bumblebee, coin, none };
+
 struct InsectParameters {
   Vec3 centre{0, 0, 0};                  ///< body centre x_c (global)
   rigidbody::YawPitchRoll attitude;      ///< radians
@@ -22,10 +26,19 @@ struct InsectParameters {
   double wing_thickness = 0.0;           ///< absolute (FLUSI default 4 dx)
   double smooth = 0.0;                   ///< smooth-step half-width h (FLUSI: max spacing)
   BodyDetails details = BodyDetails::all;
-  bool body = true;                      ///< false: wings only (FLUSI's BodyType=nobody)
+  BodyShape shape = BodyShape::bumblebee;
   bool left_wing = true, right_wing = true;
   bool periodic = false;                 ///< periodize x − x_c into [−L/2, L/2)
   FourierKinematics left, right;
+};
+
+/// Where the body is and how it moves (its centre x_c is also the moments' centre).
+struct BodyPose {
+  Vec3 centre{0, 0, 0};
+  Mat3 body = Mat3::Identity();  ///< global -> body
+  Vec3 velocity{0, 0, 0};        ///< of the centre, global frame
+  Vec3 omega{0, 0, 0};           ///< body angular velocity, body frame
+  bool moving = false;           ///< false: u_s = 0 on the body (tethered)
 };
 
 /// Frames and angular velocities of the insect at one time.
@@ -38,8 +51,13 @@ struct InsectState {
 
 class Insect {
  public:
+  /// Starts at the parameters' tethered pose (centre, attitude, at rest).
   Insect(const InsectParameters& p, std::array<double, 3> box);
 
+  void set_pose(const BodyPose& pose) { pose_ = pose; }
+  const BodyPose& pose() const { return pose_; }
+  /// The wing hinges in global coordinates, at the current pose.
+  Vec3 hinge(Side side) const;
   InsectState state(double t) const;
   /// Clears the region, then draws body and wings at time t.
   void draw(penal::MaskRegion& region, double t) const;
@@ -54,12 +72,18 @@ class Insect {
   const InsectParameters& parameters() const { return p_; }
   /// FLUSI's pre-test margin: 3.5 h.
   double safety() const { return 3.5 * p_.smooth; }
+  /// Radius about the centre of a ball holding everything the insect draws (body, wings at
+  /// any angle, smoothing margins): the size of its mask region.
+  double reach() const;
+  /// The grid-index box of that ball about the current centre: {start, extent} per axis.
+  std::array<std::array<int, 3>, 2> index_box(const std::array<double, 3>& spacing) const;
 
  private:
   Vec3 relative(double x, double y, double z) const;  // x − x_c, periodized if asked
 
   InsectParameters p_;
   std::array<double, 3> box_;
+  BodyPose pose_;
 };
 
 }  // namespace wingbeat::insect

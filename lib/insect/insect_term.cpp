@@ -1,44 +1,115 @@
 #include "insect/insect_term.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <numbers>
+#include <stdexcept>
+
+#include "insect/bee_units.hpp"
 
 namespace wingbeat::insect {
 
-InsectTerm::InsectTerm(const Insect& insect, penal::MaskRegion& region, penal::Penalization& penalization,
-                       WingInertia inertia, BodyRedraw redraw)
-    : insect_(insect), region_(region), penalization_(penalization), inertia_(inertia), redraw_(redraw) {
-  // The tethered body does not move: draw it once and keep it.
-  region_.clear();
-  insect_.draw_body(region_);
-  body_chi_.resize(region_.size());
-  body_colour_.resize(region_.size());
-  for (std::size_t k = 0; k < region_.size(); ++k) body_chi_[k] = region_.chi(k), body_colour_[k] = region_.colour(k);
-  penalization_.set_centre({insect.parameters().centre[0], insect.parameters().centre[1], insect.parameters().centre[2]});
+InsectTerm::InsectTerm(Insect& insect, penal::MaskRegion& region, penal::Penalization& penalization,
+                       WingInertia inertia, BodyRedraw redraw, std::optional<FreeFlightParameters> free,
+                       std::array<double, 3> spacing)
+    : insect_(insect), region_(region), penalization_(penalization), inertia_(inertia), redraw_(redraw),
+      spacing_(spacing) {
+  if (free) {
+    body_.emplace(free->body, free->initial);
+    fluid_loads_ = free->fluid_loads;
+  } else {
+    // The tethered body does not move: draw it once and keep it.
+    region_.clear();
+    insect_.draw_body(region_);
+    body_chi_.resize(region_.size());
+    body_colour_.resize(region_.size());
+    for (std::size_t k = 0; k < region_.size(); ++k) body_chi_[k] = region_.chi(k), body_colour_[k] = region_.colour(k);
+  }
   before_rhs(0.0);
 }
 
 std::string InsectTerm::name() const {
-  char b[160];
-  std::snprintf(b, sizeof b, "insect: bumblebee, tethered, %zu mask points on this rank, wing thickness %.4g",
-                region_.size(), insect_.parameters().wing_thickness);
+  char b[200];
+  const auto& p = insect_.parameters();
+  const char* shape = p.shape == BodyShape::coin ? "coin" : p.shape == BodyShape::none ? "wings only" : "bumblebee";
+  if (body_)
+    std::snprintf(b, sizeof b, "insect: %s, free flight (mass %.6g, inertia roll/pitch/yaw %.6g %.6g %.6g, "
+                  "gravity %.6g%s), %zu mask points on this rank", shape, body_->parameters().mass,
+                  body_->parameters().inertia[0], body_->parameters().inertia[1], body_->parameters().inertia[2],
+                  body_->parameters().gravity, fluid_loads_ ? "" : ", fluid loads OFF", region_.size());
+  else
+    std::snprintf(b, sizeof b, "insect: %s, tethered, %zu mask points on this rank, wing thickness %.4g", shape,
+                  region_.size(), p.wing_thickness);
   return b;
+}
+
+void InsectTerm::draw_free(double t) {
+  const rigidbody::State& s = body_->state();
+  BodyPose pose;
+  pose.centre = {s[rigidbody::X], s[rigidbody::X + 1], s[rigidbody::X + 2]};
+  pose.body = rigidbody::global_to_body(rigidbody::attitude(s));
+  pose.velocity = {s[rigidbody::VX], s[rigidbody::VX + 1], s[rigidbody::VX + 2]};
+  pose.omega = {s[rigidbody::OMEGA_X], s[rigidbody::OMEGA_X + 1], s[rigidbody::OMEGA_X + 2]};
+  pose.moving = true;
+  insect_.set_pose(pose);
+  region_.move_to(insect_.index_box(spacing_)[0]);
+  insect_.draw(region_, t);
 }
 
 void InsectTerm::before_rhs(double t) {
   if (t == drawn_at_) return;
-  if (redraw_ == BodyRedraw::keep) {
+  if (body_) {
+    draw_free(t);
+  } else if (redraw_ == BodyRedraw::keep) {
     for (std::size_t k = 0; k < region_.size(); ++k) region_.set_point(k, body_chi_[k], body_colour_[k]);
     insect_.draw_wings(region_, t);
   } else {
     insect_.redraw_like_flusi(region_, t, false);
   }
   drawn_at_ = t;
-  const auto& p = insect_.parameters();
-  const Mat3 to_global = rigidbody::global_to_body(p.attitude).transpose();
-  const Vec3 hinge_l = p.centre + to_global * p.pivot_left, hinge_r = p.centre + to_global * p.pivot_right;
-  penalization_.set_part_centre(1, {p.centre[0], p.centre[1], p.centre[2]});
+  const Vec3& c = insect_.pose().centre;
+  const Vec3 hinge_l = insect_.hinge(Side::left), hinge_r = insect_.hinge(Side::right);
+  penalization_.set_centre({c[0], c[1], c[2]});
+  penalization_.set_part_centre(1, {c[0], c[1], c[2]});
   penalization_.set_part_centre(2, {hinge_l[0], hinge_l[1], hinge_l[2]});
   penalization_.set_part_centre(3, {hinge_r[0], hinge_r[1], hinge_r[2]});
+}
+
+void InsectTerm::after_step(fft::VectorField&, double t) {
+  if (!body_) return;
+  // The loads of the step's right-hand side, at t_n (the fluid's old level, FLUSI's cal_drag).
+  Vec3 force{0, 0, 0}, moment{0, 0, 0};
+  if (fluid_loads_) {
+    const penal::PartLoads total = penalization_.total();
+    for (int c = 0; c < 3; ++c) {
+      force[c] = total.force[c] + total.force_unst[c];
+      moment[c] = total.moment[c] + total.moment_unst[c];  // about the centre x_c
+    }
+  }
+  body_->step(t - body_->time(), force, moment);
+}
+
+std::vector<double> InsectTerm::save_state() const {
+  if (!body_) return {};
+  const auto& s = body_->state();
+  const auto& h = body_->rhs_history();
+  std::vector<double> v(s.begin(), s.end());
+  v.insert(v.end(), h.begin(), h.end());
+  v.insert(v.end(), {body_->clock().time(), static_cast<double>(body_->clock().step()), body_->clock().last_dt()});
+  return v;
+}
+
+void InsectTerm::restore_state(const std::vector<double>& v) {
+  if (!body_) return;
+  constexpr std::size_t n = std::tuple_size_v<rigidbody::State>;
+  if (v.size() != 2 * n + 3)
+    throw std::invalid_argument("free-flight state of " + std::to_string(v.size()) + " values, expected " +
+                                std::to_string(2 * n + 3) + " (STATE, its AB2 history, time, step, last dt)");
+  rigidbody::State s{}, h{};
+  std::copy(v.begin(), v.begin() + n, s.begin());
+  std::copy(v.begin() + n, v.begin() + 2 * n, h.begin());
+  body_->restore(s, h, time::Ab2Clock(v[2 * n], static_cast<long>(v[2 * n + 1]), v[2 * n + 2]));
+  drawn_at_ = -1e300;  // the next right-hand side draws the restored pose
 }
 
 void InsectTerm::add_spectral(const fft::VectorField&, fft::VectorField&, double t) {
@@ -60,6 +131,39 @@ void InsectTerm::add_spectral(const fft::VectorField&, fft::VectorField&, double
   }
 }
 
+std::vector<std::string> InsectTerm::insect_state_columns() {
+  std::vector<std::string> c = rigidbody::RigidBody::columns();
+  for (int k = 14; k <= 20; ++k) c.push_back("state" + std::to_string(k));
+  return c;
+}
+
+std::vector<double> InsectTerm::insect_state_row() const {
+  std::vector<double> row = body_->row();
+  row.resize(row.size() + 7, 0.0);
+  return row;
+}
+
+std::vector<std::string> InsectTerm::body_columns(bool with_u_inf) {
+  std::vector<std::string> c{"time", "yaw_deg", "pitch_deg", "roll_deg", "Omega_roll_deg_s", "Omega_pitch_deg_s",
+                             "Omega_yaw_deg_s", "Omega_abs_deg_s", "speed_Rf"};
+  if (with_u_inf) c.push_back("speed/u_inf");
+  return c;
+}
+
+std::vector<double> InsectTerm::body_row(double u_inf, double frequency) const {
+  const rigidbody::State& s = body_->state();
+  const rigidbody::YawPitchRoll a = rigidbody::yaw_pitch_roll(rigidbody::attitude(s));
+  const double deg = 180.0 / std::numbers::pi;
+  const Vec3 omega{s[rigidbody::OMEGA_X], s[rigidbody::OMEGA_X + 1], s[rigidbody::OMEGA_X + 2]};
+  const double speed = Vec3{s[rigidbody::VX], s[rigidbody::VX + 1], s[rigidbody::VX + 2]}.norm();
+  std::vector<double> row{body_->time(), a.yaw * deg, a.pitch * deg, a.roll * deg};
+  for (int c = 0; c < 3; ++c) row.push_back(degrees_per_second(omega[c], frequency));
+  row.push_back(degrees_per_second(omega.norm(), frequency));
+  row.push_back(speed);
+  if (u_inf > 0.0) row.push_back(speed / u_inf);
+  return row;
+}
+
 std::vector<std::string> InsectTerm::kinematics_columns() {
   return {"time", "xc_body_g", "yc_body", "zc_body", "psi", "beta", "gamma", "eta_stroke", "alpha_l", "phi_l",
           "theta_l", "alpha_r", "phi_r", "theta_r", "rot_l_x", "rot_l_y", "rot_l_z", "rot_r_x", "rot_r_y", "rot_r_z",
@@ -69,8 +173,10 @@ std::vector<std::string> InsectTerm::kinematics_columns() {
 std::vector<double> InsectTerm::kinematics_row(double t) const {
   const auto& p = insect_.parameters();
   const InsectState s = insect_.state(t);
-  std::vector<double> row{t, p.centre[0], p.centre[1], p.centre[2], p.attitude.roll, p.attitude.pitch,
-                          p.attitude.yaw, p.eta};
+  const Vec3& c = insect_.pose().centre;
+  // Tethered: the parameter file's angles as given; free: those of the body's quaternion.
+  const rigidbody::YawPitchRoll a = body_ ? rigidbody::yaw_pitch_roll(rigidbody::attitude(body_->state())) : p.attitude;
+  std::vector<double> row{t, c[0], c[1], c[2], a.roll, a.pitch, a.yaw, p.eta};
   for (int w = 0; w < 2; ++w) row.insert(row.end(), {s.angles[w].alpha, s.angles[w].phi, s.angles[w].theta});
   for (int w = 0; w < 2; ++w) row.insert(row.end(), {s.omega_wing[w][0], s.omega_wing[w][1], s.omega_wing[w][2]});
   for (int w = 0; w < 2; ++w) {

@@ -171,10 +171,15 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
   // A value not supported yet of a feature that is switched off requests nothing: list it and
   // use the default; with the feature on it is an error.
   for (const auto& c : inactive_candidates) {
-    const auto slash = c.spec->active_when.find('/');
-    const std::string sec = c.spec->active_when.substr(0, slash), key = c.spec->active_when.substr(slash + 1);
-    const auto on = p.values_.find(id(sec, key));
-    if (on != p.values_.end() && !std::get<bool>(on->second)) {
+    // active_when: "Section/key", or several joined by '|' (active when any of them is on).
+    bool active = false;
+    std::istringstream alternatives(c.spec->active_when);
+    for (std::string switch_key; std::getline(alternatives, switch_key, '|');) {
+      const auto slash = switch_key.find('/');
+      const auto on = p.values_.find(id(switch_key.substr(0, slash), switch_key.substr(slash + 1)));
+      active = active || on == p.values_.end() || std::get<bool>(on->second);
+    }
+    if (!active) {
       p.not_yet_.push_back("[" + c.spec->section + "] " + c.spec->key + " = " + c.text + " (line " +
                            std::to_string(c.line) + ", inactive: " + c.spec->active_when + " is off)");
       p.values_[id(c.spec->section, c.spec->key)] = parse_value(*c.spec, c.spec->default_value);

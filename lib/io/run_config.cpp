@@ -19,6 +19,37 @@ time::DtRule RunConfig::dt_rule() const {
   return rule;
 }
 
+namespace {
+
+/// FLUSI's free-flight keys (MODEL.md §5.4, §5.6), read unchanged: mass, gravity along +z,
+/// J_body_yawpitchroll in the order yaw, pitch, roll, DoF, startup_conditioner, x0, v0 and
+/// yawpitchroll_0 (the initial attitude). Empty when the body is tethered.
+std::optional<insect::FreeFlightParameters> free_flight(const Parameters& p, const grid::Box& box,
+                                                        const insect::InsectParameters& ip) {
+  if (p.text("Insects", "BodyMotion") != "free_flight") return std::nullopt;
+  insect::FreeFlightParameters f;
+  f.body.mass = p.real("Insects", "mass");
+  f.body.gravity = p.real("Insects", "gravity");
+  const auto j = p.vector3("Insects", "J_body_yawpitchroll");
+  for (double v : j)
+    if (!(v > 0.0))
+      throw InputError(p.where("Insects", "J_body_yawpitchroll") + "each moment of inertia must be > 0 (yaw pitch roll)");
+  f.body.inertia = {j[2], j[1], j[0]};  // (J_roll, J_pitch, J_yaw) = (Jx, Jy, Jz) of the body frame
+  try {
+    f.body.dof = rigidbody::DofMask::parse(p.text("Insects", "DoF"));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(p.where("Insects", "DoF") + e.what());
+  }
+  f.body.startup_conditioner = p.boolean("Insects", "startup_conditioner");
+  f.body.box = box.length;  // the centre wraps periodically into the box (FLUSI)
+  const auto v0 = p.vector3("Insects", "v0");
+  f.initial = rigidbody::initial_state(ip.centre, {v0[0], v0[1], v0[2]}, ip.attitude);
+  f.fluid_loads = p.boolean("Insects", "fluid_loads");
+  return f;
+}
+
+}  // namespace
+
 RunConfig RunConfig::from(const Parameters& p) {
   RunConfig c;
   c.box.n = {static_cast<int>(p.integer("Resolution", "nx")), static_cast<int>(p.integer("Resolution", "ny")),
@@ -111,7 +142,10 @@ RunConfig RunConfig::from(const Parameters& p) {
                : details == "legs" ? insect::BodyDetails::legs
                : details == "antennae_proboscis" ? insect::BodyDetails::antennae_proboscis
                                                  : insect::BodyDetails::none;
-    ip.body = p.text("Insects", "BodyType") != "nobody";
+    const std::string body_type = p.text("Insects", "BodyType");
+    ip.shape = body_type == "coin" ? insect::BodyShape::coin
+             : body_type == "nobody" ? insect::BodyShape::none
+                                     : insect::BodyShape::bumblebee;
     ip.left_wing = p.boolean("Insects", "LeftWing");
     ip.right_wing = p.boolean("Insects", "RightWing");
     ip.periodic = p.boolean("Penalization", "periodic");
@@ -123,9 +157,10 @@ RunConfig RunConfig::from(const Parameters& p) {
     auto kinematics = [&](const std::string& key) {
       const std::string motion = p.text("Insects", key);
       std::string file;
+      if (motion == "none") return insect::FourierKinematics{};  // FLUSI: the wing at rest, all angles 0
       if (motion.rfind("from_file::", 0) == 0) file = motion.substr(11);
       else if (motion == "from_file") file = p.text("Insects", "infile");
-      else throw InputError(p.where("Insects", key) + "not supported yet by Wingbeat (allowed: from_file::FILE, from_file)");
+      else throw InputError(p.where("Insects", key) + "not supported yet by Wingbeat (allowed: from_file::FILE, from_file, none)");
       if (file.empty()) throw InputError(p.where("Insects", "infile") + "FlappingMotion=from_file needs a kinematics file");
       namespace fs = std::filesystem;
       if (!fs::exists(file)) {
@@ -141,9 +176,19 @@ RunConfig RunConfig::from(const Parameters& p) {
         throw InputError(p.where("Insects", key) + e.what());
       }
     };
-    ip.left = kinematics("FlappingMotion_left");
-    ip.right = kinematics("FlappingMotion_right");
+    // A wing that is not drawn needs no kinematics (FLUSI's coin names a file it never reads).
+    if (ip.left_wing) ip.left = kinematics("FlappingMotion_left");
+    if (ip.right_wing) ip.right = kinematics("FlappingMotion_right");
+    ph.free_flight = free_flight(p, c.box, ip);
+    ph.frequency_hz = p.real("Insects", "frequency_hz");
   }
+  const bool coupled = p.text("Time", "iTimeMethodFluid") == "AB2_rigid_solid";
+  if (coupled != ph.free_flight.has_value())
+    throw InputError(coupled ? p.where("Time", "iTimeMethodFluid") +
+                                   "AB2_rigid_solid couples the fluid to a free-flying insect: needs iMask=Insect and "
+                                   "[Insects] BodyMotion=free_flight (allowed here: AB2, AB2_ETD)"
+                             : p.where("Insects", "BodyMotion") +
+                                   "free_flight needs [Time] iTimeMethodFluid=AB2_rigid_solid (FLUSI's coupled stepper)");
   const bool solids = ph.mask != "none" || ph.channel != "no" || ph.laminar_inlet;
   if (solids && !ph.penalization)
     throw InputError(p.where("Penalization", "iPenalization") +

@@ -4,6 +4,7 @@
 /// several keys (every failure an InputError naming file, line, key and value).
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "fft/transform.hpp"
@@ -48,6 +49,8 @@ struct PhysicsConfig {
   insect::InsectParameters insect_parameters;  ///< thickness in dx units until the grid is known
   insect::WingInertia wing_inertia;
   insect::BodyRedraw body_redraw = insect::BodyRedraw::keep;
+  std::optional<insect::FreeFlightParameters> free_flight;  ///< BodyMotion=free_flight
+  double frequency_hz = 152.0;  ///< physical f of body.t's deg/s
   double wing_thickness_value = 4.0;
   bool wing_thickness_in_dx = true;
 };

@@ -99,6 +99,15 @@ void RunOutputs::write_series(const solver::NavierStokes& ns, const solver::Step
 void RunOutputs::set_insect(const insect::InsectTerm* insect, bool restarted, double t_restart) {
   insect_ = insect;
   if (insect) kinematics_ = open_series("kinematics.t", insect::InsectTerm::kinematics_columns(), restarted, t_restart, g_.rank());
+  if (insect && insect->body()) {
+    const int r = g_.rank();
+    // FLUSI's rows carry the state after the step they are labelled with; Wingbeat's row at t
+    // holds STATE(t) (docs/free_flight.md).
+    rigid_solid_ = open_series("rigidsolidsolver.t", rigidbody::RigidBody::columns(), restarted, t_restart, r);
+    insect_state_ = open_series("insect_state.t", insect::InsectTerm::insect_state_columns(), restarted, t_restart, r);
+    const double u_inf = std::hypot(c_.mean_flow[0], c_.mean_flow[1], c_.mean_flow[2]);
+    body_ = open_series("body.t", insect::InsectTerm::body_columns(u_inf > 0.0), restarted, t_restart, r);
+  }
 }
 
 void RunOutputs::write_solid_snapshot(double t, long number) {
@@ -122,6 +131,12 @@ void RunOutputs::write_loads() {
   if (g_.rank() != 0 || penalization_ == nullptr) return;
   const double t = penalization_->time();
   if (kinematics_) kinematics_->append(insect_->kinematics_row(t));
+  if (rigid_solid_) {
+    rigid_solid_->append(insect_->body()->row());
+    insect_state_->append(insect_->insect_state_row());
+    body_->append(insect_->body_row(std::hypot(c_.mean_flow[0], c_.mean_flow[1], c_.mean_flow[2]),
+                                    c_.physics.frequency_hz));
+  }
   auto row = [&](const penal::PartLoads& l) {
     return std::vector<double>{t, l.force[0], l.force[1], l.force[2], l.force_unst[0], l.force_unst[1],
                                l.force_unst[2], l.moment[0], l.moment[1], l.moment[2], l.moment_unst[0],
@@ -201,7 +216,8 @@ void RunOutputs::record_snapshot(const XdmfSnapshot& snapshot, long number) {
 
 void RunOutputs::flush() {
   for (auto* f : {ekin_.get(), meanflow_.get(), energy_.get(), dt_.get(), divu_.get(), steps_.get(), forces_.get(),
-                 residual_.get(), volume_.get(), kinematics_.get()})
+                 residual_.get(), volume_.get(), kinematics_.get(), rigid_solid_.get(), insect_state_.get(),
+                 body_.get()})
     if (f) f->flush();
   for (auto& f : parts_)
     if (f) f->flush();
@@ -218,8 +234,7 @@ std::string RunOutputs::write_checkpoint(const solver::NavierStokes& ns) {
   flush();
   const std::string path = checkpoint_names()[next_checkpoint_];
   next_checkpoint_ = 1 - next_checkpoint_;
-  CheckpointContent content{schedule_, params_, {}};
-  if (penalization_) content.layers["penalization"] = penalization_->history();
+  CheckpointContent content{schedule_, params_, ns.term_states()};
   io::write_checkpoint(path, ns, content);
   return path;
 }

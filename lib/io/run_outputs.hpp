@@ -36,9 +36,11 @@ class RunOutputs {
   /// pressure needs an extra right-hand side, hence the non-const solver).
   void write_snapshot(solver::NavierStokes& ns);
   /// One row of forces.t, forces_partN.t, u_residual.t, mask_volume.t (and kinematics.t with
-  /// an insect): the loads of the last right-hand side (time level t_n of the step, as FLUSI).
+  /// an insect, the free-flight files in free flight): the loads of the last right-hand side
+  /// (time level t_n of the step, as FLUSI) and the body's state at that time.
   void write_loads();
-  /// With an insect: opens kinematics.t (FLUSI's 26 columns).
+  /// With an insect: opens kinematics.t (FLUSI's 26 columns); in free flight also FLUSI's
+  /// rigidsolidsolver.t and insect_state.t and Wingbeat's body.t (angles, Ω_b in deg/s).
   void set_insect(const insect::InsectTerm* insect, bool restarted, double t_restart);
   /// Dry run (FLUSI --dry-run): the solid's mask and velocity at time t, number as the
   /// snapshots', with their XDMF, and a kinematics.t row.
@@ -71,6 +73,7 @@ class RunOutputs {
   std::vector<std::unique_ptr<TimeSeriesFile>> parts_;
   const insect::InsectTerm* insect_ = nullptr;
   std::unique_ptr<TimeSeriesFile> kinematics_;
+  std::unique_ptr<TimeSeriesFile> rigid_solid_, insect_state_, body_;  // free flight
   fft::Field work_;
   int next_checkpoint_ = 0;
 };

@@ -71,10 +71,10 @@ std::vector<KeySpec> build() {
       real("Geometry", "zl", two_pi, "R", 0, true, inf, "box length in z"),
       real("Time", "Tmax", "", "1/f", 0, false, inf, "final time", true),
       integer("Time", "nt", "0", 0, 2e9, "maximum number of steps (0: no limit)"),
-      choice("Time", "iTimeMethodFluid", "AB2", {"AB2", "AB2_ETD"},
-             "AB2 with integrating factor (FLUSI), or AB2_ETD: exponential AB2, exact steady states (Wingbeat)",
-             {"RK2", "RK4", "AB2_rigid_solid", "FSI_AB2_iteration", "FSI_AB2_staggered",
-              "FSI_AB2_semiimplicit"}),
+      choice("Time", "iTimeMethodFluid", "AB2", {"AB2", "AB2_ETD", "AB2_rigid_solid"},
+             "AB2 with integrating factor (FLUSI), AB2_ETD: exponential AB2, exact steady states (Wingbeat), or "
+             "AB2_rigid_solid: AB2 coupled to a free-flying insect (FLUSI; needs [Insects] BodyMotion=free_flight)",
+             {"RK2", "RK4", "FSI_AB2_iteration", "FSI_AB2_staggered", "FSI_AB2_semiimplicit"}),
       real("Time", "CFL", "0.1", "", 0, true, 1, "CFL number of the dt rule"),
       real("Time", "dt_fixed", "0", "1/f", 0, false, inf, "fixed time step (0: use the CFL rule)"),
       real("Time", "dt_max", "0", "1/f", 0, false, inf, "upper bound on dt (0: none)"),
@@ -145,9 +145,10 @@ std::vector<KeySpec> build() {
       integer("Saving", "itdrag", "99999", 1, 2e9, "rows of the .t files (forces, energy, ...) also every N steps, besides every tintegral"),
       boolean("Penalization", "iMoving", "0", "moving solids (1 for the insect)"),
       boolean("Penalization", "periodic", "no", "periodize the insect's coordinates (it may cross the box's faces)"),
-      choice("Insects", "BodyType", "bumblebee", {"bumblebee", "nobody"}, "body shape (BB1, Dudley & Ellington 1990), or none (wings only)",
+      choice("Insects", "BodyType", "bumblebee", {"bumblebee", "coin", "nobody"},
+             "body shape: bumblebee (BB1, Dudley & Ellington 1990), coin (FLUSI's flat disc, diameter 1, thickness WingThickness), or none (wings only)",
              {"drosophila", "drosophila_maeda", "drosophila_slim", "ellipsoid", "jerry", "sphere", "particle",
-              "platicle", "coin", "suzuki", "hawkmoth", "superSTL", "mosquito_iams", "pyramid", "cone", "birch_seed"}),
+              "platicle", "suzuki", "hawkmoth", "superSTL", "mosquito_iams", "pyramid", "cone", "birch_seed"}),
       choice("Insects", "HasDetails", "all", {"all", "legs", "antennae_proboscis", "no"}, "legs, antennae and proboscis"),
       choice("Insects", "WingShape", "bumblebee", {"bumblebee"}, "wing outline (Fourier, FLUSI's 'bumblebee')",
              {"rectangular", "TwoEllipses", "drosophila", "drosophila_mutated", "drosophila_sandberg", "drosophila_maeda",
@@ -157,12 +158,21 @@ std::vector<KeySpec> build() {
       with_unit(base("Insects", "WingThickness", Kind::length, "4*dx", "wing thickness (FLUSI: N*dx means N times dy)"), "R", 0.0),
       with_unit(base("Insects", "x_pivot_l", Kind::vector3, "0.3 0.23 0.23", "left wing hinge, body frame"), "R"),
       with_unit(base("Insects", "x_pivot_r", Kind::vector3, "0.3 -0.23 0.23", "right wing hinge, body frame"), "R"),
-      choice("Insects", "BodyMotion", "tethered", {"tethered"}, "body motion",
-             {"free_flight", "yawpitchroll", "takeoff", "wheeling", "flapper", "hovering", "pitching", "command-line"}),
+      choice("Insects", "BodyMotion", "tethered", {"tethered", "free_flight"},
+             "body motion: fixed, or free in 6 DoF under the fluid's loads and gravity (needs iTimeMethodFluid=AB2_rigid_solid)",
+             {"yawpitchroll", "takeoff", "wheeling", "flapper", "hovering", "pitching", "command-line"}),
       choice("Insects", "body_redraw", "keep", {"keep", "flusi"},
              "Wingbeat: keep the tethered body whole (keep), or lose body points a wing once covered as FLUSI does (flusi; for comparisons with FLUSI only)"),
       with_unit(base("Insects", "x0", Kind::vector3, "", "body centre (default: the box centre)"), "R"),
-      with_unit(base("Insects", "yawpitchroll_0", Kind::vector3, "0 0 0", "body yaw, pitch, roll"), "deg"),
+      with_unit(base("Insects", "yawpitchroll_0", Kind::vector3, "0 0 0", "body yaw, pitch, roll (free flight: initial)"), "deg"),
+      with_unit(base("Insects", "v0", Kind::vector3, "0 0 0", "free flight: initial velocity of the body centre"), "R f"),
+      real("Insects", "mass", "1", "rho R^3", 0, true, inf, "free flight: body mass (FLUSI stores it nondimensional; docs/free_flight.md converts the bee's)"),
+      real("Insects", "gravity", "0", "R f^2", -inf, false, inf, "free flight: acceleration along +z (FLUSI's sign: negative falls)"),
+      with_unit(base("Insects", "J_body_yawpitchroll", Kind::vector3, "1 1 1", "free flight: principal body inertia, in the order yaw, pitch, roll (FLUSI), each > 0"), "rho R^5"),
+      text("Insects", "DoF", "111111", "free flight: 6 characters 0/1 for x, y, z, yaw, pitch, roll (0 holds that degree of freedom)"),
+      boolean("Insects", "startup_conditioner", "no", "free flight: ramp the loads in from t = 0.1 over 0.5 (FLUSI)"),
+      real("Insects", "frequency_hz", "152", "Hz", 0, true, inf, "free flight: the physical wing-beat frequency f for the deg/s columns of body.t (Wingbeat; the paper's bumblebee: 152)"),
+      boolean("Insects", "fluid_loads", "yes", "free flight: apply the fluid's force and moment (no: gravity alone, for checks; Wingbeat)"),
       real("Insects", "eta0", "0", "deg", -inf, false, inf, "stroke-plane angle"),
       text("Insects", "FlappingMotion_left", "from_file", "from_file::FILE.ini, or from_file (uses infile)"),
       text("Insects", "FlappingMotion_right", "from_file", "from_file::FILE.ini, or from_file (uses infile)"),
@@ -197,6 +207,8 @@ std::vector<KeySpec> build() {
     if (spec.section == "Sponge" && spec.key != "iVorticitySponge") spec.active_when = "Sponge/iVorticitySponge";
     if ((spec.section == "Penalization" && spec.key != "iPenalization") || spec.section == "Insects")
       spec.active_when = "Penalization/iPenalization";
+    // The wing outline matters only where a wing is drawn (FLUSI's coin names a wing shape it never draws).
+    if (spec.section == "Insects" && spec.key == "WingShape") spec.active_when = "Insects/LeftWing|Insects/RightWing";
   }
   return t;
 }

@@ -31,9 +31,9 @@ struct KeySpec {
   std::vector<std::string> inactive;
   /// For supported choices: FLUSI's other values, refused as "not supported yet".
   std::vector<std::string> not_yet_values;
-  /// "Section/key" of a boolean that switches this key's feature on; while it is off, a value
-  /// not supported yet is only listed (FLUSI files carry e.g. iSpongeType=top_cover with the
-  /// sponge off).
+  /// "Section/key" of a boolean that switches this key's feature on (or several joined by '|':
+  /// on when any is); while it is off, a value not supported yet is only listed (FLUSI files
+  /// carry e.g. iSpongeType=top_cover with the sponge off, or a wing shape for a wingless coin).
   std::string active_when;
 };
 

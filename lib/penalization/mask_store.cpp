@@ -13,22 +13,31 @@ int offset(int i, int s, int n) { return wrap(i - s, n); }
 
 MaskRegion::MaskRegion(const grid::Grid& g, std::string name, std::array<int, 3> start, std::array<int, 3> extent)
     : g_(g), name_(std::move(name)), start_(start), extent_(extent) {
-  for (int a = 0; a < 3; ++a) {
-    extent_[a] = std::clamp(extent_[a], 0, g.n(grid::Axis(a)));
-    start_[a] = wrap(start_[a], g.n(grid::Axis(a)));
-  }
-  const int nx = g.n(grid::X), ny = g.n(grid::Y), nz = g.n(grid::Z);
-  plane_of_z_.assign(g.z_count(), -1);
+  for (int a = 0; a < 3; ++a) extent_[a] = std::clamp(extent_[a], 0, g.n(grid::Axis(a)));
+  locate(start);
+}
+
+void MaskRegion::move_to(std::array<int, 3> start) {
+  std::array<int, 3> wrapped{};
+  for (int a = 0; a < 3; ++a) wrapped[a] = wrap(start[a], g_.n(grid::Axis(a)));
+  if (wrapped != start_) locate(start);
+}
+
+void MaskRegion::locate(std::array<int, 3> start) {
+  for (int a = 0; a < 3; ++a) start_[a] = wrap(start[a], g_.n(grid::Axis(a)));
+  const int nx = g_.n(grid::X), ny = g_.n(grid::Y), nz = g_.n(grid::Z);
+  plane_of_z_.assign(g_.z_count(), -1);
+  index_.clear(), ijk_.clear();
   int planes = 0;
-  for (int zl = 0; zl < g.z_count(); ++zl) {
-    const int k = g.z_begin() + zl;
+  for (int zl = 0; zl < g_.z_count(); ++zl) {
+    const int k = g_.z_begin() + zl;
     if (offset(k, start_[2], nz) >= extent_[2]) continue;
     plane_of_z_[zl] = planes++;
     for (int dy = 0; dy < extent_[1]; ++dy) {
       const int j = wrap(start_[1] + dy, ny);
       for (int dx = 0; dx < extent_[0]; ++dx) {
         const int i = wrap(start_[0] + dx, nx);
-        index_.push_back(g.physical_index(zl, j, i));
+        index_.push_back(g_.physical_index(zl, j, i));
         ijk_.push_back({i, j, k});
       }
     }

@@ -44,6 +44,11 @@ class MaskRegion {
   /// outside [lo, hi].
   void draw(const Drawer& drawer, bool ties_win, std::array<double, 3> lo, std::array<double, 3> hi);
   void clear();
+  /// Moves the box to a new start (a free-flying insect's region follows its centre); the
+  /// extent stays. If the start changes, the points are located anew and cleared (the caller
+  /// redraws). The store's no-overlap check is not repeated: a moving solid must keep clear of
+  /// the other regions itself.
+  void move_to(std::array<int, 3> start);
   /// Resets the points of colour >= first_colour (χ, u_s and colour to 0).
   void erase_colours_from(int first_colour);
   /// Sets local point k (a cached static part, written back before the moving parts).
@@ -80,6 +85,7 @@ class MaskRegion {
   std::vector<std::int8_t> colour_;
 
   void draw_point(std::size_t p, const Drawer& drawer, bool ties_win);
+  void locate(std::array<int, 3> start);  // lists the local points of the box at start
 };
 
 class MaskStore {

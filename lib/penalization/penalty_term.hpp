@@ -60,6 +60,9 @@ class Penalization : public solver::Term {
   std::vector<double> history() const;
   /// Restores history(); throws std::invalid_argument when the size does not match.
   void restore_history(const std::vector<double>& h);
+  std::string state_name() const override { return "penalization"; }
+  std::vector<double> save_state() const override { return history(); }
+  void restore_state(const std::vector<double>& values) override { restore_history(values); }
   /// The masked integrals at the time of the last right-hand side.
   const MaskedIntegrals& masked() const { return masked_; }
   double c_eta() const { return c_eta_; }

@@ -58,6 +58,7 @@ class RigidBody {
   void step(double dt, const Vec3& force, const Vec3& moment);
 
   const State& state() const { return state_; }
+  const RigidBodyParameters& parameters() const { return p_; }
   double time() const { return clock_.time(); }
   const time::Ab2Clock& clock() const { return clock_; }
   /// The last right-hand side (what a checkpoint must keep for exact restart).

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "operators/differential.hpp"
 #include "operators/spectral_loop.hpp"
@@ -300,6 +301,29 @@ StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
   clock_.advance(dt);
   for (auto& term : terms_) term->after_step(uhat_, clock_.time());
   return info;
+}
+
+std::map<std::string, std::vector<double>> NavierStokes::term_states() const {
+  std::map<std::string, std::vector<double>> states;
+  for (const auto& term : terms_)
+    if (!term->state_name().empty()) states[term->state_name()] = term->save_state();
+  return states;
+}
+
+void NavierStokes::restore_term_states(const std::map<std::string, std::vector<double>>& states) {
+  for (auto& term : terms_) {
+    const std::string name = term->state_name();
+    if (name.empty()) continue;
+    const auto found = states.find(name);
+    if (found == states.end())
+      throw std::invalid_argument("no layers/" + name + " (the term '" + term->name().substr(0, 40) +
+                                  "...' keeps its state there: a checkpoint of another case?)");
+    try {
+      term->restore_state(found->second);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("layers/" + name + ": " + e.what());
+    }
+  }
 }
 
 void NavierStokes::restore(const time::Ab2Clock& clock) {

@@ -7,6 +7,7 @@
 
 #include <mpi.h>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,6 +86,11 @@ class NavierStokes {
   /// checkpoint; this restores the clock and the integrating factor of the last step.
   void restore(const time::Ab2Clock& clock);
   fft::VectorField& rhs_history_for_restart() { return nhat_prev_; }
+  /// The state of every term that has one (Term::state_name), by name, for the checkpoint.
+  std::map<std::string, std::vector<double>> term_states() const;
+  /// Gives each term with state its entry of `states`; throws std::invalid_argument naming the
+  /// term when an entry is missing or does not fit.
+  void restore_term_states(const std::map<std::string, std::vector<double>>& states);
 
   const fft::VectorField& velocity_hat() const { return uhat_; }
   fft::VectorField& velocity_hat() { return uhat_; }

@@ -5,6 +5,7 @@
 /// the step, so adding physics never edits the solver.
 
 #include <string>
+#include <vector>
 
 #include "fft/field.hpp"
 
@@ -40,8 +41,18 @@ class Term {
                             double /*t*/) {}
   /// Largest stable step this term allows (e.g. CFL_eta·C_eta); <= 0: no limit.
   virtual double dt_limit() const { return 0.0; }
-  /// After each completed step, on the new û (constraints such as a fixed mean flow).
+  /// After each completed step, on the new û (constraints such as a fixed mean flow; a
+  /// free-flying body advances its own state here, from the loads at the step's start).
   virtual void after_step(fft::VectorField& /*uhat*/, double /*t*/) {}
+
+  /// What an exact restart needs of the term's own state (a rigid body's STATE and AB2 history,
+  /// the penalization's backward differences), kept in the checkpoint's `layers` group under
+  /// state_name(); "" for a term without state. Every term saves and restores its own, so the
+  /// run loop has no special case per physics.
+  virtual std::string state_name() const { return ""; }
+  virtual std::vector<double> save_state() const { return {}; }
+  /// Throws std::invalid_argument if the values cannot be this term's state.
+  virtual void restore_state(const std::vector<double>& /*values*/) {}
 };
 
 }  // namespace wingbeat::solver

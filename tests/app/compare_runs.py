@@ -18,8 +18,15 @@ with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
     for attr in ["time", "step", "last_dt"]:
         if fa.attrs[attr][0] != fb.attrs[attr][0]:
             failures.append(f"{attr}: {fa.attrs[attr][0]!r} vs {fb.attrs[attr][0]!r}")
+    # Each term's own state (penalization history, a free body's STATE and AB2 history).
+    layers_a, layers_b = dict(fa["layers"].attrs), dict(fb["layers"].attrs)
+    if sorted(layers_a) != sorted(layers_b):
+        failures.append(f"layers: {sorted(layers_a)} vs {sorted(layers_b)}")
+    for name in layers_a:
+        if name in layers_b and not np.array_equal(layers_a[name], layers_b[name]):
+            failures.append(f"layers/{name} differs")
 for series in ["ekin.t", "energy.t", "dt.t", "divu.t", "meanflow.t", "forces.t", "forces_part1.t", "forces_part2.t",
-               "forces_part3.t", "kinematics.t"]:
+               "forces_part3.t", "kinematics.t", "rigidsolidsolver.t", "insect_state.t", "body.t"]:
     if not os.path.exists(f"{dir_a}/{series}"):
         continue  # a run without solids has no forces
     with open(f"{dir_a}/{series}") as fa, open(f"{dir_b}/{series}") as fb:

@@ -3,7 +3,8 @@
 #  1. 20 steps in one go  ==  10 steps + restart + 10 steps, bit for bit (û, history, .t files);
 #  2. a run killed by SIGKILL while writing its 2nd checkpoint restarts from the other file
 #     (--restart auto) and still ends bit for bit equal to the uninterrupted run;
-#  3. 1. with the tethered bumblebee, forces.t and forces_partN.t included.
+#  3. 1. with the tethered bumblebee, forces.t and forces_partN.t included;
+#  4. 1. with the bumblebee in free flight (the body's state and AB2 history in the checkpoint).
 # Usage: restart_test.sh WINGBEAT RANKS MPIEXEC PYTHON
 set -euo pipefail
 exe=$1 ranks=$2 mpiexec=$3 python=$4
@@ -38,11 +39,27 @@ final() { ls -t "$1"/checkpoint_?.h5 | head -n 1; }
 
 # 3. The same with the tethered bumblebee (moving mask, unsteady corrections, intelligent dt):
 #    forces.t and forces_partN.t must continue identically too.
-mkdir -p "$work/bee_full" "$work/bee_split"
-bee() { sed "s/^nt=20;/nt=$1;/" "$here/restart_insect_case.ini"; }
-for d in bee_full bee_split; do cp "$here/../../app/cases/bumblebee_kinematics.ini" "$work/$d/"; done
-(cd "$work/bee_full" && bee 20 > case.ini && run case.ini > log)
-(cd "$work/bee_split" && bee 10 > case.ini && run case.ini > log1 && bee 20 > case.ini &&
- run case.ini --restart auto > log2)
-"$python" "$here/compare_runs.py" "$(final "$work/bee_full")" "$(final "$work/bee_split")" "$work/bee_full" "$work/bee_split"
-echo "restart test at $ranks ranks: 3 passed, 0 failed"
+bee_case=$here/restart_insect_case.ini
+bee() { sed "s/^nt=20;/nt=$1;/" "$bee_case"; }
+split_and_compare() {  # full and split runs of $bee_case in $work/$1_full and $work/$1_split
+  local full=$work/$1_full split=$work/$1_split
+  mkdir -p "$full" "$split"
+  for d in "$full" "$split"; do cp "$here/../../app/cases/bumblebee_kinematics.ini" "$d/"; done
+  (cd "$full" && bee 20 > case.ini && run case.ini > log)
+  (cd "$split" && bee 10 > case.ini && run case.ini > log1 && bee 20 > case.ini && run case.ini --restart auto > log2)
+  "$python" "$here/compare_runs.py" "$(final "$full")" "$(final "$split")" "$full" "$split"
+}
+split_and_compare bee
+# 4. Free flight: the body moves, so its state must continue exactly as well.
+bee_case=$here/restart_free_case.ini
+split_and_compare free
+grep -q "free flight" "$work/free_full/log"
+"$python" - "$work/free_full/rigidsolidsolver.t" <<'PY'  # the body must have moved for 4. to mean anything
+import sys
+import numpy as np
+s = np.loadtxt(sys.argv[1], comments="%")
+moved = np.abs(s[-1, 1:] - s[0, 1:]).max()
+print(f"free body: largest change of STATE over the run {moved:.3e}")
+sys.exit(0 if moved > 1e-8 else 1)
+PY
+echo "restart test at $ranks ranks: 4 passed, 0 failed"

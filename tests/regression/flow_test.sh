@@ -48,7 +48,7 @@ import numpy as np
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, sys.argv[1])
-from flusi_keys import key_errors, key_values, reference
+from flusi_keys import field_errors, key_values, reference, series_errors
 
 work, root, out, ranks, cases = sys.argv[2], sys.argv[3], sys.argv[4], int(sys.argv[5]), sys.argv[6:]
 summary = {"ranks": ranks, "rule": "FLUSI: rel. error where |ref| > 1e-4 and |diff| > 1e-7", "cases": {}}
@@ -71,30 +71,11 @@ for case in cases:
             continue
         if np.abs(mine[:, 0] - ref[:, 0]).max() > 1e-9:
             problems.append(f"{case}/{name}: row times differ from FLUSI's")
-        diff = np.abs(mine - ref)[:, 1:]
-        ref_abs = np.abs(ref)[:, 1:]
-        judged = (ref_abs > 1e-4) & (diff > 1e-7)
-        rel = np.where(judged, diff / np.maximum(ref_abs, 1e-300), 0.0)
-        scaled = 0.0
-        for group in GROUPS[ref.shape[1]]:
-            cols = [c - 1 for c in group]
-            scale = ref_abs[:, cols].max()
-            if scale > 1e-10:
-                scaled = max(scaled, diff[:, cols].max() / scale)
-        i, j = np.unravel_index(rel.argmax(), rel.shape)
-        result[name] = {"flusi_rule_max_rel_error": float(rel.max()), "values_over_1e-4": int((rel > 1e-4).sum()),
-                        "values_judged": int(judged.sum()), "scaled_error": float(scaled),
-                        "worst_at": {"time": float(ref[i, 0]), "column": int(j + 2), "ref": float(ref[i, j + 1]),
-                                     "mine": float(mine[i, j + 1])}}
+        result[name] = series_errors(mine, ref, GROUPS[ref.shape[1]])
     for t in ["000000", "000250"]:
         for name in ["mask", "usx", "usy", "usz", "vorabs"]:
             mine, ref = key_values(f"{run}/{name}_{t}.h5", name), reference(f"{ref_dir}/{name}_{t}.ref")
-            diff, rel = np.abs(mine - ref), key_errors(mine, ref)
-            scale = max(abs(ref[0]), abs(ref[1]))
-            result[f"{name}_{t}"] = {"flusi_rule_max_rel_error": float(rel.max()),
-                                     "values_over_1e-4": int((rel > 1e-4).sum()), "values_judged": 5,
-                                     "scaled_error": float(diff.max() / scale) if scale > 1e-10 else 0.0,
-                                     "worst_key": ["max", "min", "mean", "mean_sq", "Q"][int(rel.argmax())]}
+            result[f"{name}_{t}"] = field_errors(mine, ref)
     for name, r in result.items():
         flusi_max = max(flusi_max, r["flusi_rule_max_rel_error"])
         scaled_max = max(scaled_max, r["scaled_error"])

@@ -23,3 +23,34 @@ def reference(path):
 def key_errors(mine, ref):
     diff = np.abs(mine - ref)
     return np.where(np.abs(ref) < 1e-7, diff, diff / np.maximum(np.abs(ref), 1e-300))
+
+
+def series_errors(mine, ref, groups):
+    """Both measures of a FLUSI regression for one .t file, rows already matched (same shape,
+    column 0 the time): FLUSI's rule (relative error where |ref| > 1e-4 and |diff| > 1e-7), and
+    the scaled error per column group (max |diff| / max |ref| over its rows and columns; a group
+    whose scale is below 1e-10, zero on both sides, is left out)."""
+    diff = np.abs(mine - ref)[:, 1:]
+    ref_abs = np.abs(ref)[:, 1:]
+    judged = (ref_abs > 1e-4) & (diff > 1e-7)
+    rel = np.where(judged, diff / np.maximum(ref_abs, 1e-300), 0.0)
+    scaled = 0.0
+    for group in groups:
+        cols = [c - 1 for c in group]
+        scale = ref_abs[:, cols].max()
+        if scale > 1e-10:
+            scaled = max(scaled, diff[:, cols].max() / scale)
+    i, j = np.unravel_index(rel.argmax(), rel.shape)
+    return {"flusi_rule_max_rel_error": float(rel.max()), "values_over_1e-4": int((rel > 1e-4).sum()),
+            "values_judged": int(judged.sum()), "scaled_error": float(scaled),
+            "worst_at": {"time": float(ref[i, 0]), "column": int(j + 2), "ref": float(ref[i, j + 1]),
+                         "mine": float(mine[i, j + 1])}}
+
+
+def field_errors(mine, ref):
+    """Both measures for a field's five key values (scaled by the field's max |value|)."""
+    diff, rel = np.abs(mine - ref), key_errors(mine, ref)
+    scale = max(abs(ref[0]), abs(ref[1]))
+    return {"flusi_rule_max_rel_error": float(rel.max()), "values_over_1e-4": int((rel > 1e-4).sum()),
+            "values_judged": 5, "scaled_error": float(diff.max() / scale) if scale > 1e-10 else 0.0,
+            "worst_key": ["max", "min", "mean", "mean_sq", "Q"][int(rel.argmax())]}

@@ -68,11 +68,11 @@ GridRun run_grid(int n, const insect::FourierKinematics& kinematics, const Optio
 
   insect::InsectParameters ip;
   ip.centre = {0.5 * kBox, 0.5 * kBox, 0.5 * kBox};
-  ip.body = false, ip.right_wing = false, ip.periodic = true;
+  ip.shape = insect::BodyShape::none, ip.right_wing = false, ip.periodic = true;
   ip.wing_thickness = 4.0 * r.dx;
   ip.smooth = r.dx;  // FLUSI: one grid spacing
   ip.left = ip.right = kinematics;
-  const insect::Insect bee(ip, {kBox, kBox, kBox});
+  insect::Insect bee(ip, {kBox, kBox, kBox});
 
   penal::MaskStore store(g);
   auto& region = store.add_region("wing", {0, 0, 0}, {n, n, n});  // the wing sweeps the box
