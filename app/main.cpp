@@ -21,6 +21,7 @@ const char* kUsage =
     "       wingbeat schema                          the parameter table (Markdown)\n"
     "       wingbeat post cycle-average FILE.t [--period T] [--t0 T] [--out OUT.t]\n"
     "                                                per-wing-beat means of forces.t, normalized\n"
+    "       wingbeat post bee-units [--rho KG_M3]    the bee's mass, inertia, gravity as FLUSI keys\n"
     "       wingbeat --help | --version\n"
     "Run with MPI as: mpirun -np N wingbeat run PARAMS.ini\n";
 

@@ -1,5 +1,7 @@
 // `wingbeat post cycle-average FILE`: per-wing-beat means of a forces file, normalized as the
-// paper plots them. The numbers come from lib/post; this file parses and prints.
+// paper plots them; `wingbeat post bee-units`: the bee's physical numbers as FLUSI's
+// nondimensional free-flight keys. The numbers come from lib/post and lib/insect; this file
+// parses and prints.
 #include "post.hpp"
 
 #include <cstdio>
@@ -7,6 +9,7 @@
 #include <stdexcept>
 
 #include "io/time_series.hpp"
+#include "insect/bee_units.hpp"
 #include "post/cycle_average.hpp"
 
 namespace wingbeat::app {
@@ -17,7 +20,9 @@ constexpr const char* kPostUsage =
     "usage: wingbeat post cycle-average FILE.t [--period T] [--t0 T] [--out OUT.t]\n"
     "  per-beat means (trapezoidal, beats [t0 + kT, t0 + (k+1)T], default T = 1, t0 = 0) of every column;\n"
     "  for forces.t / forces_partN.t also (F + F_unst)/mg, (M + M_unst)/(mgR) and powers in W/kg.\n"
-    "  Writes OUT.t (default FILE_cycles.t).\n";
+    "  Writes OUT.t (default FILE_cycles.t).\n"
+    "       wingbeat post bee-units [--rho KG_M3] [--mass-mg M] [--R-mm R] [--f-hz F]\n"
+    "  the bumblebee's mass, inertia and gravity as FLUSI's [Insects] keys (default: the paper's bee, rho 1.225).\n";
 
 double number(const std::string& key, const std::string& value) {
   char* end = nullptr;
@@ -26,9 +31,39 @@ double number(const std::string& key, const std::string& value) {
   return v;
 }
 
+/// `post bee-units`: the [Insects] lines of a free-flight case file for the bee (MODEL.md §5.6).
+int bee_units(const std::vector<std::string>& args) {
+  insect::PhysicalBee bee;
+  try {
+    for (std::size_t i = 1; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
+      const double v = number(a, args[++i]);
+      if (a == "--rho") bee.air_density = v;
+      else if (a == "--mass-mg") bee.mass_kg = v * 1e-6;
+      else if (a == "--R-mm") bee.wing_length_m = v * 1e-3;
+      else if (a == "--f-hz") bee.frequency_hz = v;
+      else throw std::invalid_argument("unknown option '" + a + "'");
+    }
+    const insect::FreeFlightUnits u = bee.free_flight_units();
+    std::printf("; bee: m = %.6g mg, J_roll J_pitch J_yaw = %.6g %.6g %.6g kg m^2, R = %.6g mm, f = %.6g Hz,\n"
+                "; g = %.6g m/s^2, air density rho = %.6g kg/m^3 (units rho R^3, rho R^5, R f^2)\n",
+                bee.mass_kg * 1e6, bee.J_roll, bee.J_pitch, bee.J_yaw, bee.wing_length_m * 1e3, bee.frequency_hz,
+                bee.gravity, bee.air_density);
+    std::printf("[Insects]\nmass=%.6g;\ngravity=%.6g;\nJ_body_yawpitchroll=%.6g %.6g %.6g;\n", u.mass, u.gravity,
+                u.J_yawpitchroll[0], u.J_yawpitchroll[1], u.J_yawpitchroll[2]);
+    std::printf("; weight m g = %.6g rho R^4 f^2\n", bee.weight());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wingbeat post bee-units: %s\n%s", e.what(), kPostUsage);
+    return 2;
+  }
+}
+
 }  // namespace
 
 int post(const std::vector<std::string>& args) {
+  if (!args.empty() && args[0] == "bee-units") return bee_units(args);
   if (args.empty() || args[0] != "cycle-average") {
     std::fprintf(stderr, "wingbeat post: %s\n%s", args.empty() ? "no post command given" : ("unknown post command '" + args[0] + "'").c_str(), kPostUsage);
     return 2;

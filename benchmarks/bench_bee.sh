@@ -2,7 +2,10 @@
 # Tethered-bumblebee step benchmark, side by side in one script on 2 ranks x 1 thread:
 #  (a) FLUSI's own 128^3 bee test geometry: insects_flow_BB_tethered_AB2's parameter file from
 #      ../shared (3^3 box, eps 1e-2, body + 2 wings) with nx = ny = nz = 128;
-#  (b) the paper tunnel's coarse grid, app/cases/bumblebee_tethered_coarse.ini (192 x 128 x 128).
+#  (b) the paper tunnel's coarse grid, app/cases/bumblebee_tethered_coarse.ini (192 x 128 x 128);
+#  (c) the same bee free in 6 DoF, app/cases/bumblebee_free_coarse.ini: the whole insect (body
+#      and wings) redrawn every right-hand side in its moving region, and the rigid body stepped;
+#      its ms/step over (b)'s is printed last (the free-flight issue's goal: at most 1.3).
 # Each runs NT steps (default 40) of `wingbeat run`; the run's own timer table (warm-up steps
 # excluded) gives ms/step and the per-term times: the insect term is the mask drawing (wings
 # redrawn into the insect's region each right-hand side), the penalization term is the
@@ -54,3 +57,10 @@ cp app/cases/bumblebee_kinematics.ini "$work/coarse/"
 sed -e "s/^\[Time\]/[Time]\nnt=$nt;/" -e 's/^tsave=0.25;/tsave=100;/' -e 's/^truntime=1.0;/iDoBackup=0;/' \
     app/cases/bumblebee_tethered_coarse.ini > "$work/coarse/case.ini"
 bench "coarse, 192×128×128" "$work/coarse"
+mkdir "$work/free"
+cp app/cases/bumblebee_kinematics.ini "$work/free/"
+sed -e "s/^\[Time\]/[Time]\nnt=$nt;/" -e 's/^tsave=0.25;/tsave=100;/' -e 's/^truntime=1.0;/iDoBackup=0;/' \
+    app/cases/bumblebee_free_coarse.ini > "$work/free/case.ini"
+bench "coarse, free flight" "$work/free"
+ms() { awk '$1 == "step" && NF == 5 { print $3 }' "$1/log"; }
+echo "free flight / tethered, ms per step: $(awk -v f="$(ms "$work/free")" -v t="$(ms "$work/coarse")" 'BEGIN { printf "%.3f", f / t }')"

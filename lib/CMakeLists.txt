@@ -41,5 +41,5 @@ wingbeat_layer(io SOURCES io/time_series.cpp io/ini_file.cpp io/schema.cpp io/pa
 target_link_libraries(wingbeat_all INTERFACE wingbeat::io)
 
 # Post-processing of the run outputs (cycle averages); reads files only.
-wingbeat_layer(post SOURCES post/cycle_average.cpp DEPS)
+wingbeat_layer(post SOURCES post/cycle_average.cpp DEPS wingbeat::insect)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::post)

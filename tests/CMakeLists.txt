@@ -22,7 +22,7 @@ wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wi
 # Tests of the wingbeat program itself (label app): restart, outputs, stopping, bad input.
 set(WINGBEAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and h5py (Debian's)")
 foreach(ranks 1 2)
-  foreach(script restart fields stop penalization free_fall)
+  foreach(script restart fields stop penalization free_fall free_symmetry)
     set(args $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE})
     if(NOT script STREQUAL "stop")
       list(APPEND args ${WINGBEAT_PYTHON})
@@ -57,21 +57,18 @@ foreach(ranks 1 2)
     ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
   wingbeat_add_shared_test(test_flusi_mask_np${ranks})
 endforeach()
-foreach(ranks 1 2)
-  add_test(NAME app_flow_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/flow_test.sh
-           $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} ${WINGBEAT_SHARED_DIR}
-           ${CMAKE_BINARY_DIR}/flusi_flow_regression_np${ranks}.json)
-  set_tests_properties(app_flow_flusi_np${ranks} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}
-    ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
-  wingbeat_add_shared_test(app_flow_flusi_np${ranks})
-endforeach()
-foreach(ranks 1 2)
-  add_test(NAME app_freeflight_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/freeflight_test.sh
-           $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} ${WINGBEAT_SHARED_DIR}
-           ${CMAKE_BINARY_DIR}/flusi_freeflight_regression_np${ranks}.json)
-  set_tests_properties(app_freeflight_flusi_np${ranks} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}
-    ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
-  wingbeat_add_shared_test(app_freeflight_flusi_np${ranks})
+# The flow regressions (bumblebee, free-flying coin): each script runs FLUSI's case and writes
+# its measured errors to a JSON in the build folder.
+foreach(regression flow freeflight)
+  foreach(ranks 1 2)
+    set(name app_${regression}_flusi_np${ranks})
+    add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/${regression}_test.sh
+             $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} ${WINGBEAT_SHARED_DIR}
+             ${CMAKE_BINARY_DIR}/flusi_${regression}_regression_np${ranks}.json)
+    set_tests_properties(${name} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}
+      ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
+    wingbeat_add_shared_test(${name})
+  endforeach()
 endforeach()
 foreach(ranks 1 2)
   add_test(NAME app_dry_run_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/dry_run_test.sh

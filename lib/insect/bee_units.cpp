@@ -6,20 +6,24 @@
 
 namespace wingbeat::insect {
 
-FreeFlightUnits free_flight_units(const PhysicalBee& bee, double rho_air) {
-  if (!(rho_air > 0.0)) throw std::invalid_argument("air density must be > 0 kg/m^3");
-  const double R = bee.wing_length, f = bee.frequency;
-  const double mass_unit = rho_air * R * R * R, inertia_unit = mass_unit * R * R, acceleration_unit = R * f * f;
-  FreeFlightUnits u{};
-  u.mass = bee.mass / mass_unit;
-  u.gravity = -bee.gravity / acceleration_unit;
-  u.J_yawpitchroll = {bee.J_yaw / inertia_unit, bee.J_pitch / inertia_unit, bee.J_roll / inertia_unit};
-  u.weight = u.mass * -u.gravity;
-  return u;
+double PhysicalBee::weight() const {
+  return mass_kg * gravity / (air_density * std::pow(wing_length_m, 4) * frequency_hz * frequency_hz);
 }
 
-double degrees_per_second(double rad_per_beat, double frequency) {
-  return rad_per_beat * frequency * 180.0 / std::numbers::pi;
+double PhysicalBee::watts_per_kg() const {
+  return air_density * std::pow(wing_length_m, 5) * std::pow(frequency_hz, 3) / mass_kg;
+}
+
+FreeFlightUnits PhysicalBee::free_flight_units() const {
+  for (double v : {mass_kg, J_roll, J_pitch, J_yaw, wing_length_m, frequency_hz, gravity, air_density})
+    if (!(v > 0.0)) throw std::invalid_argument("bee: mass, inertias, R, f, g and air density must all be > 0");
+  const double R = wing_length_m, mass_unit = air_density * R * R * R, inertia_unit = mass_unit * R * R;
+  return {mass_kg / mass_unit, -gravity / (R * frequency_hz * frequency_hz),
+          {J_yaw / inertia_unit, J_pitch / inertia_unit, J_roll / inertia_unit}};
+}
+
+double degrees_per_second(double rad_per_beat, double frequency_hz) {
+  return rad_per_beat * frequency_hz * 180.0 / std::numbers::pi;
 }
 
 }  // namespace wingbeat::insect

@@ -1,6 +1,7 @@
 #include "penalization/mask_store.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace wingbeat::penal {
@@ -78,7 +79,19 @@ void MaskRegion::erase_colours_from(int first_colour) {
 void MaskRegion::draw_point(std::size_t p, const Drawer& drawer, bool ties_win) {
   const auto& [i, j, k] = ijk_[p];
   const SolidPoint s = drawer(i * g_.spacing(grid::X), j * g_.spacing(grid::Y), k * g_.spacing(grid::Z));
-  if (s.chi > chi_[p] || (ties_win && s.chi > 0.0 && s.chi == chi_[p])) {
+  const bool tie = ties_win && s.chi > 0.0 && s.chi == chi_[p];
+  // Two wings tie (their smoothing layers meet, e.g. on the mirror plane of a symmetric insect;
+  // mirrored rotations make the two χ equal only to round-off, which near χ = 0 is large
+  // relative to χ, hence an absolute tolerance): they share the point, u_s the
+  // mean of theirs, so that a symmetric insect stays symmetric. FLUSI gives the point to the
+  // later wing whole, which breaks the symmetry by the difference of the two wings' u_s.
+  constexpr double kTie = 1e-10;
+  if (ties_win && s.chi > 0.0 && colour_[p] >= kFirstWingColour && colour_[p] != s.colour &&
+      std::abs(s.chi - chi_[p]) <= kTie) {
+    chi_[p] = std::max(chi_[p], s.chi);
+    for (int c = 0; c < 3; ++c) us_[c][p] = 0.5 * (us_[c][p] + s.us[c]);
+    colour_[p] = static_cast<std::int8_t>(s.colour);
+  } else if (s.chi > chi_[p] || tie) {
     chi_[p] = s.chi;
     for (int c = 0; c < 3; ++c) us_[c][p] = s.us[c];
     colour_[p] = static_cast<std::int8_t>(s.colour);

@@ -18,6 +18,7 @@
 namespace wingbeat::penal {
 
 constexpr int kColours = 6;  ///< 0 .. 5 as in FLUSI
+constexpr int kFirstWingColour = 2;  ///< 2 .. 5: wings (1 the body, 0 walls and the inlet)
 
 /// What a drawer returns for one point.
 struct SolidPoint {
@@ -35,8 +36,9 @@ class MaskRegion {
 
   /// Draws every local point of the region with `drawer`, keeping the larger χ where a point is
   /// drawn twice (FLUSI's max rule; the colour and u_s follow the larger χ). With ties_win, an
-  /// equal χ takes over too (FLUSI's wings: `mask <= mask_wing`). Points where the drawer
-  /// returns χ = 0 are left as they are.
+  /// equal χ takes over too (FLUSI's wings: `mask <= mask_wing`), except over another wing's
+  /// point, which the two share (the mean u_s: a symmetric insect stays symmetric). Points where
+  /// the drawer returns χ = 0 are left as they are.
   void draw(const Drawer& drawer, bool ties_win = false);
   /// The same, restricted to the region's points inside the box [lo, hi] of global coordinates
   /// (taken periodically; lo may be negative, hi beyond the box): a small moving part — a wing

@@ -44,14 +44,6 @@ TimeSeries read_time_series(const std::string& path) {
   return s;
 }
 
-double Bumblebee::weight() const {
-  return mass_kg * gravity / (air_density * std::pow(wing_length_m, 4) * frequency_hz * frequency_hz);
-}
-
-double Bumblebee::watts_per_kg() const {
-  return air_density * std::pow(wing_length_m, 5) * std::pow(frequency_hz, 3) / mass_kg;
-}
-
 namespace {
 
 /// Column c of the series at time t, linearly interpolated (t within the series).

@@ -1,13 +1,15 @@
 #pragma once
 /// \file cycle_average.hpp
-/// Per-wing-beat means of a FLUSI `.t` time series (forces.t, forces_partN.t), and the
-/// paper's normalizations: forces by the weight mg, moments by mgR, powers per body mass in
-/// W/kg (MODEL.md §4, last item). The means integrate the rows with the trapezoidal rule over
+/// Per-wing-beat means of a FLUSI `.t` time series (forces.t, forces_partN.t), normalized as
+/// the paper plots them (forces by the weight mg, moments by mgR, powers per body mass in W/kg,
+/// from insect/bee_units.hpp). The means integrate the rows with the trapezoidal rule over
 /// each beat [t0 + kT, t0 + (k+1)T], the boundary values interpolated linearly, so rows at
 /// uneven times (itdrag and tintegral mixed) weigh what they cover.
 
 #include <string>
 #include <vector>
+
+#include "insect/bee_units.hpp"
 
 namespace wingbeat::post {
 
@@ -21,17 +23,8 @@ struct TimeSeries {
 /// file and line for a missing file, a ragged row or a non-number; rows must increase in time.
 TimeSeries read_time_series(const std::string& path);
 
-/// The dimensional data of the model bumblebee behind the normalizations (defaults: the paper's
-/// Bombus terrestris, m = 175 mg, R = 13.2 mm, f = 152 Hz, and air at ρ = 1.225 kg/m³, the
-/// ISA sea-level value; the density the paper used is UNVERIFIED, MODEL.md §4).
-struct Bumblebee {
-  double mass_kg = 175e-6, wing_length_m = 13.2e-3, frequency_hz = 152.0;
-  double air_density = 1.225, gravity = 9.81;
-  /// m g in the code's units ρ R⁴ f² (forces): 2.00 with the defaults.
-  double weight() const;
-  /// W/kg of one code unit of power ρ R⁵ f³, per body mass: 9.85 with the defaults.
-  double watts_per_kg() const;
-};
+/// The model bumblebee behind the normalizations: one struct for the whole project.
+using Bumblebee = insect::PhysicalBee;
 
 struct CycleMean {
   int cycle = 0;                ///< 1, 2, ... counted from t0

@@ -41,14 +41,13 @@ for case in $cases; do
   echo "$case: run in $(($(date +%s) - start)) s"
 done
 "$python" - "$(cd "$(dirname "$0")" && pwd)" "$work" "$root" "$json" "$ranks" $cases <<'PY'
-import json
 import sys
 
 import numpy as np
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, sys.argv[1])
-from flusi_keys import field_errors, key_values, reference, series_errors
+from flusi_keys import field_errors, finish, key_values, reference, series_errors
 
 work, root, out, ranks, cases = sys.argv[2], sys.argv[3], sys.argv[4], int(sys.argv[5]), sys.argv[6:]
 summary = {"ranks": ranks, "rule": "FLUSI: rel. error where |ref| > 1e-4 and |diff| > 1e-7", "cases": {}}
@@ -84,13 +83,6 @@ for case in cases:
     summary["cases"][case] = result
 summary["flusi_max_rel_error"] = flusi_max
 summary["flusi_max_scaled_error"] = scaled_max
-summary["problems"] = problems
-with open(out, "w") as f:
-    json.dump(summary, f, indent=1)
-print(f"flusi_max_rel_error (FLUSI's rule) {flusi_max:.3e}; flusi_max_scaled_error {scaled_max:.3e}; wrote {out}")
-for p in problems:
-    print("FAIL", p)
-if scaled_max > 1e-4:
-    print(f"FAIL: scaled error {scaled_max:.3e} above 1e-4")
-sys.exit(1 if problems or scaled_max > 1e-4 else 0)
+sys.exit(finish(summary, out, problems, scaled_max,
+                f"flusi_max_rel_error (FLUSI's rule) {flusi_max:.3e}; flusi_max_scaled_error {scaled_max:.3e}"))
 PY

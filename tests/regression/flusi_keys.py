@@ -54,3 +54,18 @@ def field_errors(mine, ref):
     return {"flusi_rule_max_rel_error": float(rel.max()), "values_over_1e-4": int((rel > 1e-4).sum()),
             "values_judged": 5, "scaled_error": float(diff.max() / scale) if scale > 1e-10 else 0.0,
             "worst_key": ["max", "min", "mean", "mean_sq", "Q"][int(rel.argmax())]}
+
+
+def finish(summary, out, problems, scaled_max, label):
+    """Writes the JSON summary, prints the verdict lines and returns the exit code: failure for
+    any problem (a missing file or row, row times that differ) or a scaled error above 1e-4."""
+    import json
+    summary["problems"] = problems
+    with open(out, "w") as f:
+        json.dump(summary, f, indent=1)
+    print(f"{label}; wrote {out}")
+    for p in problems:
+        print("FAIL", p)
+    if scaled_max > 1e-4:
+        print(f"FAIL: scaled error {scaled_max:.3e} above 1e-4")
+    return 1 if problems or scaled_max > 1e-4 else 0

@@ -38,14 +38,13 @@ sed 's/^itdrag=.*/itdrag=1;/' "$case_dir/sphere_fall.ini" > "$work/every_step/sp
 (cd "$work/every_step" && "$mpiexec" -np "$ranks" --oversubscribe "$exe" run sphere_fall.ini > log 2>&1) ||
   { cat "$work/every_step/log"; exit 1; }
 "$python" - "$(cd "$(dirname "$0")" && pwd)" "$work" "$case_dir" "$json" "$ranks" <<'PY'
-import json
 import sys
 
 import numpy as np
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, sys.argv[1])
-from flusi_keys import field_errors, key_values, reference, series_errors
+from flusi_keys import field_errors, finish, key_values, reference, series_errors
 
 run, ref_dir, out, ranks = sys.argv[2], sys.argv[3], sys.argv[4], int(sys.argv[5])
 load = lambda path: np.loadtxt(path, comments="%", ndmin=2)
@@ -109,14 +108,7 @@ for name, r in result.items():
           f"{r['values_judged']} values > 1e-4), scaled {r['scaled_error']:.2e}")
 summary = {"ranks": ranks, "case": "insects_flow_COIN_freeflight", "quantities": result,
            "flusi_freeflight_max_rel_error": flusi_max, "flusi_freeflight_max_scaled_error": scaled_max,
-           "energy_fluid_columns_not_asserted": fluid,
-           "problems": problems}
-with open(out, "w") as f:
-    json.dump(summary, f, indent=1)
-print(f"flusi_freeflight_max_rel_error (FLUSI's rule) {flusi_max:.3e}; scaled {scaled_max:.3e}; wrote {out}")
-for p in problems:
-    print("FAIL", p)
-if scaled_max > 1e-4:
-    print(f"FAIL: scaled error {scaled_max:.3e} above 1e-4")
-sys.exit(1 if problems or scaled_max > 1e-4 else 0)
+           "energy_fluid_columns_not_asserted": fluid}
+sys.exit(finish(summary, out, problems, scaled_max,
+                f"flusi_freeflight_max_rel_error (FLUSI's rule) {flusi_max:.3e}; scaled {scaled_max:.3e}"))
 PY

@@ -1,10 +1,19 @@
 #include <gtest/gtest.h>
 
+#include <mpi.h>
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
+#include "grid/grid.hpp"
+#include "insect/bee_units.hpp"
+#include "insect/body_shapes.hpp"
 #include "insect/bumblebee.hpp"
+#include "insect/insect.hpp"
 #include "insect/kinematics.hpp"
+#include "penalization/mask_store.hpp"
 
 using namespace wingbeat::insect;
 constexpr double deg = std::numbers::pi / 180.0;
@@ -81,4 +90,70 @@ TEST(BumblebeeShape, WingOutlineAndBodyHaveTheDocumentedSize) {
   EXPECT_NEAR(bumblebee_body({0, 0, 0}, 0.01, 0.035, BodyDetails::all), 1.0, 1e-12);  // inside the thorax
   EXPECT_EQ(bumblebee_body({0, 0, 1.0}, 0.01, 0.035, BodyDetails::all), 0.0);
   EXPECT_NEAR(bumblebee_body({0.58125, 0, -0.1}, 0.01, 0.035, BodyDetails::none), 1.0, 1e-12);  // head centre
+}
+
+// ---- free flight: the bee's units, the coin, a moving body's mask and solid velocity ----------
+
+TEST(BeeUnits, MatchTheTableOfModelSection5_6) {
+  PhysicalBee bee;  // the paper's bee, air at 1.225 kg/m^3
+  const FreeFlightUnits u = bee.free_flight_units();
+  EXPECT_NEAR(u.mass, 62.11, 5e-3);
+  EXPECT_NEAR(u.J_yawpitchroll[0], 8.820, 5e-4);
+  EXPECT_NEAR(u.J_yawpitchroll[1], 8.515, 5e-4);
+  EXPECT_NEAR(u.J_yawpitchroll[2], 2.322, 5e-4);
+  EXPECT_NEAR(u.gravity, -0.032167, 5e-7);
+  EXPECT_NEAR(bee.weight(), u.mass * -u.gravity, 1e-12);  // m g in rho R^4 f^2, both ways
+  bee.air_density = 1.204;
+  const FreeFlightUnits v = bee.free_flight_units();
+  EXPECT_NEAR(v.mass, 63.20, 5e-3);
+  EXPECT_NEAR(v.J_yawpitchroll[0], 8.974, 5e-4);
+  EXPECT_NEAR(v.J_yawpitchroll[2], 2.363, 5e-4);
+  bee.air_density = 0.0;
+  EXPECT_THROW(bee.free_flight_units(), std::invalid_argument);
+  EXPECT_NEAR(degrees_per_second(1.0, 152.0), 152.0 * 180.0 / std::numbers::pi, 1e-9);
+}
+
+TEST(Coin, IsOneInsideHalfOnItsRimAndFacesZeroOutside) {
+  const double thickness = 0.1, h = 0.02, safety = 3.5 * h;
+  EXPECT_DOUBLE_EQ(coin_body({0, 0, 0}, thickness, h, safety), 1.0);
+  EXPECT_DOUBLE_EQ(coin_body({0.5, 0, 0}, thickness, h, safety), 0.5);   // rim
+  EXPECT_DOUBLE_EQ(coin_body({0, 0.3, 0.05}, thickness, h, safety), 0.5);  // face
+  EXPECT_DOUBLE_EQ(coin_body({0.6, 0, 0}, thickness, h, safety), 0.0);
+  EXPECT_DOUBLE_EQ(coin_body({0, 0, 0.2}, thickness, h, safety), 0.0);
+}
+
+TEST(MovingBody, SolidVelocityIsTranslationPlusRotationAndTheRegionFollows) {
+  using namespace wingbeat;
+  const grid::Grid g(grid::Box{{32, 32, 32}, {2.0, 2.0, 2.0}}, MPI_COMM_SELF);
+  InsectParameters p;
+  p.shape = BodyShape::coin, p.left_wing = p.right_wing = false;
+  p.wing_thickness = 0.25, p.smooth = g.spacing(grid::X), p.centre = {0.7, 1.0, 1.1};
+  Insect coin(p, {2.0, 2.0, 2.0});
+  const std::array<double, 3> spacing{g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)};
+  penal::MaskStore store(g);
+  const auto box = coin.index_box(spacing);
+  auto& region = store.add_region("coin", box[0], box[1]);
+  BodyPose pose;
+  pose.centre = {1.3, 0.9, 1.0};  // moved: the region must follow
+  pose.body = rigidbody::global_to_body(rigidbody::YawPitchRoll{0.3, -0.2, 0.5});
+  pose.velocity = {0.1, -0.2, 0.3}, pose.omega = {2.0, -1.0, 0.5}, pose.moving = true;
+  coin.set_pose(pose);
+  region.move_to(coin.index_box(spacing)[0]);
+  coin.draw(region, 0.0);
+  double volume = 0.0, worst = 0.0;
+  Vec3 centroid{0, 0, 0};
+  for (std::size_t k = 0; k < region.size(); ++k) {
+    if (region.chi(k) <= 0.0) continue;
+    const auto ijk = region.grid_index(k);
+    const Vec3 x{ijk[0] * spacing[0], ijk[1] * spacing[1], ijk[2] * spacing[2]};
+    const Vec3 expected = pose.velocity + pose.body.transpose() * pose.omega.cross(pose.body * (x - pose.centre));
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(region.us(c, k) - expected[c]));
+    volume += region.chi(k);
+    centroid += region.chi(k) * x;
+  }
+  EXPECT_LT(worst, 1e-14);
+  centroid /= volume;
+  EXPECT_LT((centroid - pose.centre).norm(), 0.5 * spacing[0]);  // the disc is drawn about the new centre
+  const double disc = std::numbers::pi * 0.25 * 0.25 / (spacing[0] * spacing[1] * spacing[2]);
+  EXPECT_NEAR(volume / disc, 1.0, 0.05);  // χ sums to the disc's volume in grid cells
 }

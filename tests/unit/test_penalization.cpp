@@ -48,6 +48,25 @@ TEST(InletLayer, CoversExactlyTheFirstColumns) {
   EXPECT_THROW(store.add_region("overlapping", {2, 0, 0}, {4, 8, 8}), std::invalid_argument);
 }
 
+TEST(MaskRegion, WingsThatTieShareThePointAndAWingTakesOverTheBody) {
+  grid::Grid g({{8, 8, 8}, {1, 1, 1}}, MPI_COMM_WORLD);
+  penal::MaskStore store(g);
+  auto& r = store.add_region("insect", {0, 0, 0}, {8, 8, 8});
+  auto solid = [](double chi, double uy, int colour) {
+    return [=](double, double, double) { return penal::SolidPoint{chi, {0.0, uy, 0.0}, colour}; };
+  };
+  r.draw(solid(0.5, 0.0, 1));                 // body
+  r.draw(solid(0.5, 2.0, 3), true);           // right wing, equal chi: takes the body's points
+  for (std::size_t k = 0; k < r.size(); ++k) ASSERT_EQ(r.colour(k), 3);
+  r.draw(solid(0.5 * (1 + 1e-14), -2.0, 2), true);  // left wing, mirrored, equal to round-off
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    EXPECT_EQ(r.us(1, k), 0.0);               // shared: the mean of +2 and -2
+    EXPECT_EQ(r.colour(k), 2);
+  }
+  r.draw(solid(0.6, -2.0, 3), true);          // clearly larger: the max rule, whole
+  for (std::size_t k = 0; k < r.size(); ++k) EXPECT_EQ(r.us(1, k), -2.0);
+}
+
 TEST(PenaltyTerm, UniformFlowInAKnownVolumeGivesVuOverCeta) {
   grid::Grid g({{16, 8, 8}, {4, 2, 2}}, MPI_COMM_WORLD);
   penal::MaskStore store(g);
