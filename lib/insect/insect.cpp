@@ -18,11 +18,17 @@ Vec3 Insect::hinge(Side side) const {
   return pose_.centre + pose_.body.transpose() * (side == Side::left ? p_.pivot_left : p_.pivot_right);
 }
 
+double Insect::body_reach() const {
+  const double margin = safety() + 2.0 * p_.smooth;
+  // BB1 with legs and antennae: χ > 0 within 0.90 R + 0.9 h of x_c (sampled at h = R/16, R/32, R/192).
+  if (p_.shape == BodyShape::bumblebee) return 0.9 + margin;
+  if (p_.shape == BodyShape::coin) return std::hypot(0.5, 0.5, p_.wing_thickness) + margin;  // its pre-test box
+  return 0.0;
+}
+
 double Insect::reach() const {
   const double margin = safety() + 2.0 * p_.smooth;
-  double body = 0.0;
-  if (p_.shape == BodyShape::bumblebee) body = 0.9;  // BB1: the trunk, head and legs lie within 0.9 R of x_c
-  if (p_.shape == BodyShape::coin) body = std::hypot(0.5, 0.5, p_.wing_thickness);  // the pre-test's box
+  const double body = p_.shape == BodyShape::none ? 0.0 : body_reach() - margin;
   double wings = 0.0;
   if (p_.left_wing) wings = std::max(wings, p_.pivot_left.norm() + 1.01);  // span 1 R beyond the hinge
   if (p_.right_wing) wings = std::max(wings, p_.pivot_right.norm() + 1.01);
@@ -64,7 +70,11 @@ void Insect::draw_body(penal::MaskRegion& region) const {
   if (p_.shape == BodyShape::none) return;
   const Mat3& body = pose_.body;
   const Mat3 to_global = body.transpose();
-  const double h = p_.smooth, safety = this->safety();
+  const double h = p_.smooth, safety = this->safety(), r = body_reach();
+  // Only the body's bounding box: a free body is redrawn every right-hand side, and its box is
+  // a fifth of the region the wings need.
+  const Vec3& c = pose_.centre;
+  const std::array<double, 3> lo{c[0] - r, c[1] - r, c[2] - r}, hi{c[0] + r, c[1] + r, c[2] + r};
   region.draw([&](double x, double y, double z) {
     const Vec3 xb = body * relative(x, y, z);
     penal::SolidPoint out{p_.shape == BodyShape::coin ? coin_body(xb, p_.wing_thickness, h, safety)
@@ -75,7 +85,7 @@ void Insect::draw_body(penal::MaskRegion& region) const {
       out.us = {us[0], us[1], us[2]};
     }
     return out;
-  });
+  }, false, lo, hi);
 }
 
 void Insect::draw_wings(penal::MaskRegion& region, double t) const {

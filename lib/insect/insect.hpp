@@ -75,6 +75,8 @@ class Insect {
   /// Radius about the centre of a ball holding everything the insect draws (body, wings at
   /// any angle, smoothing margins): the size of its mask region.
   double reach() const;
+  /// The same for the body alone (0 without one): its drawing is restricted to that box.
+  double body_reach() const;
   /// The grid-index box of that ball about the current centre: {start, extent} per axis.
   std::array<std::array<int, 3>, 2> index_box(const std::array<double, 3>& spacing) const;
 

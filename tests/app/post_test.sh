@@ -29,3 +29,14 @@ set -e
 [ $code1 -eq 2 ] && grep -q "missing.t: cannot be read" out && [ $code2 -eq 2 ] && grep -q "no complete period" out2 &&
   [ $code3 -eq 2 ] && grep -q "unknown post command" out3 || { cat out out2 out3; echo "FAIL: bad calls"; exit 1; }
 echo "post cycle-average: 4 passed"
+
+# bee-units: the paper's bee as FLUSI's keys (MODEL.md §5.6: 62.11, 8.820 8.515 2.322 at 1.225; 63.20 at 1.204).
+"$exe" post bee-units > units
+grep -q "^mass=62.1127;" units && grep -q "^gravity=-0.0321668;" units &&
+  grep -q "^J_body_yawpitchroll=8.82028 8.51472 2.3222;" units || { cat units; echo "FAIL: bee-units"; exit 1; }
+"$exe" post bee-units --rho 1.204 | grep -q "^mass=63.196;" || { echo "FAIL: bee-units --rho 1.204"; exit 1; }
+set +e
+"$exe" post bee-units --rho 0 > out4 2>&1; code4=$?
+set -e
+[ $code4 -eq 2 ] && grep -q "must all be > 0" out4 || { cat out4; echo "FAIL: bee-units --rho 0"; exit 1; }
+echo "post bee-units: 3 passed"
