@@ -18,21 +18,25 @@ Vec3 Insect::hinge(Side side) const {
   return pose_.centre + pose_.body.transpose() * (side == Side::left ? p_.pivot_left : p_.pivot_right);
 }
 
-double Insect::body_reach() const {
-  const double margin = safety() + 2.0 * p_.smooth;
+namespace {
+/// Radius of the body's shape about x_c, before smoothing margins (0 without a body).
+double body_extent(const InsectParameters& p) {
   // BB1 with legs and antennae: χ > 0 within 0.90 R + 0.9 h of x_c (sampled at h = R/16, R/32, R/192).
-  if (p_.shape == BodyShape::bumblebee) return 0.9 + margin;
-  if (p_.shape == BodyShape::coin) return std::hypot(0.5, 0.5, p_.wing_thickness) + margin;  // its pre-test box
+  if (p.shape == BodyShape::bumblebee) return 0.9;
+  if (p.shape == BodyShape::coin) return std::hypot(0.5, 0.5, p.wing_thickness);  // its pre-test box
   return 0.0;
+}
+}  // namespace
+
+double Insect::body_reach() const {
+  return p_.shape == BodyShape::none ? 0.0 : body_extent(p_) + safety() + 2.0 * p_.smooth;
 }
 
 double Insect::reach() const {
-  const double margin = safety() + 2.0 * p_.smooth;
-  const double body = p_.shape == BodyShape::none ? 0.0 : body_reach() - margin;
   double wings = 0.0;
   if (p_.left_wing) wings = std::max(wings, p_.pivot_left.norm() + 1.01);  // span 1 R beyond the hinge
   if (p_.right_wing) wings = std::max(wings, p_.pivot_right.norm() + 1.01);
-  return std::max(body, wings) + margin;
+  return std::max(body_extent(p_), wings) + safety() + 2.0 * p_.smooth;
 }
 
 std::array<std::array<int, 3>, 2> Insect::index_box(const std::array<double, 3>& spacing) const {
@@ -102,7 +106,7 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
     const Vec3 lo_w{wing_extent().x_min - safety, wing_extent().y_min - safety, -half - safety};
     const Vec3 hi_w{wing_extent().x_max + safety, wing_extent().y_max + safety, half + safety};
     const Mat3 wing_to_global = body_to_global * s.wing[w].transpose();
-    const Vec3 hinge = pose_.centre + body_to_global * pivots[w];
+    const Vec3 hinge = this->hinge(w == 0 ? Side::left : Side::right);
     std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
     for (int corner = 0; corner < 8; ++corner) {
       const Vec3 xw{corner & 1 ? hi_w[0] : lo_w[0], corner & 2 ? hi_w[1] : lo_w[1], corner & 4 ? hi_w[2] : lo_w[2]};
@@ -111,7 +115,8 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
     }
     region.draw([&](double x, double y, double z) {
       penal::SolidPoint out{0.0, {0, 0, 0}, 2 + w};
-      const Vec3 xw = s.wing[w] * (s.body * relative(x, y, z) - pivots[w]);
+      const Vec3 xb = s.body * relative(x, y, z);
+      const Vec3 xw = s.wing[w] * (xb - pivots[w]);
       if (xw[1] < -safety || xw[1] > 1.0 + safety || std::abs(xw[0]) > 1.0 + safety ||
           std::abs(xw[2]) > half + safety)
         return out;
@@ -121,7 +126,7 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
       out.chi = penal::smooth_step(R, outline.radius(theta), h) * penal::smooth_step(std::abs(xw[2]), half, h);
       // v_b = M_wing^T (ω_w × x_w), plus the body's motion M_body v_c + Ω_b × x_b (FLUSI's order)
       Vec3 vb = s.wing[w].transpose() * s.omega_wing[w].cross(xw);
-      if (pose_.moving) vb += s.body * pose_.velocity + pose_.omega.cross(s.body * relative(x, y, z));
+      if (pose_.moving) vb += s.body * pose_.velocity + pose_.omega.cross(xb);
       const Vec3 us = body_to_global * vb;
       out.us = {us[0], us[1], us[2]};
       return out;

@@ -105,8 +105,8 @@ void RunOutputs::set_insect(const insect::InsectTerm* insect, bool restarted, do
     // holds STATE(t) (docs/free_flight.md).
     rigid_solid_ = open_series("rigidsolidsolver.t", rigidbody::RigidBody::columns(), restarted, t_restart, r);
     insect_state_ = open_series("insect_state.t", insect::InsectTerm::insect_state_columns(), restarted, t_restart, r);
-    const double u_inf = std::hypot(c_.mean_flow[0], c_.mean_flow[1], c_.mean_flow[2]);
-    body_ = open_series("body.t", insect::InsectTerm::body_columns(u_inf > 0.0), restarted, t_restart, r);
+    u_inf_ = std::hypot(c_.mean_flow[0], c_.mean_flow[1], c_.mean_flow[2]);
+    body_ = open_series("body.t", insect::InsectTerm::body_columns(u_inf_ > 0.0), restarted, t_restart, r);
   }
 }
 
@@ -134,8 +134,7 @@ void RunOutputs::write_loads() {
   if (rigid_solid_) {
     rigid_solid_->append(insect_->body()->row());
     insect_state_->append(insect_->insect_state_row());
-    body_->append(insect_->body_row(std::hypot(c_.mean_flow[0], c_.mean_flow[1], c_.mean_flow[2]),
-                                    c_.physics.frequency_hz));
+    body_->append(insect_->body_row(u_inf_, c_.physics.frequency_hz));
   }
   auto row = [&](const penal::PartLoads& l) {
     return std::vector<double>{t, l.force[0], l.force[1], l.force[2], l.force_unst[0], l.force_unst[1],

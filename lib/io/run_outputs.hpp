@@ -74,6 +74,7 @@ class RunOutputs {
   const insect::InsectTerm* insect_ = nullptr;
   std::unique_ptr<TimeSeriesFile> kinematics_;
   std::unique_ptr<TimeSeriesFile> rigid_solid_, insect_state_, body_;  // free flight
+  double u_inf_ = 0.0;  // |mean flow|, for body.t's |u_b|/u_inf
   fft::Field work_;
   int next_checkpoint_ = 0;
 };

@@ -126,20 +126,20 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
 }
 
 namespace {
-// The per-colour vectors a restart needs, in the order history() writes them.
+// The per-colour vectors a restart needs, in the order save_state() writes them.
 std::array<Vec*, 6> history_vectors(PartLoads& p) {
   return {&p.chi_us, &p.r_chi_us, &p.rc_chi_us, &p.force_unst, &p.moment_unst, &p.moment_c_unst};
 }
 }  // namespace
 
-std::vector<double> Penalization::history() const {
+std::vector<double> Penalization::save_state() const {
   std::vector<double> h{t_};
   for (auto p : parts_)
     for (const Vec* v : history_vectors(p)) h.insert(h.end(), v->begin(), v->end());
   return h;
 }
 
-void Penalization::restore_history(const std::vector<double>& h) {
+void Penalization::restore_state(const std::vector<double>& h) {
   if (h.size() != 1 + kColours * 6 * 3)
     throw std::invalid_argument("penalization history of " + std::to_string(h.size()) + " values, expected " +
                                 std::to_string(1 + kColours * 6 * 3));

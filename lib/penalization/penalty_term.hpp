@@ -57,12 +57,10 @@ class Penalization : public solver::Term {
   double time() const { return t_; }
   /// What a restart needs to continue the backward differences exactly: the time of the last
   /// right-hand side and, per colour, its ∫χu_s, ∫r×χu_s (both centres) and the corrections.
-  std::vector<double> history() const;
-  /// Restores history(); throws std::invalid_argument when the size does not match.
-  void restore_history(const std::vector<double>& h);
   std::string state_name() const override { return "penalization"; }
-  std::vector<double> save_state() const override { return history(); }
-  void restore_state(const std::vector<double>& values) override { restore_history(values); }
+  std::vector<double> save_state() const override;
+  /// Restores save_state(); throws std::invalid_argument when the size does not match.
+  void restore_state(const std::vector<double>& h) override;
   /// The masked integrals at the time of the last right-hand side.
   const MaskedIntegrals& masked() const { return masked_; }
   double c_eta() const { return c_eta_; }

@@ -117,7 +117,7 @@ TEST(PenaltyTerm, MaskedIntegralsAndHistoryRoundTrip) {
   EXPECT_NEAR(term.masked().penal_power[1], 0.0, 1e-14);
   // A copy restored from the history continues the backward differences identically.
   penal::Penalization copy(store, 0.1, 0.99, {0, 0, 0}, true);
-  copy.restore_history(term.history());
+  copy.restore_state(term.save_state());
   chi = 0.75;  // the solid grows
   draw();
   solver::PhysicalRhs later{u, n, 1.0, 0.5};
@@ -128,7 +128,7 @@ TEST(PenaltyTerm, MaskedIntegralsAndHistoryRoundTrip) {
   // The same time again (a restart) keeps the corrections.
   copy.add_physical(later);
   EXPECT_EQ(copy.part(1).force_unst[0], term.part(1).force_unst[0]);
-  EXPECT_THROW(copy.restore_history({1.0, 2.0}), std::invalid_argument);
+  EXPECT_THROW(copy.restore_state({1.0, 2.0}), std::invalid_argument);
 }
 
 TEST(PenaltyTerm, MomentLeverIsPeriodized) {
