@@ -2,12 +2,50 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 #include "penalization/mean_flow.hpp"
 #include "penalization/shapes.hpp"
 #include "sponge/vorticity_sponge.hpp"
+#include "turbulence/forcing.hpp"
 
 namespace wingbeat::app {
+
+namespace {
+
+/// An insect's parameters once the grid is known: the wing thickness and FLUSI's smoothing.
+insect::InsectParameters on_grid(const io::InsectConfig& ic, const grid::Grid& g) {
+  insect::InsectParameters ip = ic.parameters;
+  ip.wing_thickness = ic.wing_thickness_in_dx ? ic.wing_thickness_value * g.spacing(grid::Y) : ic.wing_thickness_value;
+  ip.smooth = std::max({g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)});  // FLUSI: 1.0 max(dx)
+  return ip;
+}
+
+std::array<double, 3> box_of(const grid::Grid& g) { return {g.length(grid::X), g.length(grid::Y), g.length(grid::Z)}; }
+std::array<double, 3> spacing_of(const grid::Grid& g) { return {g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)}; }
+
+}  // namespace
+
+void check_insect_layout(const io::RunConfig& c, const grid::Grid& g) {
+  const auto& insects = c.physics.insects;
+  std::vector<insect::Insect> placed;
+  for (const auto& ic : insects) placed.emplace_back(on_grid(ic, g), box_of(g));
+  for (std::size_t k = 1; k < placed.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j) {
+      const auto a = placed[k].index_box(spacing_of(g)), b = placed[j].index_box(spacing_of(g));
+      if (!penal::periodic_boxes_overlap(a[0], a[1], b[0], b[1], {g.n(grid::X), g.n(grid::Y), g.n(grid::Z)})) continue;
+      char why[320];
+      std::snprintf(why, sizeof why, "the mask regions of this insect and of [%s] overlap: each is a box of %d x %d x %d "
+                    "points about x0 (reach %.4g R plus the smoothing on this grid); place insects at least %.4g R apart "
+                    "along some axis (periodically)", insects[j].section.c_str(), a[1][0], a[1][1], a[1][2],
+                    placed[k].reach(), a[1][0] * g.spacing(grid::X));
+      const auto& x = insects[k].parameters.centre;
+      char at[120];
+      std::snprintf(at, sizeof at, ": [%s] x0 = '%.6g %.6g %.6g': ", insects[k].section.c_str(), x[0], x[1], x[2]);
+      throw io::InputError(c.source + at + why);
+    }
+}
 
 Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Transform& fft,
                     solver::NavierStokes& ns) {
@@ -21,22 +59,27 @@ Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Tran
     if (p.channel != "no")
       penal::add_channel_wall(*physics.mask, p.channel == "xz" ? grid::Y : grid::Z, p.pos_wall, p.thick_wall, h);
     if (p.laminar_inlet) penal::add_inlet_layer(*physics.mask, p.inlet_thickness, c.mean_flow);
+    const int insects = static_cast<int>(p.insects.size());
     auto term = std::make_unique<penal::Penalization>(*physics.mask, p.c_eta, p.cfl_eta, p.centre,
-                                                      p.unsteady_corrections);
+                                                      p.unsteady_corrections, penal::colour_count(insects));
     penal::Penalization& penalization = *term;
     physics.penalization = term.get();
     ns.add_term(std::move(term));
-    if (p.insect) {
-      insect::InsectParameters ip = p.insect_parameters;
-      ip.wing_thickness = p.wing_thickness_in_dx ? p.wing_thickness_value * g.spacing(grid::Y) : p.wing_thickness_value;
-      ip.smooth = std::max({g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)});  // FLUSI: 1.0 max(dx)
-      physics.insect = std::make_unique<insect::Insect>(ip, std::array<double, 3>{g.length(grid::X), g.length(grid::Y), g.length(grid::Z)});
-      const std::array<double, 3> spacing{g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)};
-      const auto box = physics.insect->index_box(spacing);
-      auto& region = physics.mask->add_region("insect", box[0], box[1]);
-      auto it = std::make_unique<insect::InsectTerm>(*physics.insect, region, penalization, p.wing_inertia,
-                                                     p.body_redraw, p.free_flight, spacing);
-      physics.insect_term = it.get();
+    check_insect_layout(c, g);
+    for (int k = 0; k < insects; ++k) {
+      const io::InsectConfig& ic = p.insects[static_cast<std::size_t>(k)];
+      auto& insect = *physics.insects.emplace_back(std::make_unique<insect::Insect>(on_grid(ic, g), box_of(g)));
+      const auto index_box = insect.index_box(spacing_of(g));
+      const std::string name = insects == 1 ? "insect" : "insect" + std::to_string(k + 1);
+      penal::MaskRegion* region = nullptr;
+      try {
+        region = &physics.mask->add_region(name, index_box[0], index_box[1]);
+      } catch (const std::invalid_argument& e) {  // another solid (the inlet layer, a wall) is in the way
+        throw io::InputError(c.source + ": [" + ic.section + "] x0: " + e.what());
+      }
+      auto it = std::make_unique<insect::InsectTerm>(insect, *region, penalization, ic.wing_inertia, ic.body_redraw,
+                                                     ic.free_flight, spacing_of(g));
+      physics.insect_terms.push_back(it.get());
       ns.add_term(std::move(it));
     }
   }
@@ -47,6 +90,7 @@ Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Tran
     any = any || modes[i] != penal::MeanFlowMode::free;
   }
   if (any) ns.add_term(std::make_unique<penal::MeanFlow>(g, modes, c.mean_flow, p.m_fluid, physics.penalization));
+  if (c.turbulence.forcing) ns.add_term(std::make_unique<turbulence::HitForcing>(g, *c.turbulence.forcing));
   if (p.sponge)
     ns.add_term(std::make_unique<sponge::VorticitySponge>(g, fft, physics.mask.get(),
                                                           sponge::parse_sponge_type(p.sponge_type),

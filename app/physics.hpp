@@ -1,6 +1,7 @@
 #pragma once
 // Builds the right-hand-side terms a parameter file asks for and adds them to the solver.
 #include <memory>
+#include <vector>
 
 #include "fft/transform.hpp"
 #include "insect/insect.hpp"
@@ -16,9 +17,14 @@ namespace wingbeat::app {
 struct Physics {
   std::unique_ptr<penal::MaskStore> mask;         ///< null without penalization
   penal::Penalization* penalization = nullptr;
-  std::unique_ptr<insect::Insect> insect;         ///< null without iMask=Insect
-  insect::InsectTerm* insect_term = nullptr;      ///< owned by the solver
+  std::vector<std::unique_ptr<insect::Insect>> insects;  ///< empty without iMask=Insect
+  std::vector<insect::InsectTerm*> insect_terms;          ///< one per insect, owned by the solver
 };
+
+/// Checks that the insects' mask regions (boxes about their centres, Insect::index_box) keep
+/// clear of one another on this grid; an InputError names the section, x0 and the distance
+/// needed. Cheap (nothing is drawn): `wingbeat check` runs it too.
+void check_insect_layout(const io::RunConfig& c, const grid::Grid& g);
 
 Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Transform& fft,
                     solver::NavierStokes& ns);

@@ -63,6 +63,7 @@ int check(const RunOptions& o) {
   const io::RunConfig c = io::RunConfig::from(p);
   const grid::Grid g = io::make_grid(c, p, MPI_COMM_WORLD);
   io::check_initial_condition(c, p, g);
+  check_insect_layout(c, g);
   for (const auto& w : p.warnings()) say("warning: " + w);
   for (const auto& k : p.not_supported_yet()) say("not supported yet (no effect): " + k);
   say(p.effective_ini());
@@ -88,7 +89,7 @@ int run(const RunOptions& o) {
   io::CheckpointContent resumed;
   if (restart.empty()) {
     auto u = fft::make_vector_field(g);
-    io::initial_velocity(c, g, u);
+    io::initial_velocity(c, g, fft, u);
     ns.set_velocity(std::move(u));
   } else {
     resumed = io::read_checkpoint(restart, ns);
@@ -119,14 +120,14 @@ int run(const RunOptions& o) {
     out.schedule() = resumed.schedule;
     out.continue_after_checkpoint(restart);
   }
-  out.set_insect(physics.insect_term, !restart.empty(), ns.time());
+  out.set_insects({physics.insect_terms.begin(), physics.insect_terms.end()}, !restart.empty(), ns.time());
   if (o.dry_run) {
     // FLUSI's --dry-run: the solids at t = 0, tsave, 2 tsave, ... Tmax; no fluid.
     if (!physics.mask) throw io::InputError(o.params + ": --dry-run draws solids, and this case has none (iPenalization=0)");
     const long snapshots = static_cast<long>(std::floor(c.tmax / c.saving.tsave + 1e-9));
     for (long k = 0; k <= snapshots; ++k) {
       const double t = k * c.saving.tsave;
-      if (physics.insect_term) physics.insect_term->before_rhs(t);
+      for (auto* insect : physics.insect_terms) insect->before_rhs(t);
       out.write_solid_snapshot(t, c.saving.naming_by_time ? std::lround(1000.0 * t) : k);
       say("dry run: solids drawn at t = " + std::to_string(t));
     }
@@ -160,7 +161,7 @@ int run(const RunOptions& o) {
     const bool snapshot = ns.time() >= c.saving.tsave_first && due(ns.time(), s.next_snapshot, c.saving.tsave);
     // FLUSI's AB2_rigid_solid integrates the loads for the body every step and writes them
     // (forces*.t, rigidsolidsolver.t) every step; the other series keep their interval.
-    const bool loads = by_time || by_steps || c.physics.free_flight.has_value();
+    const bool loads = by_time || by_steps || c.physics.free_flight();
     if (loads || snapshot) {
       const double tp = MPI_Wtime();
       ns.prepare_rhs();

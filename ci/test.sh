@@ -68,7 +68,7 @@ end_stage coverage-report
 ver=build/ci-verification
 cmake --preset release -B "$ver" -DWINGBEAT_WERROR=ON -DWINGBEAT_BUILD_BENCHMARKS=OFF \
   -DWINGBEAT_SHARED_DIR="$shared" >/dev/null
-cmake --build "$ver" -j "$jobs" --target taylor_green poiseuille thin_wing rigid_body wingbeat_json_check
+cmake --build "$ver" -j "$jobs" --target taylor_green poiseuille thin_wing rigid_body hit wingbeat_json_check
 end_stage verify-build
 ctest --test-dir "$ver" -L verification -LE slow -j "$jobs" --output-on-failure --timeout 1200
 end_stage verify-tests

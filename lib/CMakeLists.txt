@@ -34,10 +34,15 @@ target_link_libraries(wingbeat_all INTERFACE wingbeat::rigidbody)
 wingbeat_layer(insect SOURCES insect/kinematics.cpp insect/bumblebee.cpp insect/body_shapes.cpp insect/bee_units.cpp insect/insect.cpp insect/insect_term.cpp DEPS wingbeat::rigidbody wingbeat::penalization)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::insect)
 
+# Homogeneous isotropic turbulence: forcing, random initial field, spectra and statistics.
+wingbeat_layer(turbulence SOURCES turbulence/spectrum.cpp turbulence/forcing.cpp turbulence/rogallo.cpp
+               DEPS wingbeat::solver)
+target_link_libraries(wingbeat_all INTERFACE wingbeat::turbulence)
+
 wingbeat_layer(io SOURCES io/time_series.cpp io/ini_file.cpp io/schema.cpp io/parameters.cpp
                io/hdf5_handle.cpp io/field_file.cpp io/checkpoint.cpp io/xdmf.cpp io/progress.cpp
-               io/run_control.cpp io/run_config.cpp io/run_outputs.cpp io/kinematics_file.cpp
-               DEPS wingbeat::sponge wingbeat::insect HDF5::HDF5)
+               io/run_control.cpp io/run_config.cpp io/insect_config.cpp io/run_outputs.cpp io/kinematics_file.cpp
+               DEPS wingbeat::sponge wingbeat::insect wingbeat::turbulence HDF5::HDF5)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::io)
 
 # Post-processing of the run outputs (cycle averages); reads files only.

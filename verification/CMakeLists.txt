@@ -58,3 +58,10 @@ wingbeat_add_verification(NAME thin_wing TARGET thin_wing RANKS 2 TIMEOUT 1200
 wingbeat_add_verification(NAME thin_wing_full TARGET thin_wing RANKS 2 TIMEOUT 5400 LABELS slow
   ARGS ${thin_wing_args} --n 48,64,96,128,192 --data thin_wing_full
   CHECKS "error_shrink_min>=1" "force_order_x>=1.3" "force_order_y>=1.3" "force_order_z>=1.3")
+
+add_executable(hit hit/hit.cpp)
+target_link_libraries(hit PRIVATE wingbeat::all wingbeat_warnings)
+# The issue's targets: kaneda holds E within 1 % over 10 T0 after spin-up; machiels' mean
+# dissipation equals eps_forcing within 2 %; its energy balance closes far tighter (AB2's error).
+wingbeat_add_verification(NAME hit_forcing TARGET hit RANKS 2 TIMEOUT 900 ARGS --n 64 --eps 0.1
+  CHECKS "kaneda_energy_drift<=0.01" "machiels_dissipation_error<=0.02" "machiels_balance_error<=0.002")

@@ -83,7 +83,7 @@ void Insect::draw_body(penal::MaskRegion& region) const {
     const Vec3 xb = body * relative(x, y, z);
     penal::SolidPoint out{p_.shape == BodyShape::coin ? coin_body(xb, p_.wing_thickness, h, safety)
                                                       : bumblebee_body(xb, h, safety, p_.details),
-                          {0, 0, 0}, 1};
+                          {0, 0, 0}, p_.first_colour};
     if (pose_.moving && out.chi > 0.0) {  // u_s = M^T (Ω_b × x_b) + v_c (FLUSI's draw_insect_body)
       const Vec3 us = to_global * pose_.omega.cross(xb) + pose_.velocity;
       out.us = {us[0], us[1], us[2]};
@@ -114,7 +114,7 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
       for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], x[a]), hi[a] = std::max(hi[a], x[a]);
     }
     region.draw([&](double x, double y, double z) {
-      penal::SolidPoint out{0.0, {0, 0, 0}, 2 + w};
+      penal::SolidPoint out{0.0, {0, 0, 0}, wing_colour(w == 0 ? Side::left : Side::right)};
       const Vec3 xb = s.body * relative(x, y, z);
       const Vec3 xw = s.wing[w] * (xb - pivots[w]);
       if (xw[1] < -safety || xw[1] > 1.0 + safety || std::abs(xw[0]) > 1.0 + safety ||
@@ -145,7 +145,7 @@ void Insect::redraw_like_flusi(penal::MaskRegion& region, double t, bool first) 
     region.clear();
     draw_body(region);
   } else {
-    region.erase_colours_from(2);
+    region.erase_colours_from(p_.first_colour + 1);  // the region holds this insect alone
   }
   draw_wings(region, t);
 }

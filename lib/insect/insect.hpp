@@ -1,10 +1,11 @@
 #pragma once
 /// \file insect.hpp
 /// One insect: body attitude and position, the two wings' hinges and kinematics, and the
-/// drawing of its mask, colours (1 body, 2 left wing, 3 right wing) and solid velocity into a
-/// mask region, following FLUSI's Draw_Insect (MODEL.md §0.4, §3.2): body first, then right and
-/// left wing, a wing point taking over where its χ is not smaller (FLUSI's `mask <= mask_wing`).
-/// Tethered for now: the body does not move, its u_s is zero.
+/// drawing of its mask, colours (FLUSI's 1 body, 2 left wing, 3 right wing, shifted by five per
+/// earlier insect) and solid velocity into a mask region, following FLUSI's Draw_Insect
+/// (MODEL.md §0.4, §3.2): body first, then right and left wing, a wing point taking over where
+/// its χ is not smaller (FLUSI's `mask <= mask_wing`). The pose says where the body is and how
+/// it moves (tethered: at rest).
 
 #include <array>
 
@@ -29,6 +30,7 @@ struct InsectParameters {
   BodyShape shape = BodyShape::bumblebee;
   bool left_wing = true, right_wing = true;
   bool periodic = false;                 ///< periodize x − x_c into [−L/2, L/2)
+  int first_colour = 1;                  ///< the body's colour; left wing +1, right wing +2
   FourierKinematics left, right;
 };
 
@@ -70,6 +72,8 @@ class Insect {
   /// and draws the wings again. Kept to reproduce FLUSI's references; draw() is the exact mask.
   void redraw_like_flusi(penal::MaskRegion& region, double t, bool first) const;
   const InsectParameters& parameters() const { return p_; }
+  int body_colour() const { return p_.first_colour; }
+  int wing_colour(Side side) const { return p_.first_colour + (side == Side::left ? 1 : 2); }
   /// FLUSI's pre-test margin: 3.5 h.
   double safety() const { return 3.5 * p_.smooth; }
   /// Radius about the centre of a ball holding everything the insect draws (body, wings at

@@ -32,13 +32,14 @@ std::string InsectTerm::name() const {
   char b[200];
   const auto& p = insect_.parameters();
   const char* shape = p.shape == BodyShape::coin ? "coin" : p.shape == BodyShape::none ? "wings only" : "bumblebee";
+  const int k = number();
   if (body_)
-    std::snprintf(b, sizeof b, "insect: %s, free flight (mass %.6g, inertia roll/pitch/yaw %.6g %.6g %.6g, "
-                  "gravity %.6g%s), %zu mask points on this rank", shape, body_->parameters().mass,
+    std::snprintf(b, sizeof b, "insect %d: %s, free flight (mass %.6g, inertia roll/pitch/yaw %.6g %.6g %.6g, "
+                  "gravity %.6g%s), %zu mask points on this rank", k, shape, body_->parameters().mass,
                   body_->parameters().inertia[0], body_->parameters().inertia[1], body_->parameters().inertia[2],
                   body_->parameters().gravity, fluid_loads_ ? "" : ", fluid loads OFF", region_.size());
   else
-    std::snprintf(b, sizeof b, "insect: %s, tethered, %zu mask points on this rank, wing thickness %.4g", shape,
+    std::snprintf(b, sizeof b, "insect %d: %s, tethered, %zu mask points on this rank, wing thickness %.4g", k, shape,
                   region_.size(), p.wing_thickness);
   return b;
 }
@@ -53,6 +54,16 @@ void InsectTerm::draw_free(double t) {
   pose.moving = true;
   insect_.set_pose(pose);
   region_.move_to(insect_.index_box(spacing_)[0]);
+  // Regions hold one object each and never overlap (the max rule does not act across them):
+  // a free insect that reaches another's region ends the run rather than overwrite it.
+  const std::string other = penalization_.store().overlapping(region_);
+  if (!other.empty()) {
+    char b[300];
+    std::snprintf(b, sizeof b, "free flight: at t = %.9g the mask region '%s' (centre %.6g %.6g %.6g) reached region '%s'; "
+                  "insects that come this close would have to share one region (not supported)", t,
+                  region_.name().c_str(), pose.centre[0], pose.centre[1], pose.centre[2], other.c_str());
+    throw std::runtime_error(b);
+  }
   insect_.draw(region_, t);
 }
 
@@ -67,12 +78,18 @@ void InsectTerm::before_rhs(double t) {
     insect_.redraw_like_flusi(region_, t, false);
   }
   drawn_at_ = t;
+  // This insect's colours take their totals about its centre, the wings' moments about their hinges.
   const Vec3& c = insect_.pose().centre;
   const Vec3 hinge_l = insect_.hinge(Side::left), hinge_r = insect_.hinge(Side::right);
-  penalization_.set_centre({c[0], c[1], c[2]});
-  penalization_.set_part_centre(1, {c[0], c[1], c[2]});
-  penalization_.set_part_centre(2, {hinge_l[0], hinge_l[1], hinge_l[2]});
-  penalization_.set_part_centre(3, {hinge_r[0], hinge_r[1], hinge_r[2]});
+  const int body = insect_.body_colour();
+  for (int col = body; col < body + penal::kColoursPerInsect; ++col) penalization_.set_owner_centre(col, {c[0], c[1], c[2]});
+  penalization_.set_part_centre(body, {c[0], c[1], c[2]});
+  penalization_.set_part_centre(insect_.wing_colour(Side::left), {hinge_l[0], hinge_l[1], hinge_l[2]});
+  penalization_.set_part_centre(insect_.wing_colour(Side::right), {hinge_r[0], hinge_r[1], hinge_r[2]});
+}
+
+penal::PartLoads InsectTerm::loads() const {
+  return penalization_.total(insect_.body_colour(), penal::kColoursPerInsect);
 }
 
 void InsectTerm::after_step(fft::VectorField&, double t) {
@@ -80,13 +97,19 @@ void InsectTerm::after_step(fft::VectorField&, double t) {
   // The loads of the step's right-hand side, at t_n (the fluid's old level, FLUSI's cal_drag).
   Vec3 force{0, 0, 0}, moment{0, 0, 0};
   if (fluid_loads_) {
-    const penal::PartLoads total = penalization_.total();
+    const penal::PartLoads total = loads();
     for (int c = 0; c < 3; ++c) {
       force[c] = total.force[c] + total.force_unst[c];
       moment[c] = total.moment[c] + total.moment_unst[c];  // about the centre x_c
     }
   }
   body_->step(t - body_->time(), force, moment);
+}
+
+std::string InsectTerm::state_name() const {
+  if (!body_) return "";
+  const int k = number();
+  return k == 1 ? "free_flight" : "free_flight_insect" + std::to_string(k);
 }
 
 std::vector<double> InsectTerm::save_state() const {
@@ -120,14 +143,15 @@ void InsectTerm::add_spectral(const fft::VectorField&, fft::VectorField&, double
   J << inertia_.xx, inertia_.xy, 0, inertia_.xy, inertia_.yy, 0, 0, 0, inertia_.zz;
   const Side sides[2] = {Side::left, Side::right};
   for (int w = 0; w < 2; ++w) {
-    const auto& loads = penalization_.part(2 + w);
+    const int colour = insect_.wing_colour(sides[w]);
+    const auto& loads = penalization_.part(colour);
     const Vec3 omega_g = s.body.transpose() * s.wing[w].transpose() * s.omega_wing[w];
     Vec3 m;
     for (int c = 0; c < 3; ++c) m[c] = loads.moment[c] + loads.moment_unst[c];
     const Vec3 a = wing_angular_acceleration(sides[w], w == 0 ? p.left : p.right, t, p.eta, s.body);
     const Vec3& om = s.omega_wing[w];
     const double inertial = om.dot(J * a + om.cross(J * om));
-    penalization_.set_power(2 + w, -m.dot(omega_g), inertial);
+    penalization_.set_power(colour, -m.dot(omega_g), inertial);
   }
 }
 

@@ -54,7 +54,8 @@ class InsectTerm : public solver::Term {
   void add_spectral(const fft::VectorField& uhat, fft::VectorField& nhat, double t) override;
   /// Free flight: advances the body from t_n to t (the step's end) with the loads at t_n.
   void after_step(fft::VectorField& uhat, double t) override;
-  std::string state_name() const override { return body_ ? "free_flight" : ""; }
+  /// "free_flight" for a single (or the first) insect, "free_flight_insectK" for insect K >= 2.
+  std::string state_name() const override;
   std::vector<double> save_state() const override;
   void restore_state(const std::vector<double>& values) override;
 
@@ -62,6 +63,10 @@ class InsectTerm : public solver::Term {
   static std::vector<std::string> kinematics_columns();
   std::vector<double> kinematics_row(double t) const;
   const Insect& insect() const { return insect_; }
+  /// 1 for the first insect ([Insects]), K for [InsectsK]: from its block of colours.
+  int number() const { return (insect_.body_colour() - 1) / penal::kColoursPerInsect + 1; }
+  /// This insect's loads at the last right-hand side: its colours summed, moments about its centre.
+  penal::PartLoads loads() const;
   /// The rigid body of a free flight (null when tethered).
   const rigidbody::RigidBody* body() const { return body_ ? &*body_ : nullptr; }
   /// Free flight, rows at the body's current time: FLUSI's insect_state.t (time, STATE(1:20);

@@ -37,6 +37,8 @@ class IniFile {
   /// The last entry of section/key (a later duplicate overrides an earlier one), or null.
   const IniEntry* find(const std::string& section, const std::string& key) const;
   bool has_section(const std::string& section) const;
+  /// Every section header, in the order of the file (repeats included).
+  const std::vector<std::string>& sections() const { return sections_; }
 
  private:
   std::string name_;

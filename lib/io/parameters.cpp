@@ -42,6 +42,17 @@ std::vector<std::string> words(const std::string& text) {
   return w;
 }
 
+/// K for a section "InsectsK" with K a number (0 if the name is not of that form).
+int extra_insect_number(const std::string& section) {
+  if (section.size() <= 7 || section.compare(0, 7, "Insects") != 0) return 0;
+  int k = 0;
+  for (std::size_t i = 7; i < section.size(); ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(section[i])) || k > 1000) return 0;
+    k = 10 * k + (section[i] - '0');
+  }
+  return k;
+}
+
 bool is_inactive(const KeySpec& s, const std::string& value) {
   for (const auto& v : s.inactive)
     if (v == "*" || lower(v) == lower(value)) return true;
@@ -114,8 +125,35 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
   p.file_ = ini.name();
   std::vector<std::string> errors;
   std::map<std::string, const IniEntry*> given;
+  // [Insects2], [Insects3], …: numbered without gaps from 2; their entries are checked against
+  // [Insects]' keys and resolved after it.
+  int last_insect = 1;
+  for (const auto& section : ini.sections()) {
+    const int k = extra_insect_number(section);
+    if (k == 0) continue;
+    if (k == 1 || k > Parameters::kMaxInsects)
+      errors.push_back(p.file_ + ": section [" + section + "]: insect sections are [Insects] (the first), then [Insects2] .. [Insects" +
+                       std::to_string(Parameters::kMaxInsects) + "]");
+    else
+      last_insect = std::max(last_insect, k);
+  }
+  for (int k = 2; k <= last_insect; ++k)
+    if (!ini.has_section("Insects" + std::to_string(k)))
+      errors.push_back(p.file_ + ": section [Insects" + std::to_string(last_insect) + "] without [Insects" +
+                       std::to_string(k) + "]: number the insect sections without gaps");
+  if (last_insect > 1 && !ini.has_section("Insects"))
+    errors.push_back(p.file_ + ": [Insects2] .. need [Insects], the first insect (their missing keys are taken from it)");
+  p.extra_insects_ = last_insect - 1;
+  std::map<std::string, const IniEntry*> given_extra;  // "InsectsK/key"
   for (const auto& e : ini.entries()) {
-    const KeySpec* spec = find_spec(e.section, e.key);
+    const int insect = extra_insect_number(e.section);
+    const KeySpec* spec = find_spec(insect >= 2 ? "Insects" : e.section, e.key);
+    if (insect >= 2 && spec && spec->supported) {
+      if (given_extra.count(id(e.section, e.key)))
+        p.warnings_.push_back(io::where(p.file_, e) + "given again; this later value is used");
+      given_extra[id(e.section, e.key)] = &e;
+      continue;
+    }
     if (spec == nullptr) {
       std::string hint;
       for (const auto& s : schema())
@@ -188,6 +226,37 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
       errors.push_back(c.message);
     }
   }
+  // Each further insect: its own value where its section gives one, [Insects]' otherwise.
+  for (int k = 2; k <= last_insect; ++k) {
+    const std::string section = "Insects" + std::to_string(k);
+    for (const auto& s : schema()) {
+      if (!s.supported || s.section != "Insects") continue;
+      const auto it = given_extra.find(id(section, s.key));
+      if (it == given_extra.end()) {
+        const auto v = p.values_.find(id("Insects", s.key));
+        if (v == p.values_.end()) continue;  // optional and absent in [Insects] too
+        p.values_[id(section, s.key)] = v->second;
+        p.text_[id(section, s.key)] = p.text_[id("Insects", s.key)];
+        continue;
+      }
+      const IniEntry& e = *it->second;
+      if (e.value.empty()) {  // "use the default": the first insect's value
+        if (p.values_.count(id("Insects", s.key))) {
+          p.values_[id(section, s.key)] = p.values_[id("Insects", s.key)];
+          p.text_[id(section, s.key)] = p.text_[id("Insects", s.key)];
+        }
+        p.lines_[id(section, s.key)] = e.line;
+        continue;
+      }
+      try {
+        p.values_[id(section, s.key)] = parse_value(s, e.value);
+        p.text_[id(section, s.key)] = e.value;
+        p.lines_[id(section, s.key)] = e.line;
+      } catch (const InputError& err) {
+        errors.push_back(io::where(p.file_, e) + err.what());
+      }
+    }
+  }
   if (!errors.empty()) {
     std::string all;
     for (const auto& m : errors) all += (all.empty() ? "" : "\n") + m;
@@ -235,6 +304,15 @@ std::string Parameters::effective_ini() const {
     section = s.section;
     const auto it = text_.find(id(s.section, s.key));
     o << s.key << "=" << (it == text_.end() ? "" : it->second) << ";\n";
+  }
+  for (int k = 1; k < insect_sections(); ++k) {
+    const std::string name = insect_section(k);
+    o << "\n[" << name << "]\n";
+    for (const auto& s : schema()) {
+      if (!s.supported || s.section != "Insects") continue;
+      const auto it = text_.find(id(name, s.key));
+      o << s.key << "=" << (it == text_.end() ? "" : it->second) << ";\n";
+    }
   }
   return o.str();
 }

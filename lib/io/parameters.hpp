@@ -4,6 +4,11 @@
 /// default), every problem collected with file, line, section, key, value and allowed range.
 /// Unknown keys are warnings (errors with strict); FLUSI keys not supported yet are listed,
 /// and refused where their value would switch the feature on.
+///
+/// Several insects (Wingbeat): `[Insects]` is the first (FLUSI's section, unchanged), and
+/// `[Insects2]`, `[Insects3]`, … (numbered without gaps) add one each; a key such a section does
+/// not give takes [Insects]' value, so identical insects differ only in what their sections say
+/// (typically x0). They are read as their own sections: text("Insects2", "x0").
 
 #include <array>
 #include <map>
@@ -39,6 +44,12 @@ class Parameters {
   Length length(const std::string& section, const std::string& key) const;
   /// False for an optional key without default that the file does not give.
   bool given(const std::string& section, const std::string& key) const;
+  /// How many insect sections the file has: 1 + the number of [InsectsK] (K >= 2).
+  int insect_sections() const { return 1 + extra_insects_; }
+  /// The section of insect k (0-based): "Insects", "Insects2", …
+  static std::string insect_section(int k) { return k == 0 ? "Insects" : "Insects" + std::to_string(k + 1); }
+  /// At most this many insects (the colours of the mask, five per insect, fit in a byte).
+  static constexpr int kMaxInsects = 25;
 
   /// The line of an entry given in the file, for messages about cross-key checks ("" if the
   /// key took its default).
@@ -60,6 +71,7 @@ class Parameters {
   std::map<std::string, std::string> text_;    // "Section/key" -> the text given or the default
   std::map<std::string, int> lines_;           // "Section/key" -> line in the file
   std::vector<std::string> warnings_, not_yet_;
+  int extra_insects_ = 0;  // [Insects2] .. [Insects(1 + extra)]
 };
 
 /// Parses one value of a spec's kind; throws InputError(message without location) when bad.

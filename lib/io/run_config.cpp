@@ -1,10 +1,8 @@
 #include "io/run_config.hpp"
 
-#include <filesystem>
-#include <numbers>
 #include <stdexcept>
 
-#include "io/kinematics_file.hpp"
+#include "io/insect_config.hpp"
 #include "solver/initial_conditions.hpp"
 
 namespace wingbeat::io {
@@ -19,39 +17,15 @@ time::DtRule RunConfig::dt_rule() const {
   return rule;
 }
 
-namespace {
-
-/// FLUSI's free-flight keys (MODEL.md §5.4, §5.6), read unchanged: mass, gravity along +z,
-/// J_body_yawpitchroll in the order yaw, pitch, roll, DoF, startup_conditioner, x0, v0 and
-/// yawpitchroll_0 (the initial attitude). Empty when the body is tethered.
-std::optional<insect::FreeFlightParameters> free_flight(const Parameters& p, const grid::Box& box,
-                                                        const insect::InsectParameters& ip) {
-  if (p.text("Insects", "BodyMotion") != "free_flight") return std::nullopt;
-  insect::FreeFlightParameters f;
-  f.body.mass = p.real("Insects", "mass");
-  f.body.gravity = p.real("Insects", "gravity");
-  const auto j = p.vector3("Insects", "J_body_yawpitchroll");
-  for (double v : j)
-    if (!(v > 0.0))
-      throw InputError(p.where("Insects", "J_body_yawpitchroll") + "each moment of inertia must be > 0 (yaw pitch roll)");
-  f.body.inertia = {j[2], j[1], j[0]};  // (J_roll, J_pitch, J_yaw) = (Jx, Jy, Jz) of the body frame
-  try {
-    f.body.dof = rigidbody::DofMask::parse(p.text("Insects", "DoF"));
-  } catch (const std::invalid_argument& e) {
-    throw InputError(p.where("Insects", "DoF") + e.what());
-  }
-  f.body.startup_conditioner = p.boolean("Insects", "startup_conditioner");
-  f.body.box = box.length;  // the centre wraps periodically into the box (FLUSI)
-  const auto v0 = p.vector3("Insects", "v0");
-  f.initial = rigidbody::initial_state(ip.centre, {v0[0], v0[1], v0[2]}, ip.attitude);
-  f.fluid_loads = p.boolean("Insects", "fluid_loads");
-  return f;
+bool PhysicsConfig::free_flight() const {
+  for (const auto& insect : insects)
+    if (insect.free_flight) return true;
+  return false;
 }
-
-}  // namespace
 
 RunConfig RunConfig::from(const Parameters& p) {
   RunConfig c;
+  c.source = p.file();
   c.box.n = {static_cast<int>(p.integer("Resolution", "nx")), static_cast<int>(p.integer("Resolution", "ny")),
              static_cast<int>(p.integer("Resolution", "nz"))};
   if (c.box.n[0] % 2 != 0)
@@ -124,71 +98,19 @@ RunConfig RunConfig::from(const Parameters& p) {
     ph.insect = true;
     if (!p.boolean("Penalization", "iMoving"))
       throw InputError(p.where("Penalization", "iMoving") + "iMask=Insect moves its wings: needs iMoving=1");
-    auto& ip = ph.insect_parameters;
-    const double deg = std::numbers::pi / 180.0;
-    if (p.given("Insects", "x0")) {
-      const auto x0 = p.vector3("Insects", "x0");
-      ip.centre = {x0[0], x0[1], x0[2]};
-    } else {
-      ip.centre = {0.5 * c.box.length[0], 0.5 * c.box.length[1], 0.5 * c.box.length[2]};
-    }
-    const auto ypr = p.vector3("Insects", "yawpitchroll_0");
-    ip.attitude = {ypr[0] * deg, ypr[1] * deg, ypr[2] * deg};
-    ip.eta = p.real("Insects", "eta0") * deg;
-    const auto pl = p.vector3("Insects", "x_pivot_l"), pr = p.vector3("Insects", "x_pivot_r");
-    ip.pivot_left = {pl[0], pl[1], pl[2]}, ip.pivot_right = {pr[0], pr[1], pr[2]};
-    const std::string details = p.text("Insects", "HasDetails");
-    ip.details = details == "all" ? insect::BodyDetails::all
-               : details == "legs" ? insect::BodyDetails::legs
-               : details == "antennae_proboscis" ? insect::BodyDetails::antennae_proboscis
-                                                 : insect::BodyDetails::none;
-    const std::string body_type = p.text("Insects", "BodyType");
-    ip.shape = body_type == "coin" ? insect::BodyShape::coin
-             : body_type == "nobody" ? insect::BodyShape::none
-                                     : insect::BodyShape::bumblebee;
-    ip.left_wing = p.boolean("Insects", "LeftWing");
-    ip.right_wing = p.boolean("Insects", "RightWing");
-    ip.periodic = p.boolean("Penalization", "periodic");
-    const Length thickness = p.length("Insects", "WingThickness");
-    ph.wing_thickness_value = thickness.value, ph.wing_thickness_in_dx = thickness.in_dx;
-    ph.body_redraw = p.text("Insects", "body_redraw") == "flusi" ? insect::BodyRedraw::flusi : insect::BodyRedraw::keep;
-    ph.wing_inertia = {p.real("Insects", "Jxx"), p.real("Insects", "Jyy"), p.real("Insects", "Jzz"), p.real("Insects", "Jxy")};
-    // FLUSI reads the kinematics relative to the working folder; so do we, then beside the parameter file.
-    auto kinematics = [&](const std::string& key) {
-      const std::string motion = p.text("Insects", key);
-      std::string file;
-      if (motion == "none") return insect::FourierKinematics{};  // FLUSI: the wing at rest, all angles 0
-      if (motion.rfind("from_file::", 0) == 0) file = motion.substr(11);
-      else if (motion == "from_file") file = p.text("Insects", "infile");
-      else throw InputError(p.where("Insects", key) + "not supported yet by Wingbeat (allowed: from_file::FILE, from_file, none)");
-      if (file.empty()) throw InputError(p.where("Insects", "infile") + "FlappingMotion=from_file needs a kinematics file");
-      namespace fs = std::filesystem;
-      if (!fs::exists(file)) {
-        const fs::path beside = fs::path(p.file()).parent_path() / file;
-        if (!fs::exists(beside))
-          throw InputError(p.where("Insects", key) + "kinematics file '" + file +
-                           "' not found (looked in the working folder and beside the parameter file)");
-        file = beside.string();
-      }
-      try {
-        return read_kinematics_file(file);
-      } catch (const InputError& e) {
-        throw InputError(p.where("Insects", key) + e.what());
-      }
-    };
-    // A wing that is not drawn needs no kinematics (FLUSI's coin names a file it never reads).
-    if (ip.left_wing) ip.left = kinematics("FlappingMotion_left");
-    if (ip.right_wing) ip.right = kinematics("FlappingMotion_right");
-    ph.free_flight = free_flight(p, c.box, ip);
-    ph.frequency_hz = p.real("Insects", "frequency_hz");
+    for (int k = 0; k < p.insect_sections(); ++k) ph.insects.push_back(read_insect(p, k, c.box));
+  } else if (p.insect_sections() > 1) {
+    throw InputError(p.file() + ": [Insects2] .. describe further insects: needs [Penalization] iMask=Insect");
   }
   const bool coupled = p.text("Time", "iTimeMethodFluid") == "AB2_rigid_solid";
-  if (coupled != ph.free_flight.has_value())
-    throw InputError(coupled ? p.where("Time", "iTimeMethodFluid") +
-                                   "AB2_rigid_solid couples the fluid to a free-flying insect: needs iMask=Insect and "
-                                   "[Insects] BodyMotion=free_flight (allowed here: AB2, AB2_ETD)"
-                             : p.where("Insects", "BodyMotion") +
-                                   "free_flight needs [Time] iTimeMethodFluid=AB2_rigid_solid (FLUSI's coupled stepper)");
+  if (coupled && !ph.free_flight())
+    throw InputError(p.where("Time", "iTimeMethodFluid") +
+                     "AB2_rigid_solid couples the fluid to a free-flying insect: needs iMask=Insect and "
+                     "BodyMotion=free_flight in [Insects] or an [InsectsK] (allowed here: AB2, AB2_ETD)");
+  for (const auto& insect : ph.insects)
+    if (insect.free_flight && !coupled)
+      throw InputError(p.where(insect.section, "BodyMotion") +
+                       "free_flight needs [Time] iTimeMethodFluid=AB2_rigid_solid (FLUSI's coupled stepper)");
   const bool solids = ph.mask != "none" || ph.channel != "no" || ph.laminar_inlet;
   if (solids && !ph.penalization)
     throw InputError(p.where("Penalization", "iPenalization") +
@@ -203,6 +125,29 @@ RunConfig RunConfig::from(const Parameters& p) {
     throw InputError(p.where("TurbulentInlet", "inlet_thickness") + "thicker than nx = " + std::to_string(c.box.n[0]));
   if (s.solid_velocity && !ph.penalization)
     throw InputError(p.where("Saving", "iSaveSolidVelocity") + "there is no solid without iPenalization=1");
+
+  auto& tu = c.turbulence;
+  const std::string forcing = p.text("Forcing", "forcing_type");
+  if (forcing != "none") {
+    turbulence::ForcingParameters f;
+    f.type = forcing == "machiels" ? turbulence::ForcingType::machiels : turbulence::ForcingType::kaneda;
+    f.kf = p.real("Forcing", "kf");
+    f.upper = p.real("Forcing", "kf_upper");
+    f.eps = p.real("Forcing", "eps_forcing");
+    f.nu = c.fluid.nu;
+    if (!(f.kf > 0.0))
+      throw InputError(p.where("Forcing", "kf") + "forcing_type=" + forcing + " needs the forced wavenumber kf > 0 (allowed: > 0)");
+    if (f.type == turbulence::ForcingType::machiels && !(f.eps > 0.0))
+      throw InputError(p.where("Forcing", "eps_forcing") + "forcing_type=machiels injects eps_forcing: needs eps_forcing > 0");
+    if (f.type == turbulence::ForcingType::kaneda && !(c.fluid.nu > 0.0))
+      throw InputError(p.where("ReynoldsNumber", "nu") + "forcing_type=kaneda balances the viscous dissipation: needs nu > 0");
+    tu.forcing = f;
+  }
+  tu.statistics = tu.forcing.has_value() || p.boolean("Saving", "iSaveTurbulence");
+  tu.rogallo.energy = p.real("InitialCondition", "omega1");
+  tu.rogallo.seed = static_cast<std::uint64_t>(p.integer("InitialCondition", "seed"));
+  if (c.inicond == "turbulence_rogallo" && !(tu.rogallo.energy > 0.0))
+    throw InputError(p.where("InitialCondition", "omega1") + "inicond=turbulence_rogallo needs the field's energy omega1 > 0");
 
   c.planner = fft::parse_planner(p.text("FFT", "planner"));
   c.wisdom_file = p.text("FFT", "wisdom_file");
@@ -230,7 +175,8 @@ void check_initial_condition(const RunConfig& c, const Parameters& p, const grid
   }
 }
 
-void initial_velocity(const RunConfig& c, const grid::Grid& g, fft::VectorField& u) {
+void initial_velocity(const RunConfig& c, const grid::Grid& g, const fft::Transform& fft, fft::VectorField& u) {
+  if (c.inicond == "turbulence_rogallo") return turbulence::rogallo_field(g, fft, c.turbulence.rogallo, u);
   for (auto& f : u) f.fill_zero();
   if (c.inicond == "quiescent") return;
   if (c.inicond == "MeanFlow") {

@@ -6,15 +6,17 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fft/transform.hpp"
 #include "grid/grid.hpp"
 #include "io/field_file.hpp"
-#include "insect/insect.hpp"
-#include "insect/insect_term.hpp"
+#include "io/insect_config.hpp"
 #include "io/parameters.hpp"
 #include "solver/navier_stokes.hpp"
 #include "time/dt_rule.hpp"
+#include "turbulence/forcing.hpp"
+#include "turbulence/rogallo.hpp"
 
 namespace wingbeat::io {
 
@@ -45,17 +47,21 @@ struct PhysicsConfig {
   int sponge_thickness = 32;
   bool laminar_inlet = false;
   int inlet_thickness = 48;
-  bool insect = false;
-  insect::InsectParameters insect_parameters;  ///< thickness in dx units until the grid is known
-  insect::WingInertia wing_inertia;
-  insect::BodyRedraw body_redraw = insect::BodyRedraw::keep;
-  std::optional<insect::FreeFlightParameters> free_flight;  ///< BodyMotion=free_flight
-  double frequency_hz = 152.0;  ///< physical f of body.t's deg/s
-  double wing_thickness_value = 4.0;
-  bool wing_thickness_in_dx = true;
+  bool insect = false;                 ///< iMask=Insect
+  std::vector<InsectConfig> insects;   ///< [Insects], [Insects2], …
+  /// True if any insect flies free (the loads are then needed every step).
+  bool free_flight() const;
+};
+
+/// Homogeneous isotropic turbulence: the forcing and the statistics (docs/turbulence.md).
+struct TurbulenceConfig {
+  std::optional<turbulence::ForcingParameters> forcing;  ///< [Forcing] forcing_type != none
+  turbulence::RogalloParameters rogallo;                 ///< inicond=turbulence_rogallo
+  bool statistics = false;  ///< turbulence.t and spectrum_NNNNNN.t (iSaveTurbulence, or forcing)
 };
 
 struct RunConfig {
+  std::string source;  ///< the parameter file, for messages about what only the grid reveals
   grid::Box box;
   solver::FluidParameters fluid;
   double tmax = 0.0;
@@ -67,6 +73,7 @@ struct RunConfig {
   std::array<double, 3> mean_flow{};
   SavingConfig saving;
   PhysicsConfig physics;
+  TurbulenceConfig turbulence;
   fft::Planner planner = fft::Planner::measure;
   std::string wisdom_file;
 
@@ -81,6 +88,6 @@ grid::Grid make_grid(const RunConfig& c, const Parameters& p, MPI_Comm comm);
 /// Checks what the initial condition reads (infile: the three HDF5 files) without reading it.
 void check_initial_condition(const RunConfig& c, const Parameters& p, const grid::Grid& g);
 /// Fills u (physical) with the initial condition of the run.
-void initial_velocity(const RunConfig& c, const grid::Grid& g, fft::VectorField& u);
+void initial_velocity(const RunConfig& c, const grid::Grid& g, const fft::Transform& fft, fft::VectorField& u);
 
 }  // namespace wingbeat::io

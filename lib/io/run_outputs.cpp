@@ -6,6 +6,7 @@
 
 #include "operators/diagnostics.hpp"
 #include "operators/differential.hpp"
+#include "turbulence/spectrum.hpp"
 
 namespace wingbeat::io {
 
@@ -16,6 +17,18 @@ std::unique_ptr<TimeSeriesFile> open_series(const std::string& path, std::vector
   if (rank != 0) return nullptr;  // rank 0 writes the .t files
   if (restarted) return std::make_unique<TimeSeriesFile>(path, std::move(columns), t_restart);
   return std::make_unique<TimeSeriesFile>(path, std::move(columns));
+}
+
+const std::vector<std::string>& load_columns() {
+  static const std::vector<std::string> columns{"time", "Fx", "Fy", "Fz", "Fx_unst", "Fy_unst", "Fz_unst", "Mx", "My",
+                                                "Mz", "Mx_unst", "My_unst", "Mz_unst", "Aero_Power", "Inert_power"};
+  return columns;
+}
+
+std::vector<double> load_row(double t, const penal::PartLoads& l) {
+  return {t, l.force[0], l.force[1], l.force[2], l.force_unst[0], l.force_unst[1], l.force_unst[2], l.moment[0],
+          l.moment[1], l.moment[2], l.moment_unst[0], l.moment_unst[1], l.moment_unst[2], l.aero_power,
+          l.inertial_power};
 }
 
 }  // namespace
@@ -37,21 +50,24 @@ RunOutputs::RunOutputs(const RunConfig& c, const std::string& effective_params, 
   divu_ = open_series("divu.t", {"time", "max_div", "max_div_fluid"}, restarted, t_restart, r);
   steps_ = open_series("timesteps_info.t", {"time", "sec_per_step", "step", "dt", "ncpu"}, restarted, t_restart, r);
   if (r == 0) std::ofstream("params_used.ini") << params_;
+  if (c.turbulence.statistics)
+    turbulence_ = open_series("turbulence.t", turbulence::statistics_columns(), restarted, t_restart, r);
   if (penalization_ && c.physics.forces) {
-    const std::vector<std::string> columns{"time", "Fx", "Fy", "Fz", "Fx_unst", "Fy_unst", "Fz_unst", "Mx", "My",
-                                           "Mz", "Mx_unst", "My_unst", "Mz_unst", "Aero_Power", "Inert_power"};
+    const std::vector<std::string>& columns = load_columns();
     forces_ = open_series("forces.t", columns, restarted, t_restart, r);
-    // One part file per solid colour present (1 body, 2 and 3 wings, ...).
+    // One part file per solid colour present (1 body, 2 and 3 wings, ...); several insects
+    // have theirs per insect (set_insects).
     int colours = 0;
     for (const auto& region : mask_->regions())
       for (std::size_t k = 0; k < region.size(); ++k) colours = std::max(colours, region.colour(k));
     MPI_Allreduce(MPI_IN_PLACE, &colours, 1, MPI_INT, MPI_MAX, g.comm());
-    for (int part = 1; part <= colours; ++part)
+    for (int part = 1; part <= colours && penalization_->colours() <= penal::kColours; ++part)
       parts_.push_back(open_series("forces_part" + std::to_string(part) + ".t", columns, restarted, t_restart, r));
   }
   if (penalization_) {
-    residual_ = open_series("u_residual.t", {"time", "colour0", "colour1", "colour2", "colour3", "colour4", "colour5"},
-                            restarted, t_restart, r);
+    std::vector<std::string> residual_columns{"time"};
+    for (int col = 0; col < penalization_->colours(); ++col) residual_columns.push_back("colour" + std::to_string(col));
+    residual_ = open_series("u_residual.t", residual_columns, restarted, t_restart, r);
     volume_ = open_series("mask_volume.t", {"time", "volume", "int_mask_usx", "int_mask_usy", "int_mask_usz"},
                           restarted, t_restart, r);
   }
@@ -74,7 +90,10 @@ void RunOutputs::write_series(const solver::NavierStokes& ns, const solver::Step
   for (int c = 0; c < 3; ++c) e[c] *= volume, d[c] *= volume;
   const double div = max_divergence(ns);
   const double t = ns.time(), et = e[0] + e[1] + e[2], dtot = d[0] + d[1] + d[2];
+  turbulence::HitStatistics hit;
+  if (c_.turbulence.statistics) hit = turbulence::hit_statistics(g_, uhat, ns.parameters().nu);  // collective
   if (g_.rank() != 0) return;
+  if (turbulence_) turbulence_->append(turbulence::statistics_row(t, hit));
   const double dx = g_.min_spacing();
   ekin_->append({t, et});
   meanflow_->append({t, mean[0], mean[1], mean[2]});
@@ -96,17 +115,35 @@ void RunOutputs::write_series(const solver::NavierStokes& ns, const solver::Step
   steps_->append({t, seconds_per_step, static_cast<double>(ns.step_count()), last.dt, static_cast<double>(ranks)});
 }
 
-void RunOutputs::set_insect(const insect::InsectTerm* insect, bool restarted, double t_restart) {
-  insect_ = insect;
-  if (insect) kinematics_ = open_series("kinematics.t", insect::InsectTerm::kinematics_columns(), restarted, t_restart, g_.rank());
-  if (insect && insect->body()) {
-    const int r = g_.rank();
-    // FLUSI's rows carry the state after the step they are labelled with; Wingbeat's row at t
-    // holds STATE(t) (docs/free_flight.md).
-    rigid_solid_ = open_series("rigidsolidsolver.t", rigidbody::RigidBody::columns(), restarted, t_restart, r);
-    insect_state_ = open_series("insect_state.t", insect::InsectTerm::insect_state_columns(), restarted, t_restart, r);
-    u_inf_ = std::hypot(c_.mean_flow[0], c_.mean_flow[1], c_.mean_flow[2]);
-    body_ = open_series("body.t", insect::InsectTerm::body_columns(u_inf_ > 0.0), restarted, t_restart, r);
+void RunOutputs::set_insects(const std::vector<const insect::InsectTerm*>& insects, bool restarted, double t_restart) {
+  const int r = g_.rank();
+  u_inf_ = std::hypot(c_.mean_flow[0], c_.mean_flow[1], c_.mean_flow[2]);
+  const bool several = insects.size() > 1;
+  for (std::size_t k = 0; k < insects.size(); ++k) {
+    const insect::InsectTerm* term = insects[k];
+    InsectFiles f;
+    f.term = term;
+    f.frequency_hz = c_.physics.insects.at(k).frequency_hz;
+    // "" for a single insect (FLUSI's names), "_insectK" for insect K of several.
+    const std::string tag = several ? "_insect" + std::to_string(k + 1) : "";
+    f.kinematics = open_series("kinematics" + tag + ".t", insect::InsectTerm::kinematics_columns(), restarted, t_restart, r);
+    if (several && forces_) {
+      f.forces = open_series("forces" + tag + ".t", load_columns(), restarted, t_restart, r);
+      const auto& ip = term->insect().parameters();
+      const int parts = ip.right_wing ? 3 : ip.left_wing ? 2 : 1;
+      for (int part = 1; part <= parts; ++part)
+        f.parts.push_back(open_series("forces" + tag + "_part" + std::to_string(part) + ".t", load_columns(), restarted,
+                                      t_restart, r));
+    }
+    if (term->body()) {
+      // FLUSI's rows carry the state after the step they are labelled with; Wingbeat's row at t
+      // holds STATE(t) (docs/free_flight.md).
+      f.rigid_solid = open_series("rigidsolidsolver" + tag + ".t", rigidbody::RigidBody::columns(), restarted, t_restart, r);
+      f.insect_state = open_series("insect_state" + tag + ".t", insect::InsectTerm::insect_state_columns(), restarted,
+                                   t_restart, r);
+      f.body = open_series("body" + tag + ".t", insect::InsectTerm::body_columns(u_inf_ > 0.0), restarted, t_restart, r);
+    }
+    insects_.push_back(std::move(f));
   }
 }
 
@@ -123,28 +160,29 @@ void RunOutputs::write_solid_snapshot(double t, long number) {
   auto us = fft::make_vector_field(g_);
   mask_->fill_solid_velocity(us);
   save(us[0], "usx"), save(us[1], "usy"), save(us[2], "usz");
-  if (kinematics_) kinematics_->append(insect_->kinematics_row(t));
+  for (auto& f : insects_)
+    if (f.kinematics) f.kinematics->append(f.term->kinematics_row(t));
   record_snapshot(snapshot, number);
 }
 
 void RunOutputs::write_loads() {
   if (g_.rank() != 0 || penalization_ == nullptr) return;
   const double t = penalization_->time();
-  if (kinematics_) kinematics_->append(insect_->kinematics_row(t));
-  if (rigid_solid_) {
-    rigid_solid_->append(insect_->body()->row());
-    insect_state_->append(insect_->insect_state_row());
-    body_->append(insect_->body_row(u_inf_, c_.physics.frequency_hz));
+  for (auto& f : insects_) {
+    if (f.kinematics) f.kinematics->append(f.term->kinematics_row(t));
+    if (f.rigid_solid) {
+      f.rigid_solid->append(f.term->body()->row());
+      f.insect_state->append(f.term->insect_state_row());
+      f.body->append(f.term->body_row(u_inf_, f.frequency_hz));
+    }
+    if (f.forces) f.forces->append(load_row(t, f.term->loads()));
+    for (std::size_t k = 0; k < f.parts.size(); ++k)
+      f.parts[k]->append(load_row(t, penalization_->part(f.term->insect().body_colour() + static_cast<int>(k))));
   }
-  auto row = [&](const penal::PartLoads& l) {
-    return std::vector<double>{t, l.force[0], l.force[1], l.force[2], l.force_unst[0], l.force_unst[1],
-                               l.force_unst[2], l.moment[0], l.moment[1], l.moment[2], l.moment_unst[0],
-                               l.moment_unst[1], l.moment_unst[2], l.aero_power, l.inertial_power};
-  };
-  if (forces_) forces_->append(row(penalization_->total()));
-  for (std::size_t k = 0; k < parts_.size(); ++k) parts_[k]->append(row(penalization_->part(static_cast<int>(k) + 1)));
+  if (forces_) forces_->append(load_row(t, penalization_->total()));
+  for (std::size_t k = 0; k < parts_.size(); ++k) parts_[k]->append(load_row(t, penalization_->part(static_cast<int>(k) + 1)));
   std::vector<double> residual{t}, volume{t, 0.0, 0.0, 0.0, 0.0};
-  for (int col = 0; col < penal::kColours; ++col) {
+  for (int col = 0; col < penalization_->colours(); ++col) {
     const auto& l = penalization_->part(col);
     residual.push_back(std::isfinite(l.residual) ? l.residual : 0.0);  // 0: no point of that colour
     volume[1] += l.volume;
@@ -192,7 +230,18 @@ void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
     mask_->fill_solid_velocity(u);
     save(u[0], "usx"), save(u[1], "usy"), save(u[2], "usz");
   }
+  if (c_.turbulence.statistics) write_spectrum(ns, number);
   record_snapshot(snapshot, number);
+}
+
+void RunOutputs::write_spectrum(const solver::NavierStokes& ns, long number) {
+  const auto e = turbulence::shell_spectrum(g_, ns.velocity_hat());  // collective
+  if (g_.rank() != 0) return;
+  const double dk = turbulence::shell_width(g_);
+  TimeSeriesFile out(field_file_name("spectrum", number, ".t"), {"k", "E(k)", "shell"});
+  // E(k) as a density (E_s / dk), so that its integral over k is the energy in any box.
+  for (std::size_t k = 0; k < e.size(); ++k) out.append({k * dk, e[k] / dk, static_cast<double>(k)});
+  out.flush();
 }
 
 void RunOutputs::record_snapshot(const XdmfSnapshot& snapshot, long number) {
@@ -215,11 +264,17 @@ void RunOutputs::record_snapshot(const XdmfSnapshot& snapshot, long number) {
 
 void RunOutputs::flush() {
   for (auto* f : {ekin_.get(), meanflow_.get(), energy_.get(), dt_.get(), divu_.get(), steps_.get(), forces_.get(),
-                 residual_.get(), volume_.get(), kinematics_.get(), rigid_solid_.get(), insect_state_.get(),
-                 body_.get()})
+                 residual_.get(), volume_.get(), turbulence_.get()})
     if (f) f->flush();
   for (auto& f : parts_)
     if (f) f->flush();
+  for (auto& insect : insects_) {
+    for (auto* f : {insect.forces.get(), insect.kinematics.get(), insect.rigid_solid.get(), insect.insect_state.get(),
+                    insect.body.get()})
+      if (f) f->flush();
+    for (auto& f : insect.parts)
+      if (f) f->flush();
+  }
 }
 
 void RunOutputs::continue_after_checkpoint(const std::string& file) {

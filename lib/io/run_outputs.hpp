@@ -39,9 +39,13 @@ class RunOutputs {
   /// an insect, the free-flight files in free flight): the loads of the last right-hand side
   /// (time level t_n of the step, as FLUSI) and the body's state at that time.
   void write_loads();
-  /// With an insect: opens kinematics.t (FLUSI's 26 columns); in free flight also FLUSI's
-  /// rigidsolidsolver.t and insect_state.t and Wingbeat's body.t (angles, Ω_b in deg/s).
-  void set_insect(const insect::InsectTerm* insect, bool restarted, double t_restart);
+  /// With insects, their files. One insect keeps FLUSI's names: kinematics.t (FLUSI's 26
+  /// columns); in free flight also FLUSI's rigidsolidsolver.t and insect_state.t and Wingbeat's
+  /// body.t (angles, Ω_b in deg/s). With several, insect K writes forces_insectK.t (its
+  /// loads, moments about its centre), forces_insectK_partN.t (N = 1 body, 2 left, 3 right
+  /// wing), kinematics_insectK.t and, free, rigidsolidsolver_insectK.t, insect_state_insectK.t
+  /// and body_insectK.t; forces.t stays the sum over every solid.
+  void set_insects(const std::vector<const insect::InsectTerm*>& insects, bool restarted, double t_restart);
   /// Dry run (FLUSI --dry-run): the solid's mask and velocity at time t, number as the
   /// snapshots', with their XDMF, and a kinematics.t row.
   void write_solid_snapshot(double t, long number);
@@ -58,6 +62,8 @@ class RunOutputs {
   void continue_after_checkpoint(const std::string& file);
 
  private:
+  /// spectrum_NNNNNN.t: k, E(k) (density), shell number, of the current state. Collective.
+  void write_spectrum(const solver::NavierStokes& ns, long number);
   /// Counts a written snapshot and rewrites its .xmf and the series' fields.xmf.
   void record_snapshot(const XdmfSnapshot& snapshot, long number);
 
@@ -67,13 +73,20 @@ class RunOutputs {
   const fft::Transform& fft_;
   RunSchedule schedule_;
   std::unique_ptr<TimeSeriesFile> ekin_, meanflow_, energy_, dt_, divu_, steps_;
+  std::unique_ptr<TimeSeriesFile> turbulence_;  // HIT statistics (docs/turbulence.md)
   const penal::MaskStore* mask_;
   const penal::Penalization* penalization_;
   std::unique_ptr<TimeSeriesFile> forces_, residual_, volume_;
   std::vector<std::unique_ptr<TimeSeriesFile>> parts_;
-  const insect::InsectTerm* insect_ = nullptr;
-  std::unique_ptr<TimeSeriesFile> kinematics_;
-  std::unique_ptr<TimeSeriesFile> rigid_solid_, insect_state_, body_;  // free flight
+  struct InsectFiles {
+    const insect::InsectTerm* term = nullptr;
+    double frequency_hz = 152.0;  // body.t's deg/s
+    std::unique_ptr<TimeSeriesFile> forces;  // several insects only
+    std::vector<std::unique_ptr<TimeSeriesFile>> parts;  // several insects only
+    std::unique_ptr<TimeSeriesFile> kinematics;
+    std::unique_ptr<TimeSeriesFile> rigid_solid, insect_state, body;  // free flight
+  };
+  std::vector<InsectFiles> insects_;
   double u_inf_ = 0.0;  // |mean flow|, for body.t's |u_b|/u_inf
   fft::Field work_;
   int next_checkpoint_ = 0;

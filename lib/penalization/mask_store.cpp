@@ -46,6 +46,7 @@ void MaskRegion::locate(std::array<int, 3> start) {
   chi_.assign(index_.size(), 0.0);
   for (auto& u : us_) u.assign(index_.size(), 0.0);
   colour_.assign(index_.size(), 0);
+  partner_.assign(index_.size(), 0);
 }
 
 std::array<int, 3> MaskRegion::grid_index(std::size_t k) const { return ijk_[k]; }
@@ -66,12 +67,13 @@ void MaskRegion::clear() {
   std::fill(chi_.begin(), chi_.end(), 0.0);
   for (auto& u : us_) std::fill(u.begin(), u.end(), 0.0);
   std::fill(colour_.begin(), colour_.end(), 0);
+  std::fill(partner_.begin(), partner_.end(), 0);
 }
 
 void MaskRegion::erase_colours_from(int first_colour) {
   for (std::size_t p = 0; p < chi_.size(); ++p)
     if (colour_[p] >= first_colour) {
-      chi_[p] = 0.0, colour_[p] = 0;
+      chi_[p] = 0.0, colour_[p] = 0, partner_[p] = 0;
       for (auto& u : us_) u[p] = 0.0;
     }
 }
@@ -86,15 +88,17 @@ void MaskRegion::draw_point(std::size_t p, const Drawer& drawer, bool ties_win) 
   // mean of theirs, so that a symmetric insect stays symmetric. FLUSI gives the point to the
   // later wing whole, which breaks the symmetry by the difference of the two wings' u_s.
   constexpr double kTie = 1e-10;
-  if (ties_win && s.chi > 0.0 && colour_[p] >= kFirstWingColour && colour_[p] != s.colour &&
+  if (ties_win && s.chi > 0.0 && is_wing_colour(colour_[p]) && colour_[p] != s.colour &&
       std::abs(s.chi - chi_[p]) <= kTie) {
     chi_[p] = std::max(chi_[p], s.chi);
     for (int c = 0; c < 3; ++c) us_[c][p] = 0.5 * (us_[c][p] + s.us[c]);
+    partner_[p] = colour_[p];
     colour_[p] = static_cast<std::int8_t>(s.colour);
   } else if (s.chi > chi_[p] || tie) {
     chi_[p] = s.chi;
     for (int c = 0; c < 3; ++c) us_[c][p] = s.us[c];
     colour_[p] = static_cast<std::int8_t>(s.colour);
+    partner_[p] = 0;
   }
 }
 
@@ -128,22 +132,36 @@ void MaskRegion::draw(const Drawer& drawer, bool ties_win, std::array<double, 3>
   }
 }
 
+bool periodic_boxes_overlap(std::array<int, 3> start_a, std::array<int, 3> extent_a, std::array<int, 3> start_b,
+                            std::array<int, 3> extent_b, std::array<int, 3> n) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const int a = wrap(start_a[axis], n[axis]), b = wrap(start_b[axis], n[axis]);
+    const int d1 = offset(b, a, n[axis]), d2 = offset(a, b, n[axis]);
+    if (!(d1 < std::min(extent_a[axis], n[axis]) || d2 < std::min(extent_b[axis], n[axis]))) return false;
+  }
+  return true;
+}
+
+namespace {
+bool boxes_overlap(const MaskRegion& a, const MaskRegion& b, const grid::Grid& g) {
+  return periodic_boxes_overlap(a.start(), a.extent(), b.start(), b.extent(), {g.n(grid::X), g.n(grid::Y), g.n(grid::Z)});
+}
+}  // namespace
+
 MaskRegion& MaskStore::add_region(const std::string& name, std::array<int, 3> start, std::array<int, 3> extent) {
   MaskRegion r(g_, name, start, extent);
-  for (const auto& other : regions_) {
-    // Two periodic boxes overlap when they overlap along every axis.
-    bool overlap = true;
-    for (int a = 0; a < 3 && overlap; ++a) {
-      const int n = g_.n(grid::Axis(a));
-      const int d1 = offset(other.start()[a], r.start()[a], n), d2 = offset(r.start()[a], other.start()[a], n);
-      overlap = d1 < r.extent()[a] || d2 < other.extent()[a];
-    }
-    if (overlap)
+  for (const auto& other : regions_)
+    if (boxes_overlap(r, other, g_))
       throw std::invalid_argument("mask region '" + name + "' overlaps region '" + other.name() +
                                   "': objects that touch must be drawn into one region");
-  }
   regions_.push_back(std::move(r));
   return regions_.back();
+}
+
+std::string MaskStore::overlapping(const MaskRegion& r) const {
+  for (const auto& other : regions_)
+    if (&other != &r && boxes_overlap(r, other, g_)) return other.name();
+  return "";
 }
 
 double MaskStore::chi_at(int i, int j, int k) const {
@@ -169,7 +187,7 @@ void MaskStore::fill_solid_velocity(fft::VectorField& us) const {
 
 std::size_t MaskStore::bytes() const {
   std::size_t b = 0;
-  for (const auto& r : regions_) b += r.size() * (sizeof(std::size_t) + 3 * sizeof(int) + 4 * sizeof(double) + 1);
+  for (const auto& r : regions_) b += r.size() * (sizeof(std::size_t) + 3 * sizeof(int) + 4 * sizeof(double) + 2);
   return b;
 }
 

@@ -2,12 +2,15 @@
 /// \file mask_store.hpp
 /// Where solids are: the smoothed mask χ ∈ [0, 1], the solid velocity u_s and the colour of each
 /// point, stored per region — a box of grid indices around one object (a sphere, a wall, the
-/// inlet layer, later one insect), which may wrap around the periodic boundaries. Only the
-/// region's points on this rank are stored, so a compact obstacle costs its bounding box, not
-/// full 3-D arrays. Colours: 0 walls/inlet (excluded from insect forces), 1 body, 2 and 3 wings.
+/// inlet layer, one insect), which may wrap around the periodic boundaries. Only the region's
+/// points on this rank are stored, so a compact obstacle costs its bounding box, not full 3-D
+/// arrays. Colours: 0 walls/inlet (excluded from insect forces); then a block of five per
+/// insect, FLUSI's numbers shifted by 5 (k − 1) for insect k: 1 body, 2 .. 5 wings (2 and 3
+/// the bee's left and right), 6 the second insect's body, 7 and 8 its wings, and so on.
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <string>
 #include <vector>
@@ -17,8 +20,19 @@
 
 namespace wingbeat::penal {
 
-constexpr int kColours = 6;  ///< 0 .. 5 as in FLUSI
-constexpr int kFirstWingColour = 2;  ///< 2 .. 5: wings (1 the body, 0 walls and the inlet)
+constexpr int kColoursPerInsect = 5;  ///< body + up to four wings (FLUSI's 1 .. 5)
+constexpr int kColours = 1 + kColoursPerInsect;  ///< colours of a run with one insect: 0 .. 5 as in FLUSI
+/// Colours of a run with `insects` insects (at least one block, as FLUSI's files have).
+constexpr int colour_count(int insects) { return 1 + kColoursPerInsect * (insects > 1 ? insects : 1); }
+/// The body colour of insect k (0-based); its wings follow it.
+constexpr int body_colour(int insect) { return 1 + kColoursPerInsect * insect; }
+/// Whether a colour is a wing of some insect (not 0, not a body).
+constexpr bool is_wing_colour(int colour) { return colour > 0 && (colour - 1) % kColoursPerInsect != 0; }
+
+/// Whether two boxes of grid indices overlap on the periodic grid of n points per axis (starts
+/// wrapped into [0, n), extents at most n): they do when they overlap along every axis.
+bool periodic_boxes_overlap(std::array<int, 3> start_a, std::array<int, 3> extent_a, std::array<int, 3> start_b,
+                            std::array<int, 3> extent_b, std::array<int, 3> n);
 
 /// What a drawer returns for one point.
 struct SolidPoint {
@@ -37,8 +51,9 @@ class MaskRegion {
   /// Draws every local point of the region with `drawer`, keeping the larger χ where a point is
   /// drawn twice (FLUSI's max rule; the colour and u_s follow the larger χ). With ties_win, an
   /// equal χ takes over too (FLUSI's wings: `mask <= mask_wing`), except over another wing's
-  /// point, which the two share (the mean u_s: a symmetric insect stays symmetric). Points where
-  /// the drawer returns χ = 0 are left as they are.
+  /// point, which the two share: the mean u_s, the later wing's colour and the earlier one as
+  /// the point's partner, the loads split half and half (a symmetric insect stays symmetric,
+  /// wing by wing). Points where the drawer returns χ = 0 are left as they are.
   void draw(const Drawer& drawer, bool ties_win = false);
   /// The same, restricted to the region's points inside the box [lo, hi] of global coordinates
   /// (taken periodically; lo may be negative, hi beyond the box): a small moving part — a wing
@@ -55,7 +70,7 @@ class MaskRegion {
   void erase_colours_from(int first_colour);
   /// Sets local point k (a cached static part, written back before the moving parts).
   void set_point(std::size_t k, double chi, int colour) {
-    chi_[k] = chi, colour_[k] = static_cast<std::int8_t>(colour);
+    chi_[k] = chi, colour_[k] = static_cast<std::int8_t>(colour), partner_[k] = 0;
     for (auto& u : us_) u[k] = 0.0;
   }
 
@@ -68,6 +83,8 @@ class MaskRegion {
   double chi(std::size_t k) const { return chi_[k]; }
   double us(int c, std::size_t k) const { return us_[c][k]; }
   int colour(std::size_t k) const { return colour_[k]; }
+  /// The second colour of a point two wings share (0: none); its loads go half to each.
+  int partner(std::size_t k) const { return partner_[k]; }
   const std::array<int, 3>& start() const { return start_; }
   const std::array<int, 3>& extent() const { return extent_; }
   /// True if the global point (i, j, k) lies in the region's box (periodically).
@@ -84,7 +101,7 @@ class MaskRegion {
   std::vector<int> plane_of_z_;           // local z plane -> plane number in the region, or -1
   std::vector<double> chi_;
   std::array<std::vector<double>, 3> us_;
-  std::vector<std::int8_t> colour_;
+  std::vector<std::int8_t> colour_, partner_;
 
   void draw_point(std::size_t p, const Drawer& drawer, bool ties_win);
   void locate(std::array<int, 3> start);  // lists the local points of the box at start
@@ -97,9 +114,13 @@ class MaskStore {
   /// A new region; start may be negative or beyond n (it wraps), extent is clamped to n.
   /// Throws std::invalid_argument if it overlaps an existing region's box: objects that touch
   /// must be drawn into one region, so that the max rule applies.
+  /// The reference stays valid while the store lives (later regions do not move it).
   MaskRegion& add_region(const std::string& name, std::array<int, 3> start, std::array<int, 3> extent);
-  std::vector<MaskRegion>& regions() { return regions_; }
-  const std::vector<MaskRegion>& regions() const { return regions_; }
+  std::deque<MaskRegion>& regions() { return regions_; }
+  const std::deque<MaskRegion>& regions() const { return regions_; }
+  /// The name of another region whose box overlaps r's ("" if none): a region that moved (a
+  /// free-flying insect) checks that it keeps clear of the others.
+  std::string overlapping(const MaskRegion& r) const;
 
   /// χ at a local physical point given by its global indices (0 outside every region).
   double chi_at(int i, int j, int k) const;
@@ -112,7 +133,7 @@ class MaskStore {
 
  private:
   const grid::Grid& g_;
-  std::vector<MaskRegion> regions_;
+  std::deque<MaskRegion> regions_;  // a deque: add_region's references stay valid
 };
 
 }  // namespace wingbeat::penal

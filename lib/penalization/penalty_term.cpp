@@ -12,9 +12,12 @@
 
 namespace wingbeat::penal {
 
-Penalization::Penalization(const MaskStore& store, double c_eta, double cfl_eta, Vec centre, bool unsteady)
-    : store_(store), c_eta_(c_eta), cfl_eta_(cfl_eta), centre_(centre), unsteady_(unsteady) {
-  part_centre_.fill(centre);
+Penalization::Penalization(const MaskStore& store, double c_eta, double cfl_eta, Vec centre, bool unsteady,
+                           int colours)
+    : store_(store), c_eta_(c_eta), cfl_eta_(cfl_eta), owner_centre_(static_cast<std::size_t>(colours), centre),
+      part_centre_(static_cast<std::size_t>(colours), centre), unsteady_(unsteady),
+      parts_(static_cast<std::size_t>(colours)) {
+  if (colours < 1 || colours > 127) throw std::invalid_argument("penalization: colours must be in [1, 127]");
 }
 
 std::string Penalization::name() const {
@@ -47,11 +50,11 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
   constexpr int kSums = 20;
   // Then, for every colour together: ½Σ(2χ−χ²)u² (3), Σ(2χ−χ²)ω² (3), penalization power (3).
   constexpr int kMasked = 9;
-  std::array<double, kColours * kSums + kMasked> sums{};
-  double* masked = &sums[kColours * kSums];
+  const int colours = this->colours();
+  std::vector<double> sums(static_cast<std::size_t>(colours * kSums + kMasked), 0.0);
+  double* masked = &sums[static_cast<std::size_t>(colours * kSums)];
   for (int c = 0; c < 3; ++c) masked[3 + c] = omega2_local_[c];
-  std::array<double, kColours> residual;
-  residual.fill(std::numeric_limits<double>::infinity());
+  std::vector<double> residual(static_cast<std::size_t>(colours), std::numeric_limits<double>::infinity());
   double* n[3] = {rhs.n[0].real(), rhs.n[1].real(), rhs.n[2].real()};
   const double* u[3] = {rhs.u[0].real(), rhs.u[1].real(), rhs.u[2].real()};
   for (const auto& region : store_.regions()) {
@@ -75,34 +78,47 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
         masked[6 + c] -= us[c] * f[c] * dv;
       }
       const auto ijk = region.grid_index(k);
-      const int col = region.colour(k);
-      Vec r, rc;
-      for (int a = 0; a < 3; ++a) {
-        r[a] = periodic_offset(ijk[a] * d[a], part_centre_[col][a], L[a]);
-        rc[a] = periodic_offset(ijk[a] * d[a], centre_[a], L[a]);
+      // A point two wings share (MaskRegion::draw) gives each half of its loads.
+      const int colour = region.colour(k), partner = region.partner(k);
+      const int owners[2] = {colour, partner};
+      const double w = partner == 0 ? 1.0 : 0.5;
+      for (int o = 0; o < (partner == 0 ? 1 : 2); ++o) {
+        const int col = owners[o];
+        if (col >= colours) throw std::logic_error("penalization: a mask point has colour " + std::to_string(col) +
+                                                   ", loads are kept for " + std::to_string(colours));
+        Vec r, rc;
+        for (int a = 0; a < 3; ++a) {
+          r[a] = periodic_offset(ijk[a] * d[a], part_centre_[col][a], L[a]);
+          rc[a] = periodic_offset(ijk[a] * d[a], owner_centre_[col][a], L[a]);
+        }
+        double* s = &sums[static_cast<std::size_t>(col * kSums)];
+        const Vec cu{w * chi * us[0], w * chi * us[1], w * chi * us[2]};
+        const Vec fw{w * f[0], w * f[1], w * f[2]};
+        auto cross = [](const Vec& a, const Vec& b) {
+          return Vec{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+        };
+        // About the owner's centre: the same numbers where the part's centre is it (a body, a
+        // sphere), so that a one-part solid's total equals its part bit for bit.
+        const bool own_centre = part_centre_[col] == owner_centre_[col];
+        const Vec m = cross(r, fw), rcu = cross(r, cu);
+        const Vec mc = own_centre ? m : cross(rc, fw), rccu = own_centre ? rcu : cross(rc, cu);
+        for (int c = 0; c < 3; ++c) {
+          s[c] += fw[c] * dv, s[3 + c] += m[c] * dv, s[6 + c] += cu[c] * dv, s[9 + c] += rcu[c] * dv;
+          s[14 + c] += mc[c] * dv, s[17 + c] += rccu[c] * dv;
+          s[12] -= us[c] * fw[c] * dv;
+        }
+        s[13] += w * chi * dv;
+        residual[static_cast<std::size_t>(col)] = std::min(residual[static_cast<std::size_t>(col)], std::sqrt(diff2));
       }
-      double* s = &sums[col * kSums];
-      const Vec cu{chi * us[0], chi * us[1], chi * us[2]};
-      auto cross = [](const Vec& a, const Vec& b) {
-        return Vec{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-      };
-      const Vec m = cross(r, f), rcu = cross(r, cu), mc = cross(rc, f), rccu = cross(rc, cu);
-      for (int c = 0; c < 3; ++c) {
-        s[c] += f[c] * dv, s[3 + c] += m[c] * dv, s[6 + c] += cu[c] * dv, s[9 + c] += rcu[c] * dv;
-        s[14 + c] += mc[c] * dv, s[17 + c] += rccu[c] * dv;
-        s[12] -= us[c] * f[c] * dv;
-      }
-      s[13] += chi * dv;
-      residual[col] = std::min(residual[col], std::sqrt(diff2));
     }
   }
   if (rhs.diagnostic) return;
   MPI_Allreduce(MPI_IN_PLACE, sums.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, g.comm());
-  MPI_Allreduce(MPI_IN_PLACE, residual.data(), kColours, MPI_DOUBLE, MPI_MIN, g.comm());
+  MPI_Allreduce(MPI_IN_PLACE, residual.data(), colours, MPI_DOUBLE, MPI_MIN, g.comm());
   const double dt = rhs.t - t_;  // NaN on the first call: no unsteady correction then
-  for (int col = 0; col < kColours; ++col) {
-    PartLoads& pl = parts_[col];
-    const double* s = &sums[col * kSums];
+  for (int col = 0; col < colours; ++col) {
+    PartLoads& pl = parts_[static_cast<std::size_t>(col)];
+    const double* s = &sums[static_cast<std::size_t>(col * kSums)];
     Vec chi_us, r_chi_us, rc_chi_us;
     for (int c = 0; c < 3; ++c) chi_us[c] = s[6 + c], r_chi_us[c] = s[9 + c], rc_chi_us[c] = s[17 + c];
     const bool differentiate = unsteady_ && std::isfinite(dt) && dt > 0.0;
@@ -118,7 +134,7 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
     pl.chi_us = chi_us, pl.r_chi_us = r_chi_us, pl.rc_chi_us = rc_chi_us;
     pl.penal_power = s[12];
     pl.volume = s[13];
-    pl.residual = residual[col];
+    pl.residual = residual[static_cast<std::size_t>(col)];
   }
   for (int c = 0; c < 3; ++c)
     masked_.u2[c] = masked[c], masked_.omega2[c] = masked[3 + c], masked_.penal_power[c] = masked[6 + c];
@@ -140,9 +156,10 @@ std::vector<double> Penalization::save_state() const {
 }
 
 void Penalization::restore_state(const std::vector<double>& h) {
-  if (h.size() != 1 + kColours * 6 * 3)
+  const std::size_t expected = 1 + parts_.size() * 6 * 3;
+  if (h.size() != expected)
     throw std::invalid_argument("penalization history of " + std::to_string(h.size()) + " values, expected " +
-                                std::to_string(1 + kColours * 6 * 3));
+                                std::to_string(expected) + " (" + std::to_string(parts_.size()) + " colours)");
   t_ = h[0];
   std::size_t k = 1;
   for (auto& p : parts_)
@@ -150,11 +167,13 @@ void Penalization::restore_state(const std::vector<double>& h) {
       for (double& x : *v) x = h[k++];
 }
 
-PartLoads Penalization::total() const {
+PartLoads Penalization::total() const { return total(1, colours() - 1); }
+
+PartLoads Penalization::total(int first, int count) const {
   PartLoads t;
   t.residual = std::numeric_limits<double>::infinity();
-  for (int col = 1; col < kColours; ++col) {
-    const PartLoads& p = parts_[col];
+  for (int col = first; col < first + count; ++col) {
+    const PartLoads& p = part(col);
     for (int c = 0; c < 3; ++c) {
       t.force[c] += p.force[c], t.force_unst[c] += p.force_unst[c];
       t.moment[c] += p.moment_c[c], t.moment_unst[c] += p.moment_c_unst[c];  // about the centre

@@ -40,18 +40,24 @@ struct MaskedIntegrals {
 
 class Penalization : public solver::Term {
  public:
-  /// c_eta: C_η; cfl_eta: dt <= cfl_eta C_η; centre: the point moments are taken about.
-  Penalization(const MaskStore& store, double c_eta, double cfl_eta, Vec centre, bool unsteady_corrections);
+  /// c_eta: C_η; cfl_eta: dt <= cfl_eta C_η; centre: the point moments are taken about;
+  /// colours: how many colours the loads are kept for (colour_count(insects)).
+  Penalization(const MaskStore& store, double c_eta, double cfl_eta, Vec centre, bool unsteady_corrections,
+               int colours = kColours);
 
   std::string name() const override;
   void observe_vorticity(const fft::VectorField& u, const fft::VectorField& omega, double t) override;
   void add_physical(solver::PhysicalRhs& rhs) override;
   double dt_limit() const override { return cfl_eta_ * c_eta_; }
 
-  /// Loads of colour c (0 .. 5) at the time of the last right-hand side.
-  const PartLoads& part(int c) const { return parts_[c]; }
-  /// Sum over the solid colours 1 .. 5 (FLUSI's forces.t; colour 0, walls and inlet, excluded).
+  /// Loads of colour c (0 .. colours() − 1) at the time of the last right-hand side.
+  const PartLoads& part(int c) const { return parts_.at(static_cast<std::size_t>(c)); }
+  int colours() const { return static_cast<int>(parts_.size()); }
+  /// Sum over the solid colours 1 .. colours() − 1 (FLUSI's forces.t; colour 0, walls and
+  /// inlet, excluded), moments of each colour about its owner's centre.
   PartLoads total() const;
+  /// Sum over the colours first .. first + count − 1 (one insect's block).
+  PartLoads total(int first, int count) const;
   /// Force on everything, walls and inlet included (what the fluid's mean momentum feels).
   Vec total_force_all_colours() const;
   double time() const { return t_; }
@@ -64,10 +70,14 @@ class Penalization : public solver::Term {
   /// The masked integrals at the time of the last right-hand side.
   const MaskedIntegrals& masked() const { return masked_; }
   double c_eta() const { return c_eta_; }
+  const MaskStore& store() const { return store_; }
   /// The point the moments of colour c are taken about (default: the centre): FLUSI takes the
-  /// wings' about their hinges. The totals are always about the centre.
-  void set_part_centre(int colour, Vec c) { part_centre_[colour] = c; }
-  void set_centre(Vec c) { centre_ = c; }
+  /// wings' about their hinges. The totals are about the owner's centre.
+  void set_part_centre(int colour, Vec c) { part_centre_.at(static_cast<std::size_t>(colour)) = c; }
+  /// The centre of the solid colour c belongs to (an insect's body centre, for its totals).
+  void set_owner_centre(int colour, Vec c) { owner_centre_.at(static_cast<std::size_t>(colour)) = c; }
+  /// Every colour's owner centre at once (one solid).
+  void set_centre(Vec c) { owner_centre_.assign(owner_centre_.size(), c); }
   /// Powers of a part, which only the model that moves it knows (the insect's wings).
   void set_power(int colour, double aero, double inertial) {
     parts_[colour].aero_power = aero, parts_[colour].inertial_power = inertial;
@@ -76,10 +86,9 @@ class Penalization : public solver::Term {
  private:
   const MaskStore& store_;
   double c_eta_, cfl_eta_;
-  Vec centre_;
-  std::array<Vec, kColours> part_centre_;
+  std::vector<Vec> owner_centre_, part_centre_;  // per colour
   bool unsteady_;
-  std::array<PartLoads, kColours> parts_{};
+  std::vector<PartLoads> parts_;
   MaskedIntegrals masked_;
   Vec omega2_local_{};  // this rank's Σ(2χ − χ²)ω² of the current right-hand side
   double t_ = std::numeric_limits<double>::quiet_NaN();

@@ -2,6 +2,7 @@
 """Asserts that two runs ended in the same state bit for bit: the checkpoints' û, AB2 history,
 time and step, and the .t files (except timesteps_info.t, which holds wall times).
 Usage: compare_runs.py CHECKPOINT_A CHECKPOINT_B RUN_DIR_A RUN_DIR_B"""
+import glob
 import os
 import sys
 
@@ -25,10 +26,14 @@ with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
     for name in layers_a:
         if name in layers_b and not np.array_equal(layers_a[name], layers_b[name]):
             failures.append(f"layers/{name} differs")
-for series in ["ekin.t", "energy.t", "dt.t", "divu.t", "meanflow.t", "forces.t", "forces_part1.t", "forces_part2.t",
-               "forces_part3.t", "kinematics.t", "rigidsolidsolver.t", "insect_state.t", "body.t"]:
-    if not os.path.exists(f"{dir_a}/{series}"):
-        continue  # a run without solids has no forces
+# Every .t file of run A (several insects write theirs per insect), except the wall times.
+all_series = sorted(os.path.basename(p) for p in glob.glob(f"{dir_a}/*.t") if not p.endswith("timesteps_info.t"))
+if not all_series:
+    failures.append(f"no .t files in {dir_a}")
+for series in all_series:
+    if not os.path.exists(f"{dir_b}/{series}"):
+        failures.append(f"{series} missing in {dir_b}")
+        continue
     with open(f"{dir_a}/{series}") as fa, open(f"{dir_b}/{series}") as fb:
         la, lb = fa.read().splitlines(), fb.read().splitlines()
     if la != lb:

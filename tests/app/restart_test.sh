@@ -4,7 +4,8 @@
 #  2. a run killed by SIGKILL while writing its 2nd checkpoint restarts from the other file
 #     (--restart auto) and still ends bit for bit equal to the uninterrupted run;
 #  3. 1. with the tethered bumblebee, forces.t and forces_partN.t included;
-#  4. 1. with the bumblebee in free flight (the body's state and AB2 history in the checkpoint).
+#  4. 1. with the bumblebee in free flight (the body's state and AB2 history in the checkpoint);
+#  5. 4. with two free bees in one tunnel (each insect's state under its own name).
 # Usage: restart_test.sh WINGBEAT RANKS MPIEXEC PYTHON
 set -euo pipefail
 exe=$1 ranks=$2 mpiexec=$3 python=$4
@@ -62,4 +63,24 @@ moved = np.abs(s[-1, 1:] - s[0, 1:]).max()
 print(f"free body: largest change of STATE over the run {moved:.3e}")
 sys.exit(0 if moved > 1e-8 else 1)
 PY
-echo "restart test at $ranks ranks: 4 passed, 0 failed"
+# 5. Two free bees, 5 R apart in a box 10 R wide, the second one launched upwards.
+sed -e 's/^ny=32;/ny=80;/' -e 's/^yl=4.0;/yl=10.0;/' -e 's/^x0=2.0 2.0 2.0;/x0=2.0 2.5 2.0;/' \
+    "$here/restart_free_case.ini" > "$work/two_free_case.ini"
+printf '[Insects2]\nx0=2.0 7.5 2.0;\nv0=0.0 0.0 0.5;\n' >> "$work/two_free_case.ini"
+bee_case=$work/two_free_case.ini
+split_and_compare two_free
+for k in 1 2; do [ -s "$work/two_free_full/body_insect$k.t" ] || { echo "FAIL: no body_insect$k.t"; exit 1; }; done
+"$python" - "$work/two_free_full" <<'PY'  # both bodies moved, differently, and both states were checkpointed
+import sys
+import h5py
+import numpy as np
+run = sys.argv[1]
+s = [np.loadtxt(f"{run}/rigidsolidsolver_insect{k}.t", comments="%") for k in (1, 2)]
+moved = [np.abs(x[-1, 1:] - x[0, 1:]).max() for x in s]
+print(f"two free bodies: largest change of STATE {moved[0]:.3e}, {moved[1]:.3e}")
+with h5py.File(f"{run}/checkpoint_0.h5") as f:
+    layers = sorted(f["layers"].attrs.keys())
+print("checkpoint layers:", layers)
+sys.exit(0 if min(moved) > 1e-8 and {"free_flight", "free_flight_insect2"} <= set(layers) else 1)
+PY
+echo "restart test at $ranks ranks: 5 passed, 0 failed"

@@ -113,6 +113,45 @@ TEST(Parameters, RunConfigChecksKeysTogether) {
   EXPECT_THROW(RunConfig::from(infile), InputError);
 }
 
+TEST(Parameters, FurtherInsectSectionsTakeTheFirstInsectsKeysTheyDoNotGive) {
+  const std::string insects = std::string(kMinimal) +
+                              "[Insects]\nx0=1 2 3;\nyawpitchroll_0=180 -24.5 0;\nLeftWing=no;\nRightWing=no;\n"
+                              "[Insects2]\nx0=4 5 6;\n[Insects3]\nyawpitchroll_0=90 0 0;\nBodyType=coin;\n";
+  const Parameters p = parse(insects);
+  ASSERT_EQ(p.insect_sections(), 3);
+  EXPECT_EQ(Parameters::insect_section(2), "Insects3");
+  EXPECT_EQ(p.vector3("Insects2", "x0")[2], 6.0);
+  EXPECT_EQ(p.vector3("Insects2", "yawpitchroll_0")[0], 180.0);  // from [Insects]
+  EXPECT_EQ(p.vector3("Insects3", "x0")[0], 1.0);
+  EXPECT_EQ(p.text("Insects3", "BodyType"), "coin");
+  EXPECT_EQ(p.text("Insects2", "BodyType"), "bumblebee");  // [Insects]' default
+  EXPECT_FALSE(p.boolean("Insects3", "LeftWing"));
+  EXPECT_NE(p.where("Insects2", "x0").find("test.ini:"), std::string::npos);
+  // params_used.ini writes every insect's section and reads back the same.
+  const Parameters again = Parameters::from_ini(IniFile::parse(p.effective_ini(), "again.ini"));
+  ASSERT_EQ(again.insect_sections(), 3);
+  EXPECT_EQ(again.vector3("Insects3", "yawpitchroll_0")[0], 90.0);
+  EXPECT_EQ(parse(kMinimal).insect_sections(), 1);
+
+  std::string e = error_of(std::string(kMinimal) + "[Insects]\nx0=1 2 3;\n[Insects3]\nx0=1 1 1;\n");
+  EXPECT_NE(e.find("[Insects3] without [Insects2]"), std::string::npos) << e;
+  e = error_of(std::string(kMinimal) + "[Insects]\n[Insects1]\nx0=1 1 1;\n");
+  EXPECT_NE(e.find("section [Insects1]"), std::string::npos) << e;
+  e = error_of(std::string(kMinimal) + "[Insects]\n[Insects2]\nmass=-1;\n");
+  EXPECT_NE(e.find("test.ini:15: [Insects2] mass = '-1': '-1' is out of range"), std::string::npos) << e;
+  // FLUSI's insect keys Wingbeat does not read yet are listed with the section they came from.
+  const Parameters other = parse(std::string(kMinimal) + "[Insects]\n[Insects2]\nWingFSI=no;\n");
+  ASSERT_EQ(other.not_supported_yet().size(), 1u);
+  EXPECT_NE(other.not_supported_yet()[0].find("[Insects2] WingFSI"), std::string::npos);
+  // A second insect needs iMask=Insect, and a free one the coupled stepper.
+  try {
+    RunConfig::from(parse(std::string(kMinimal) + "[Insects]\n[Insects2]\nx0=1 1 1;\n"));
+    FAIL();
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("needs [Penalization] iMask=Insect"), std::string::npos) << err.what();
+  }
+}
+
 TEST(Schema, EverySupportedKeyHasADocAndAValidDefault) {
   for (const auto& s : schema()) {
     EXPECT_FALSE(s.doc.empty()) << s.section << "/" << s.key;

@@ -63,8 +63,60 @@ TEST(MaskRegion, WingsThatTieShareThePointAndAWingTakesOverTheBody) {
     EXPECT_EQ(r.us(1, k), 0.0);               // shared: the mean of +2 and -2
     EXPECT_EQ(r.colour(k), 2);
   }
+  for (std::size_t k = 0; k < r.size(); ++k) EXPECT_EQ(r.partner(k), 3);  // the loads go half to each
   r.draw(solid(0.6, -2.0, 3), true);          // clearly larger: the max rule, whole
-  for (std::size_t k = 0; k < r.size(); ++k) EXPECT_EQ(r.us(1, k), -2.0);
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    EXPECT_EQ(r.us(1, k), -2.0);
+    EXPECT_EQ(r.partner(k), 0);
+  }
+}
+
+TEST(PenaltyTerm, ASharedPointGivesHalfItsLoadToEachWing) {
+  grid::Grid g({{8, 8, 8}, {1, 1, 1}}, MPI_COMM_WORLD);
+  penal::MaskStore store(g);
+  auto& r = store.add_region("insect", {0, 0, 0}, {8, 8, 8});
+  // One point at (2, 2, 2) dx, drawn by wing 2 then tied by wing 3 (a mirrored partner).
+  auto point = [&](int colour) {
+    return [=, &g](double x, double y, double z) {
+      const double d = g.spacing(grid::X);
+      const bool here = std::abs(x - 2 * d) < 1e-12 && std::abs(y - 2 * d) < 1e-12 && std::abs(z - 2 * d) < 1e-12;
+      return penal::SolidPoint{here ? 1.0 : 0.0, {0.0, 0.0, 0.0}, colour};
+    };
+  };
+  r.draw(point(2), true);
+  r.draw(point(3), true);
+  penal::Penalization term(store, 1e-2, 0.99, {0, 0, 0}, false);
+  term.set_part_centre(2, {0.0, 0.0, 0.0});
+  term.set_part_centre(3, {0.25, 0.0, 0.0});
+  auto u = fft::make_vector_field(g), n = fft::make_vector_field(g);
+  for (std::size_t p = 0; p < 2 * u[1].capacity(); ++p) u[1].real()[p] = 1.0;  // u = (0, 1, 0)
+  solver::PhysicalRhs rhs{u, n, 1.0, 0.0};
+  term.add_physical(rhs);
+  const double dv = g.cell_volume(), f = dv / 1e-2;  // χ u / C_η dV
+  for (int w : {2, 3}) {
+    EXPECT_NEAR(term.part(w).force[1], 0.5 * f, 1e-12 * f);
+    EXPECT_NEAR(term.part(w).volume, 0.5 * dv, 1e-15);
+  }
+  // Moments about each wing's own centre: r × F with r = (0.25, 0.25, 0.25) and (0, 0.25, 0.25).
+  EXPECT_NEAR(term.part(2).moment[2], 0.25 * 0.5 * f, 1e-12 * f);
+  EXPECT_NEAR(term.part(3).moment[2], 0.0, 1e-12 * f);
+  EXPECT_NEAR(term.total().force[1], f, 1e-12 * f);
+}
+
+TEST(MaskStore, ColoursComeInBlocksOfFivePerInsectAndMovedRegionsAreChecked) {
+  static_assert(penal::colour_count(1) == 6 && penal::colour_count(4) == 21);
+  static_assert(penal::body_colour(0) == 1 && penal::body_colour(3) == 16);
+  static_assert(!penal::is_wing_colour(0) && !penal::is_wing_colour(1) && penal::is_wing_colour(2) &&
+                penal::is_wing_colour(5) && !penal::is_wing_colour(6) && penal::is_wing_colour(8));
+  grid::Grid g({{16, 16, 16}, {1, 1, 1}}, MPI_COMM_WORLD);
+  penal::MaskStore store(g);
+  auto& a = store.add_region("insect1", {0, 0, 0}, {6, 6, 6});
+  auto& b = store.add_region("insect2", {8, 0, 0}, {6, 6, 6});
+  EXPECT_THROW(store.add_region("insect3", {13, 0, 0}, {4, 4, 4}), std::invalid_argument);  // wraps onto insect1
+  EXPECT_EQ(store.overlapping(a), "");
+  b.move_to({4, 2, 2});  // a free insect that came too close
+  EXPECT_EQ(store.overlapping(b), "insect1");
+  EXPECT_EQ(&store.regions().front(), &a);  // references stay valid as regions are added
 }
 
 TEST(PenaltyTerm, UniformFlowInAKnownVolumeGivesVuOverCeta) {

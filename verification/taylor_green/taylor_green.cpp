@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/root_print.hpp"
 #include "../common/summary.hpp"
 #include "fft/runtime.hpp"
 #include "fft/transform.hpp"
@@ -27,23 +28,12 @@
 
 using namespace wingbeat;
 using verification::Summary;
+using verification::say;
+using verification::world_rank;
 
 namespace {
 
 constexpr double kTau = 6.283185307179586;
-
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-
-void say(const char* fmt, auto... args) {
-  if (world_rank() == 0) {
-    std::printf(fmt, args...);
-    std::fflush(stdout);
-  }
-}
 
 grid::Box cube(int n) { return {{n, n, n}, {kTau, kTau, kTau}}; }
 

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The sanitizer step of CI (run by .ci/run after ci/test.sh): the unit, app and regression tests
+# (every CTest but labels `slow` and `verification`) built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (the `asan` preset), any report failing the test that printed it.
+# The app and regression runs at 1 rank are left out: they run the code of their 2-rank twins
+# on one rank, and under the sanitizers they took 570 of the 750 s (all in release and coverage
+# builds run them both).
+# Leak checking is off: every MPI program reports ~117 kB "leaked" at exit by Open MPI's plugins,
+# FFTW's planner and the sanitizer runtimes themselves, mostly without usable stacks (unloaded
+# modules), so they cannot be told apart from ours by suppressions. Out-of-bounds accesses,
+# use-after-free, double frees and undefined behaviour are all on and fatal.
+# Prints the time of its build and test stages at the end.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+shared=${WINGBEAT_SHARED_DIR:-$root/../shared}
+jobs=$(nproc)
+start=$SECONDS
+
+bash ci/setup.sh
+build=build/asan
+# Warnings are errors in the coverage build already; under the sanitizers GCC 12 warns falsely
+# inside <regex> (maybe-uninitialized), so they stay warnings here.
+cmake --preset asan -DWINGBEAT_SHARED_DIR="$shared" >/dev/null
+cmake --build "$build" -j "$jobs"
+built=$SECONDS
+# halt_on_error/-fno-sanitize-recover: a report ends the process with an error, so the test fails.
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+ctest --test-dir "$build" -LE 'slow|verification' -E '^app_.*_np1$' -j "$jobs" --output-on-failure --timeout 1200
+echo "== sanitize stage times (s): build $((built - start)), tests $((SECONDS - built)), total $((SECONDS - start)) =="

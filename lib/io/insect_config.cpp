@@ -1,0 +1,110 @@
+#include "io/insect_config.hpp"
+
+#include <filesystem>
+#include <numbers>
+#include <stdexcept>
+
+#include "io/kinematics_file.hpp"
+
+namespace wingbeat::io {
+
+namespace {
+
+/// FLUSI's free-flight keys (MODEL.md §5.4, §5.6), read unchanged: mass, gravity along +z,
+/// J_body_yawpitchroll in the order yaw, pitch, roll, DoF, startup_conditioner, x0, v0 and
+/// yawpitchroll_0 (the initial attitude). Empty when the body is tethered.
+std::optional<insect::FreeFlightParameters> free_flight(const Parameters& p, const std::string& sec,
+                                                        const grid::Box& box, const insect::InsectParameters& ip) {
+  if (p.text(sec, "BodyMotion") != "free_flight") return std::nullopt;
+  insect::FreeFlightParameters f;
+  f.body.mass = p.real(sec, "mass");
+  f.body.gravity = p.real(sec, "gravity");
+  const auto j = p.vector3(sec, "J_body_yawpitchroll");
+  for (double v : j)
+    if (!(v > 0.0))
+      throw InputError(p.where(sec, "J_body_yawpitchroll") + "each moment of inertia must be > 0 (yaw pitch roll)");
+  f.body.inertia = {j[2], j[1], j[0]};  // (J_roll, J_pitch, J_yaw) = (Jx, Jy, Jz) of the body frame
+  try {
+    f.body.dof = rigidbody::DofMask::parse(p.text(sec, "DoF"));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(p.where(sec, "DoF") + e.what());
+  }
+  f.body.startup_conditioner = p.boolean(sec, "startup_conditioner");
+  f.body.box = box.length;  // the centre wraps periodically into the box (FLUSI)
+  const auto v0 = p.vector3(sec, "v0");
+  f.initial = rigidbody::initial_state(ip.centre, {v0[0], v0[1], v0[2]}, ip.attitude);
+  f.fluid_loads = p.boolean(sec, "fluid_loads");
+  return f;
+}
+
+/// The kinematics of one wing: FlappingMotion_left/right = from_file::FILE, from_file (the key
+/// infile) or none. FLUSI reads the file relative to the working folder; so do we, then beside
+/// the parameter file.
+insect::FourierKinematics wing_kinematics(const Parameters& p, const std::string& sec, const std::string& key) {
+  const std::string motion = p.text(sec, key);
+  std::string file;
+  if (motion == "none") return insect::FourierKinematics{};  // FLUSI: the wing at rest, all angles 0
+  if (motion.rfind("from_file::", 0) == 0) file = motion.substr(11);
+  else if (motion == "from_file") file = p.text(sec, "infile");
+  else throw InputError(p.where(sec, key) + "not supported yet by Wingbeat (allowed: from_file::FILE, from_file, none)");
+  if (file.empty()) throw InputError(p.where(sec, "infile") + "FlappingMotion=from_file needs a kinematics file");
+  namespace fs = std::filesystem;
+  if (!fs::exists(file)) {
+    const fs::path beside = fs::path(p.file()).parent_path() / file;
+    if (!fs::exists(beside))
+      throw InputError(p.where(sec, key) + "kinematics file '" + file +
+                       "' not found (looked in the working folder and beside the parameter file)");
+    file = beside.string();
+  }
+  try {
+    return read_kinematics_file(file);
+  } catch (const InputError& e) {
+    throw InputError(p.where(sec, key) + e.what());
+  }
+}
+
+}  // namespace
+
+InsectConfig read_insect(const Parameters& p, int k, const grid::Box& box) {
+  InsectConfig ic;
+  const std::string sec = Parameters::insect_section(k);
+  ic.section = sec;
+  auto& ip = ic.parameters;
+  ip.first_colour = penal::body_colour(k);
+  const double deg = std::numbers::pi / 180.0;
+  if (p.given(sec, "x0")) {
+    const auto x0 = p.vector3(sec, "x0");
+    ip.centre = {x0[0], x0[1], x0[2]};
+  } else {
+    ip.centre = {0.5 * box.length[0], 0.5 * box.length[1], 0.5 * box.length[2]};
+  }
+  const auto ypr = p.vector3(sec, "yawpitchroll_0");
+  ip.attitude = {ypr[0] * deg, ypr[1] * deg, ypr[2] * deg};
+  ip.eta = p.real(sec, "eta0") * deg;
+  const auto pl = p.vector3(sec, "x_pivot_l"), pr = p.vector3(sec, "x_pivot_r");
+  ip.pivot_left = {pl[0], pl[1], pl[2]}, ip.pivot_right = {pr[0], pr[1], pr[2]};
+  const std::string details = p.text(sec, "HasDetails");
+  ip.details = details == "all" ? insect::BodyDetails::all
+             : details == "legs" ? insect::BodyDetails::legs
+             : details == "antennae_proboscis" ? insect::BodyDetails::antennae_proboscis
+                                               : insect::BodyDetails::none;
+  const std::string body_type = p.text(sec, "BodyType");
+  ip.shape = body_type == "coin" ? insect::BodyShape::coin
+           : body_type == "nobody" ? insect::BodyShape::none
+                                   : insect::BodyShape::bumblebee;
+  ip.left_wing = p.boolean(sec, "LeftWing");
+  ip.right_wing = p.boolean(sec, "RightWing");
+  ip.periodic = p.boolean("Penalization", "periodic");
+  const Length thickness = p.length(sec, "WingThickness");
+  ic.wing_thickness_value = thickness.value, ic.wing_thickness_in_dx = thickness.in_dx;
+  ic.body_redraw = p.text(sec, "body_redraw") == "flusi" ? insect::BodyRedraw::flusi : insect::BodyRedraw::keep;
+  ic.wing_inertia = {p.real(sec, "Jxx"), p.real(sec, "Jyy"), p.real(sec, "Jzz"), p.real(sec, "Jxy")};
+  // A wing that is not drawn needs no kinematics (FLUSI's coin names a file it never reads).
+  if (ip.left_wing) ip.left = wing_kinematics(p, sec, "FlappingMotion_left");
+  if (ip.right_wing) ip.right = wing_kinematics(p, sec, "FlappingMotion_right");
+  ic.free_flight = free_flight(p, sec, box, ip);
+  ic.frequency_hz = p.real(sec, "frequency_hz");
+  return ic;
+}
+
+}  // namespace wingbeat::io
