@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# The sanitizer step of CI (run by .ci/run after ci/test.sh): the unit, app and regression tests
-# (every CTest but labels `slow` and `verification`) built with AddressSanitizer and
-# UndefinedBehaviorSanitizer (the `asan` preset), any report failing the test that printed it.
-# The app and regression runs at 1 rank are left out: they run the code of their 2-rank twins
-# on one rank, and under the sanitizers they took 570 of the 750 s (all in release and coverage
-# builds run them both).
+# The sanitizer step of CI (run by .ci/run after ci/test.sh): the unit and app tests built with
+# AddressSanitizer and UndefinedBehaviorSanitizer (the `asan` preset), any report failing the
+# test that printed it.
+# Left out, to keep .ci/run within its 35 min: the app runs at 1 rank (the code of their 2-rank
+# twins on one rank: 570 of the 750 s all took under the sanitizers) and the FLUSI regressions
+# (label regression: the same insect, free-flight and penalization code as the app tests, at
+# FLUSI's sizes, 130 s more). The coverage build runs them all. Measured in a fresh clone,
+# 2026-12-14: ci/test.sh 1029 s, this step 813 s with the regressions (build 358, tests 455).
 # Leak checking is off: every MPI program reports ~117 kB "leaked" at exit by Open MPI's plugins,
 # FFTW's planner and the sanitizer runtimes themselves, mostly without usable stacks (unloaded
 # modules), so they cannot be told apart from ours by suppressions. Out-of-bounds accesses,
@@ -27,5 +29,5 @@ built=$SECONDS
 # halt_on_error/-fno-sanitize-recover: a report ends the process with an error, so the test fails.
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir "$build" -LE 'slow|verification' -E '^app_.*_np1$' -j "$jobs" --output-on-failure --timeout 1200
+ctest --test-dir "$build" -LE 'slow|verification|regression' -E '^app_.*_np1$' -j "$jobs" --output-on-failure --timeout 1200
 echo "== sanitize stage times (s): build $((built - start)), tests $((SECONDS - built)), total $((SECONDS - start)) =="
