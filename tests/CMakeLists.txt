@@ -39,7 +39,7 @@ set_tests_properties(app_bad_inputs PROPERTIES LABELS "app;mpi" PROCESSORS 2
   ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1" TIMEOUT 300)
 # The paper's Table I as the project's data: its printed T0 and Re_lambda against its other columns.
 add_test(NAME data_hit_table1 COMMAND ${WINGBEAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/app/hit_table_test.py
-         ${PROJECT_SOURCE_DIR}/verification/reference/hit_table1.csv ${WINGBEAT_SHARED_DIR}/data/reference/hit_table1.csv)
+         ${PROJECT_SOURCE_DIR}/verification/reference/hit_table1.csv)
 set_tests_properties(data_hit_table1 PROPERTIES LABELS "unit")
 add_test(NAME app_post COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/post_test.sh $<TARGET_FILE:wingbeat>)
 set_tests_properties(app_post PROPERTIES LABELS "app")

@@ -14,6 +14,10 @@ InsectTerm::InsectTerm(Insect& insect, penal::MaskRegion& region, penal::Penaliz
                        std::array<double, 3> spacing)
     : insect_(insect), region_(region), penalization_(penalization), inertia_(inertia), redraw_(redraw),
       spacing_(spacing) {
+  if (insect_.body_colour() + penal::kColoursPerInsect > penalization_.colours())
+    throw std::invalid_argument("insect term: colours " + std::to_string(insect_.body_colour()) + " .. " +
+                                std::to_string(insect_.body_colour() + penal::kColoursPerInsect - 1) +
+                                " but the penalization keeps loads for " + std::to_string(penalization_.colours()));
   if (free) {
     body_.emplace(free->body, free->initial);
     fluid_loads_ = free->fluid_loads;

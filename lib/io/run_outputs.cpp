@@ -91,7 +91,9 @@ void RunOutputs::write_series(const solver::NavierStokes& ns, const solver::Step
   const double div = max_divergence(ns);
   const double t = ns.time(), et = e[0] + e[1] + e[2], dtot = d[0] + d[1] + d[2];
   turbulence::HitStatistics hit;
-  if (c_.turbulence.statistics) hit = turbulence::hit_statistics(g_, uhat, ns.parameters().nu);  // collective
+  // ε is the dissipation just summed, ν⟨|ω|²⟩ (= 2ν Σ|k|²½|û|² for the solenoidal û): not again.
+  if (c_.turbulence.statistics)
+    hit = turbulence::hit_statistics(g_, turbulence::shell_spectrum(g_, uhat), dtot / volume, ns.parameters().nu);
   if (g_.rank() != 0) return;
   if (turbulence_) turbulence_->append(turbulence::statistics_row(t, hit));
   const double dx = g_.min_spacing();

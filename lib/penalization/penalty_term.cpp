@@ -83,9 +83,7 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
       const int owners[2] = {colour, partner};
       const double w = partner == 0 ? 1.0 : 0.5;
       for (int o = 0; o < (partner == 0 ? 1 : 2); ++o) {
-        const int col = owners[o];
-        if (col >= colours) throw std::logic_error("penalization: a mask point has colour " + std::to_string(col) +
-                                                   ", loads are kept for " + std::to_string(colours));
+        const int col = owners[o];  // < colours(): the insect term checks its block at construction
         Vec r, rc;
         for (int a = 0; a < 3; ++a) {
           r[a] = periodic_offset(ijk[a] * d[a], part_centre_[col][a], L[a]);

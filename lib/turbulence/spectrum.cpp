@@ -14,19 +14,6 @@ namespace wingbeat::turbulence {
 
 namespace {
 
-/// Calls f(weight, |k|², j) for every local mode j (physical wavenumbers, Nyquist kept).
-template <class ModeFunction>
-void for_each_mode(const grid::Grid& g, ModeFunction&& f) {
-  const int nk = g.nkx(), nx = g.n(grid::X);
-  const auto& kx2 = g.k2(2);
-  const int n0 = g.s0_count(), n1 = g.s1_count();
-  for (int a = 0; a < n0; ++a)
-    for (int b = 0; b < n1; ++b) {
-      const ops::SpectralRow r = ops::spectral_row(g, a, b);
-      for (int i = 0; i < nk; ++i) f(ops::half_spectrum_weight(i, nx), kx2[i] + r.ky2 + r.kz2, r.offset + i);
-    }
-}
-
 double power(const fft::VectorField& uhat, std::size_t j) {
   return std::norm(uhat[0].spectral()[j]) + std::norm(uhat[1].spectral()[j]) + std::norm(uhat[2].spectral()[j]);
 }
@@ -46,19 +33,32 @@ std::vector<double> shell_spectrum(const grid::Grid& g, const fft::VectorField& 
   int shells = static_cast<int>(std::lround(std::sqrt(3.0 * kmax2) / dk)) + 1;
   MPI_Allreduce(MPI_IN_PLACE, &shells, 1, MPI_INT, MPI_MAX, g.comm());
   std::vector<double> e(static_cast<std::size_t>(shells), 0.0);
-  for_each_mode(g, [&](double w, double kk, std::size_t j) {
-    const auto s = static_cast<std::size_t>(std::lround(std::sqrt(kk) / dk));
-    e[s] += 0.5 * w * power(uhat, j);
-  });
+  const int nk = g.nkx(), nx = g.n(grid::X);
+  const auto& kx2 = g.k2(2);
+  // Serial over rows: each mode adds into its shell (output time only, not every step).
+  for (int a = 0; a < g.s0_count(); ++a)
+    for (int b = 0; b < g.s1_count(); ++b) {
+      const ops::SpectralRow r = ops::spectral_row(g, a, b);
+      for (int i = 0; i < nk; ++i) {
+        const auto s = static_cast<std::size_t>(std::lround(std::sqrt(kx2[i] + r.ky2 + r.kz2) / dk));
+        e[s] += 0.5 * ops::half_spectrum_weight(i, nx) * power(uhat, r.offset + i);
+      }
+    }
   MPI_Allreduce(MPI_IN_PLACE, e.data(), shells, MPI_DOUBLE, MPI_SUM, g.comm());
   return e;
 }
 
 double band_energy(const grid::Grid& g, const fft::VectorField& uhat, double k_low, double k_high) {
   const double lo2 = k_low * k_low, hi2 = k_high * k_high;
-  double e = 0.0;
-  for_each_mode(g, [&](double w, double kk, std::size_t j) {
-    if (kk >= lo2 && kk <= hi2 && (k_low > 0.0 || kk > 0.0)) e += 0.5 * w * power(uhat, j);
+  const int nk = g.nkx(), nx = g.n(grid::X);
+  const auto& kx2 = g.k2(2);
+  double e = ops::sum_over_rows(g, [&](const ops::SpectralRow& r) {  // once per right-hand side with forcing
+    double row = 0.0;
+    for (int i = 0; i < nk; ++i) {
+      const double kk = kx2[i] + r.ky2 + r.kz2;
+      if (kk >= lo2 && kk <= hi2 && kk > 0.0) row += 0.5 * ops::half_spectrum_weight(i, nx) * power(uhat, r.offset + i);
+    }
+    return row;
   });
   MPI_Allreduce(MPI_IN_PLACE, &e, 1, MPI_DOUBLE, MPI_SUM, g.comm());
   return e;

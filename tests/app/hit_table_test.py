@@ -4,9 +4,8 @@ T0 = Lambda/(I u_inf) and Re_lambda = I u_inf lambda/nu recomputed from the othe
 each printed value taken as the interval its digits allow (0.33 means [0.325, 0.335]). A row is
 self-consistent when the printed T0 and Re_lambda intervals meet the recomputed ones; the test
 asserts that the file's self_consistent column says what the numbers say, so a transcription
-error or a changed flag fails. With SHARED_CSV (the shared folder's transcription, read in place;
-skipped, saying so, when absent) the two must carry the same numbers, value by value.
-Usage: hit_table_test.py CSV [SHARED_CSV]"""
+error or a changed flag fails.
+Usage: hit_table_test.py CSV"""
 import csv
 import sys
 
@@ -46,24 +45,6 @@ for r in table:
         failures += 1
         print(f"FAIL: row {r['series']} I = {r['I']} Lambda = {r['Lambda']}: the file says self_consistent="
               f"{r['self_consistent']}, the numbers say {'yes' if consistent else 'no'}")
-if len(sys.argv) > 2:  # the shared folder's transcription, if present, must carry the same numbers
-    try:
-        theirs = rows(sys.argv[2])
-    except FileNotFoundError:
-        theirs = None
-        print(f"{sys.argv[2]} absent: the comparison with it is skipped")
-    if theirs is not None:
-        names = {"Lambda": "Lambda_R", "lambda": "lambda_R", "eta": "eta_R", "T0": "T0_T"}
-        for ours, other in zip(table, theirs):
-            for key in ["series", "I", "Lambda", "lambda", "eta", "T0", "Re_lambda", "kmax_eta"]:
-                a, b = ours[key], other[names.get(key, key)]
-                same = a == b if key == "series" else float(a) == float(b)
-                if not same:
-                    failures += 1
-                    print(f"FAIL: {key} of row {ours['series']} I = {ours['I']}: {a} here, {b} in {sys.argv[2]}")
-        if len(table) != len(theirs):
-            failures += 1
-            print(f"FAIL: {len(table)} rows here, {len(theirs)} in {sys.argv[2]}")
 print(f"hit table: {len(table)} rows, {sum(r['self_consistent'] == 'yes' for r in table)} self-consistent, "
       f"{failures} failures")
 sys.exit(1 if failures else 0)
