@@ -10,6 +10,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(WINGBEAT_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(WINGBEAT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(WINGBEAT_BUILD_TESTS "Build unit tests and verification programs" ON)
+option(WINGBEAT_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -38,6 +39,9 @@ target_compile_options(wingbeat_warnings INTERFACE -Wall -Wextra -Wpedantic
 
 add_subdirectory(lib)
 add_subdirectory(app)
+if(WINGBEAT_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 set(WINGBEAT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
     "The shared/ folder beside the checkout (reference data and FLUSI files, read in place)")

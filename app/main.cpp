@@ -1,6 +1,7 @@
 // wingbeat: flapping-insect flow solver (Fourier pseudospectral, penalization, MPI).
 #include <mpi.h>
 
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -11,6 +12,7 @@
 #include "io/ini_file.hpp"
 #include "io/schema.hpp"
 #include "post.hpp"
+#include "post_turbulence.hpp"
 #include "run.hpp"
 
 namespace {
@@ -22,6 +24,7 @@ const char* kUsage =
     "       wingbeat post cycle-average FILE.t [--period T] [--t0 T] [--out OUT.t]\n"
     "                                                per-wing-beat means of forces.t, normalized\n"
     "       wingbeat post bee-units [--rho KG_M3]    the bee's mass, inertia, gravity as FLUSI keys\n"
+    "       wingbeat post hit-plan | turbulence | upsample ...   the turbulence chain (docs/usage.md)\n"
     "       wingbeat --help | --version\n"
     "Run with MPI as: mpirun -np N wingbeat run PARAMS.ini\n";
 
@@ -39,6 +42,9 @@ int usage_error(const std::string& why) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file-size limit (ulimit -f, a quota-like limit) a write then fails with EFBIG, which
+  // the I/O code reports with the file's name, instead of SIGXFSZ killing the run without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   wingbeat::fft::Runtime runtime(&argc, &argv);
   if (argc < 2) return usage_error("no command given");
   const std::string command = argv[1];
@@ -55,8 +61,10 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "post") {
+    const std::vector<std::string> post_args(argv + 2, argv + argc);
+    if (wingbeat::app::is_turbulence_post(post_args)) return wingbeat::app::post_turbulence(post_args);
     int code = 0;
-    if (root()) code = wingbeat::app::post(std::vector<std::string>(argv + 2, argv + argc));
+    if (root()) code = wingbeat::app::post(post_args);
     MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
     return code;
   }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "inflow/inlet_term.hpp"
 #include "penalization/mean_flow.hpp"
 #include "penalization/shapes.hpp"
 #include "sponge/vorticity_sponge.hpp"
@@ -59,6 +60,14 @@ Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Tran
     if (p.channel != "no")
       penal::add_channel_wall(*physics.mask, p.channel == "xz" ? grid::Y : grid::Z, p.pos_wall, p.thick_wall, h);
     if (p.laminar_inlet) penal::add_inlet_layer(*physics.mask, p.inlet_thickness, c.mean_flow);
+    if (p.inlet.turbulent) {
+      inflow::FrozenField field = io::load_frozen_field(p.inlet, g);
+      double umax = field.local_max_magnitude();
+      MPI_Allreduce(MPI_IN_PLACE, &umax, 1, MPI_DOUBLE, MPI_MAX, g.comm());
+      if (g.rank() == 0) std::printf("turbulent inlet: max |u'| = %.6g after rescale = %g\n", umax, p.inlet.rescale);
+      penal::MaskRegion& layer = penal::add_inlet_layer(*physics.mask, p.inlet_thickness, c.mean_flow);
+      ns.add_term(std::make_unique<inflow::TurbulentInlet>(g, layer, std::move(field), c.mean_flow, 0.0));
+    }
     const int insects = static_cast<int>(p.insects.size());
     auto term = std::make_unique<penal::Penalization>(*physics.mask, p.c_eta, p.cfl_eta, p.centre,
                                                       p.unsteady_corrections, penal::colour_count(insects));

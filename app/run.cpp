@@ -79,7 +79,9 @@ int run(const RunOptions& o) {
   io::check_initial_condition(c, p, g);
   std::string restart = o.restart;
   if (restart == "auto") {
-    restart = io::newest_checkpoint(io::RunOutputs::checkpoint_names(), MPI_COMM_WORLD);
+    std::vector<std::string> skipped;
+    restart = io::newest_checkpoint(io::RunOutputs::checkpoint_names(), MPI_COMM_WORLD, &skipped);
+    for (const auto& why : skipped) say("--restart auto: " + why);
     if (restart.empty()) throw io::InputError("--restart auto: no complete checkpoint_0.h5 or checkpoint_1.h5 here");
   }
 

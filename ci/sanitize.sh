@@ -5,7 +5,8 @@
 # Left out, to keep .ci/run within its 35 min: the app runs at 1 rank (the code of their 2-rank
 # twins on one rank: 570 of the 750 s all took under the sanitizers) and the FLUSI regressions
 # (label regression: the same insect, free-flight and penalization code as the app tests, at
-# FLUSI's sizes, 130 s more). The coverage build runs them all. Measured in a fresh clone,
+# FLUSI's sizes, 130 s more) and the kill test (SIGKILLs at timed moments: what it proves is the
+# restart logic, which the other app tests exercise under the sanitizers). The coverage build runs them all. Measured in a fresh clone,
 # 2026-12-14: ci/test.sh 1029 s, this step 813 s with the regressions (build 358, tests 455).
 # Leak checking is off: every MPI program reports ~117 kB "leaked" at exit by Open MPI's plugins,
 # FFTW's planner and the sanitizer runtimes themselves, mostly without usable stacks (unloaded
@@ -29,5 +30,13 @@ built=$SECONDS
 # halt_on_error/-fno-sanitize-recover: a report ends the process with an error, so the test fails.
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir "$build" -LE 'slow|verification|regression' -E '^app_.*_np1$' -j "$jobs" --output-on-failure --timeout 1200
-echo "== sanitize stage times (s): build $((built - start)), tests $((SECONDS - built)), total $((SECONDS - start)) =="
+ctest --test-dir "$build" -LE 'slow|verification|regression' -E '^app_.*_np1$|^app_kill_' -j "$jobs" --output-on-failure --timeout 1200
+tested=$SECONDS
+# The threaded paths (OpenMP spectral loops, point loops, reductions) under the sanitizers: the
+# unit tests of the layers that have them, 2 threads, 1 rank (ctest pins OMP_NUM_THREADS=1).
+for t in test_grid_fft test_operators test_solver test_penalization test_turbulence test_inflow; do
+  OMP_NUM_THREADS=2 "$build/tests/$t" --gtest_brief=1 > "$build/$t.omp2.log" 2>&1 ||
+    { cat "$build/$t.omp2.log"; echo "sanitize: $t failed with OMP_NUM_THREADS=2"; exit 1; }
+  echo "sanitize: $t passed with OMP_NUM_THREADS=2"
+done
+echo "== sanitize stage times (s): build $((built - start)), tests $((tested - built)), threaded $((SECONDS - tested)), total $((SECONDS - start)) =="

@@ -12,6 +12,8 @@ packages=(
   libgtest-dev libbenchmark-dev
   gcovr
   python3-numpy python3-matplotlib python3-h5py
+  procps util-linux
+  clang libclang-rt-14-dev libomp-dev
 )
 
 missing=()

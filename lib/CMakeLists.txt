@@ -35,14 +35,20 @@ wingbeat_layer(insect SOURCES insect/kinematics.cpp insect/bumblebee.cpp insect/
 target_link_libraries(wingbeat_all INTERFACE wingbeat::insect)
 
 # Homogeneous isotropic turbulence: forcing, random initial field, spectra and statistics.
-wingbeat_layer(turbulence SOURCES turbulence/spectrum.cpp turbulence/forcing.cpp turbulence/rogallo.cpp
+wingbeat_layer(turbulence SOURCES turbulence/spectrum.cpp turbulence/forcing.cpp turbulence/rogallo.cpp turbulence/precursor_plan.cpp
                DEPS wingbeat::solver)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::turbulence)
 
+# The turbulent inlet: a frozen field carried through the first grid columns, and the
+# spectral resampling (zero padding) of fields.
+wingbeat_layer(inflow SOURCES inflow/frozen_field.cpp inflow/inlet_term.cpp inflow/resample.cpp
+               DEPS wingbeat::penalization)
+target_link_libraries(wingbeat_all INTERFACE wingbeat::inflow)
+
 wingbeat_layer(io SOURCES io/time_series.cpp io/ini_file.cpp io/schema.cpp io/parameters.cpp
                io/hdf5_handle.cpp io/field_file.cpp io/checkpoint.cpp io/xdmf.cpp io/progress.cpp
-               io/run_control.cpp io/run_config.cpp io/insect_config.cpp io/run_outputs.cpp io/kinematics_file.cpp
-               DEPS wingbeat::sponge wingbeat::insect wingbeat::turbulence HDF5::HDF5)
+               io/run_control.cpp io/run_config.cpp io/insect_config.cpp io/run_outputs.cpp io/kinematics_file.cpp io/inlet_files.cpp
+               DEPS wingbeat::sponge wingbeat::insect wingbeat::turbulence wingbeat::inflow HDF5::HDF5)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::io)
 
 # Post-processing of the run outputs (cycle averages); reads files only.

@@ -14,6 +14,7 @@ wingbeat_add_gtest(NAME test_solver MPI SOURCES unit/test_solver.cpp LIBS wingbe
 wingbeat_add_gtest(NAME test_penalization MPI SOURCES unit/test_penalization.cpp LIBS wingbeat::sponge)
 wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wingbeat::rigidbody)
 wingbeat_add_gtest(NAME test_turbulence MPI SOURCES unit/test_turbulence.cpp LIBS wingbeat::turbulence)
+wingbeat_add_gtest(NAME test_inflow MPI SOURCES unit/test_inflow.cpp LIBS wingbeat::inflow wingbeat::turbulence)
 wingbeat_add_gtest(NAME test_insect SOURCES unit/test_insect.cpp LIBS wingbeat::insect)
 wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp LIBS wingbeat::io)
 wingbeat_add_gtest(NAME test_post SOURCES unit/test_post.cpp LIBS wingbeat::post)
@@ -23,7 +24,7 @@ wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wi
 # Tests of the wingbeat program itself (label app): restart, outputs, stopping, bad input.
 set(WINGBEAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and h5py (Debian's)")
 foreach(ranks 1 2)
-  foreach(script restart fields stop penalization free_fall free_symmetry four_bees)
+  foreach(script restart fields stop penalization free_fall free_symmetry four_bees inlet disk_full kill bad_checkpoint)
     set(args $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE})
     if(NOT script STREQUAL "stop")
       list(APPEND args ${WINGBEAT_PYTHON})
@@ -33,6 +34,11 @@ foreach(ranks 1 2)
       ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1" TIMEOUT 300)
   endforeach()
 endforeach()
+# The kill soak (label slow, by hand): 25 kills per case at 2 ranks, another seed.
+add_test(NAME app_kill_soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/kill_test.sh $<TARGET_FILE:wingbeat> 2
+         ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} 25 7)
+set_tests_properties(app_kill_soak PROPERTIES LABELS "slow;app;mpi" PROCESSORS 2
+  ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1" TIMEOUT 1800)
 add_test(NAME app_bad_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_corpus.sh
          $<TARGET_FILE:wingbeat> ${MPIEXEC_EXECUTABLE})
 set_tests_properties(app_bad_inputs PROPERTIES LABELS "app;mpi" PROCESSORS 2

@@ -1,8 +1,11 @@
 #!/usr/bin/python3
-"""Plots the aerodynamic loads of a tethered insect run from its forces.t (FLUSI's 15
-columns): lift F_z, thrust −F_x (the bee faces −x, into the mean flow +x), side force F_y, and
-the aerodynamic power; forces include the unsteady corrections when the run computed them.
-Usage: plot_forces.py RUN_DIR OUT.png"""
+"""Plots the aerodynamic loads of tethered insect runs from their forces.t (FLUSI's 15 columns):
+lift F_z, thrust −F_x (the bee faces −x, into the mean flow +x), side force F_y in units of the
+bee's weight mg (the paper's bee: 175 mg, R = 13.2 mm, f = 152 Hz, air 1.225 kg/m³, the
+normalization of `wingbeat post cycle-average`), with the mg line, and the aerodynamic power in
+W/kg; forces include the unsteady corrections when the run computed them. Several runs (e.g.
+turbulent and laminar inflow) share the axes; a label may follow the folder after '='.
+Usage: plot_forces.py RUN_DIR[=LABEL] [RUN_DIR[=LABEL] ...] OUT.png [--title TITLE]"""
 import sys
 
 import matplotlib
@@ -11,23 +14,50 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-run, png = sys.argv[1], sys.argv[2]
-d = np.loadtxt(f"{run}/forces.t", comments="%", ndmin=2)
-t = d[:, 0]
-F = d[:, 1:4] + d[:, 4:7]  # penalization force + unsteady correction
-power = d[:, 13]
-fig, (ax_f, ax_p) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-ax_f.plot(t, F[:, 2], label="lift $F_z$")
-ax_f.plot(t, -F[:, 0], label="thrust $-F_x$")
-ax_f.plot(t, F[:, 1], label="side force $F_y$")
-ax_f.set_ylabel("force [ρ R⁴ f²]")
-ax_f.legend(fontsize=8)
-ax_f.grid(alpha=0.3)
-ax_p.plot(t, power, color="k")
-ax_p.set_ylabel("aerodynamic power [ρ R⁵ f³]")
+args = sys.argv[1:]
+title = "Tethered bumblebee"
+if "--title" in args:
+    i = args.index("--title")
+    title = args[i + 1]
+    del args[i:i + 2]
+if len(args) < 2:
+    sys.exit(__doc__)
+runs, png = args[:-1], args[-1]
+mass, R, f, rho, g = 175e-6, 13.2e-3, 152.0, 1.225, 9.81
+mg = mass * g / (rho * R**4 * f**2)  # in ρ R⁴ f²
+w_per_kg = rho * R**5 * f**3 / mass  # 1 ρ R⁵ f³ of power, in W/kg
+fig, (ax_l, ax_t, ax_p) = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+for k, spec in enumerate(runs):
+    folder, _, label = spec.partition("=")
+    d = np.loadtxt(f"{folder}/forces.t", comments="%", ndmin=2)
+    t = d[:, 0]
+    F = (d[:, 1:4] + d[:, 4:7]) / mg  # penalization force + unsteady correction
+    style = dict(color=f"C{k}", lw=1.0 if k else 1.3, label=label or folder)
+    ax_l.plot(t, F[:, 2], **style)
+    ax_t.plot(t, -F[:, 0], **style)
+    ax_t.plot(t, F[:, 1], color=f"C{k}", lw=0.7, ls=":")
+    ax_p.plot(t, d[:, 13] * w_per_kg, **style)
+# The impulsive start's first instants (a spike of tens of mg) would squash the beats: the
+# y ranges are those of t >= 0.05.
+for ax in (ax_l, ax_t, ax_p):
+    lo, hi = np.inf, -np.inf
+    for line in ax.get_lines():
+        x, y = line.get_data()
+        keep = np.asarray(x) >= 0.05
+        if keep.any():
+            lo, hi = min(lo, np.min(np.asarray(y)[keep])), max(hi, np.max(np.asarray(y)[keep]))
+    if np.isfinite(lo):
+        pad = 0.05 * (hi - lo)
+        ax.set_ylim(lo - pad, hi + pad)
+ax_l.axhline(1.0, color="k", ls="--", lw=0.8, label="mg")
+ax_l.set_ylabel("lift $F_z$ / mg")
+ax_t.set_ylabel("thrust $-F_x$ (—), side $F_y$ (···) / mg")
+ax_p.set_ylabel("aerodynamic power [W/kg]")
 ax_p.set_xlabel("t [wing beats]")
-ax_p.grid(alpha=0.3)
-fig.suptitle("Tethered bumblebee, laminar inflow")
+for ax in (ax_l, ax_t, ax_p):
+    ax.grid(alpha=0.3)
+ax_l.legend(fontsize=8)
+fig.suptitle(title)
 fig.tight_layout()
-fig.savefig(png, dpi=110)
-print("wrote", png)
+fig.savefig(png, dpi=120)
+print(f"wrote {png}")

@@ -1,5 +1,10 @@
 #include "io/checkpoint.hpp"
 
+#include <sys/resource.h>
+
+#include <cmath>
+#include <filesystem>
+
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +20,7 @@ namespace {
 constexpr int kFormatVersion = 1;
 long g_kill_at = 0;  // 0: off
 long g_writes = 0;
+long g_full_after = 0;  // 0: off; N: after the N-th checkpoint every file is limited to 4 KiB
 
 std::vector<hsize_t> spectral_dims(const grid::Grid& g) {
   const grid::Axis a0 = g.spectral_axis(0), a1 = g.spectral_axis(1);
@@ -57,6 +63,12 @@ void read_spectral(hid_t file, const std::string& name, const grid::Grid& g, fft
   f.fill_zero();
   h5::Handle sel = slab(g), mem = memory_space(g), xfer = h5::collective_transfer();
   h5::check(H5Dread(d, H5T_NATIVE_DOUBLE, mem, sel, xfer, f.real()), "read " + name);
+  // A checkpoint with NaN or inf in it would restart a run that is already lost: refuse it.
+  int bad = 0;
+  const double* v = f.real();
+  for (std::size_t k = 0; k < 2 * g.spectral_size() && !bad; ++k) bad = !std::isfinite(v[k]);
+  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MAX, g.comm());
+  if (bad) throw InputError(path + ": dataset '" + name + "' holds values that are not finite (NaN or inf)");
 }
 
 const char* kVelocity[3] = {"uhat_x", "uhat_y", "uhat_z"};
@@ -66,6 +78,7 @@ const char* kHistory[3] = {"nhat_prev_x", "nhat_prev_y", "nhat_prev_z"};
 
 void set_checkpoint_kill_from_environment() {
   if (const char* v = std::getenv("WINGBEAT_TEST_KILL_IN_CHECKPOINT")) g_kill_at = std::atol(v);
+  if (const char* v = std::getenv("WINGBEAT_TEST_FULL_DISK_AFTER_CHECKPOINT")) g_full_after = std::atol(v);
 }
 
 void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, const CheckpointContent& c) {
@@ -110,9 +123,28 @@ void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, c
   if (g.rank() == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) ok = 0;
   MPI_Bcast(&ok, 1, MPI_INT, 0, g.comm());
   if (!ok) throw std::runtime_error("cannot rename checkpoint '" + tmp + "' to '" + path + "'");
+  if (g_full_after > 0 && g_writes == g_full_after) {
+    const rlimit small{4096, 4096};  // test hook: from now on the disk is "full" (writes fail with EFBIG)
+    setrlimit(RLIMIT_FSIZE, &small);
+  }
 }
 
+namespace {
+CheckpointContent read_checkpoint_checked(const std::string& path, solver::NavierStokes& ns);
+}  // namespace
+
 CheckpointContent read_checkpoint(const std::string& path, solver::NavierStokes& ns) {
+  try {
+    return read_checkpoint_checked(path, ns);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // an attribute or group the reader needs is missing or damaged
+    throw InputError(path + ": " + e.what() + " (not a checkpoint this Wingbeat can read)");
+  }
+}
+
+namespace {
+CheckpointContent read_checkpoint_checked(const std::string& path, solver::NavierStokes& ns) {
   const grid::Grid& g = ns.grid();
   if (!h5::is_hdf5_file(path)) throw InputError(path + ": missing, unreadable or not an HDF5 checkpoint");
   h5::Handle file = h5::open_file(path, g.comm());
@@ -122,6 +154,12 @@ CheckpointContent read_checkpoint(const std::string& path, solver::NavierStokes&
   const auto n = h5::read_integer_attribute(root, "nxyz");
   if (n.size() != 3 || n[0] != g.n(grid::X) || n[1] != g.n(grid::Y) || n[2] != g.n(grid::Z))
     throw InputError(path + ": checkpoint of another grid (nxyz differs from [Resolution])");
+  const auto version = h5::has_attribute(root, "format_version") ? h5::read_integer_attribute(root, "format_version")
+                                                                  : std::vector<long long>{};
+  if (version.size() != 1 || version[0] != kFormatVersion)
+    throw InputError(path + ": checkpoint format version " + (version.empty() ? "missing" : std::to_string(version[0])) +
+                     ", this Wingbeat reads version " + std::to_string(kFormatVersion) + " (allowed: " +
+                     std::to_string(kFormatVersion) + ")");
   const std::string order = h5::read_string_attribute(root, "spectral_order");
   const std::string mine = g.order() == grid::SpectralOrder::transposed ? "transposed" : "natural";
   if (order != mine)
@@ -151,19 +189,34 @@ CheckpointContent read_checkpoint(const std::string& path, solver::NavierStokes&
   }
   return c;
 }
+}  // namespace
 
-std::string newest_checkpoint(const std::vector<std::string>& candidates, MPI_Comm comm) {
+std::string newest_checkpoint(const std::vector<std::string>& candidates, MPI_Comm comm,
+                              std::vector<std::string>* skipped) {
   std::string best;
   double best_step = -1;
+  const auto skip = [&](const std::string& why) {
+    if (skipped) skipped->push_back(why);
+  };
   for (const auto& path : candidates) {
-    if (!h5::is_hdf5_file(path)) continue;
+    if (std::filesystem::exists(path + ".tmp"))
+      skip(path + ".tmp: an interrupted checkpoint write (not used)");
+    if (!std::filesystem::exists(path)) continue;
+    if (!h5::is_hdf5_file(path)) {
+      skip(path + ": not a readable HDF5 file (not used)");
+      continue;
+    }
     try {
       h5::Handle file = h5::open_file(path, comm);
       h5::Handle root(h5::check_id(H5Gopen2(file, "/", H5P_DEFAULT), "root"), H5Gclose);
-      if (!h5::has_attribute(root, "complete")) continue;
+      if (!h5::has_attribute(root, "complete")) {
+        skip(path + ": not marked complete (not used)");
+        continue;
+      }
       const double step = h5::read_double_attribute(root, "step")[0];
       if (step > best_step) best_step = step, best = path;
-    } catch (const std::runtime_error&) {
+    } catch (const std::runtime_error& e) {
+      skip(path + ": " + e.what() + " (not used)");
       continue;
     }
   }

@@ -38,12 +38,16 @@ void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, c
 CheckpointContent read_checkpoint(const std::string& path, solver::NavierStokes& ns);
 
 /// Of the given checkpoint files, the one with the largest step that reads as complete;
-/// "" if none. Used by `--restart auto`.
-std::string newest_checkpoint(const std::vector<std::string>& candidates, MPI_Comm comm);
+/// "" if none. Used by `--restart auto`. skipped (if given) receives a line for each candidate
+/// passed over (unreadable, incomplete) and each leftover temporary file of an interrupted write.
+std::string newest_checkpoint(const std::vector<std::string>& candidates, MPI_Comm comm,
+                              std::vector<std::string>* skipped = nullptr);
 
 /// Fault injection for the crash test: if the environment variable
 /// WINGBEAT_TEST_KILL_IN_CHECKPOINT=N is set, the N-th checkpoint write of this process is
-/// killed with SIGKILL after its temporary file is partly written.
+/// killed with SIGKILL after its temporary file is partly written; with
+/// WINGBEAT_TEST_FULL_DISK_AFTER_CHECKPOINT=N, after the N-th checkpoint the process limits
+/// every file it writes to 4 KiB (RLIMIT_FSIZE), as a full disk or a quota would.
 void set_checkpoint_kill_from_environment();
 
 }  // namespace wingbeat::io

@@ -1,6 +1,8 @@
 #include "io/field_file.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 #include "io/hdf5_handle.hpp"
@@ -31,8 +33,33 @@ h5::Handle slab_selection(const grid::Grid& g) {
   return space;
 }
 
-/// Opens the dataset `name` (or the only one) and checks its dims; throws InputError.
-h5::Handle open_checked(const grid::Grid& g, hid_t file, const std::string& path, std::string name) {
+std::string dataset_name(hid_t dataset) {
+  char buffer[256] = {};
+  H5Iget_name(dataset, buffer, sizeof buffer);
+  return buffer[0] == '/' ? buffer + 1 : buffer;
+}
+
+/// Collective: every rank throws the same InputError if any rank's values hold a NaN or inf,
+/// naming the first such point (global indices ix, iy, iz).
+void check_finite(const std::vector<double>& v, const std::string& path, const std::string& dataset, int nx, int ny,
+                  int z_begin, MPI_Comm comm) {
+  long long first = -1;
+  for (std::size_t p = 0; p < v.size(); ++p)
+    if (!std::isfinite(v[p])) {
+      first = static_cast<long long>(p) + static_cast<long long>(z_begin) * ny * nx;
+      break;
+    }
+  long long global = first < 0 ? std::numeric_limits<long long>::max() : first;
+  MPI_Allreduce(MPI_IN_PLACE, &global, 1, MPI_LONG_LONG, MPI_MIN, comm);
+  if (global == std::numeric_limits<long long>::max()) return;
+  const long long ix = global % nx, iy = (global / nx) % ny, iz = global / (static_cast<long long>(nx) * ny);
+  throw InputError(path + ": dataset '" + dataset + "' holds a value that is not finite (NaN or inf) at ix iy iz = " +
+                   std::to_string(ix) + " " + std::to_string(iy) + " " + std::to_string(iz) +
+                   " (allowed: finite numbers)");
+}
+
+/// Opens the dataset `name` (or the file's only one); throws InputError.
+h5::Handle open_dataset(hid_t file, const std::string& path, std::string name) {
   if (name.empty()) {
     H5G_info_t info;
     h5::check(H5Gget_info(file, &info), "group info of " + path);
@@ -47,13 +74,18 @@ h5::Handle open_checked(const grid::Grid& g, hid_t file, const std::string& path
   H5E_BEGIN_TRY { d = H5Dopen2(file, name.c_str(), H5P_DEFAULT); }
   H5E_END_TRY;
   if (d < 0) throw InputError(path + ": no dataset '" + name + "'");
-  h5::Handle dataset(d, H5Dclose);
+  return h5::Handle(d, H5Dclose);
+}
+
+/// Opens the dataset `name` (or the only one) and checks its dims against the grid's.
+h5::Handle open_checked(const grid::Grid& g, hid_t file, const std::string& path, const std::string& name) {
+  h5::Handle dataset = open_dataset(file, path, name);
   const auto dims = h5::dataset_dims(dataset);
   const auto want = file_dims(g);
   if (dims.size() != 3 || dims[0] != want[0] || dims[1] != want[1] || dims[2] != want[2]) {
     std::string got;
     for (auto it = dims.rbegin(); it != dims.rend(); ++it) got += std::to_string(*it) + " ";
-    throw InputError(path + ": dataset '" + name + "' has nxyz = " + got + "but the run has " +
+    throw InputError(path + ": dataset '" + dataset_name(dataset) + "' has nxyz = " + got + "but the run has " +
                      std::to_string(g.n(grid::X)) + " " + std::to_string(g.n(grid::Y)) + " " +
                      std::to_string(g.n(grid::Z)));
   }
@@ -127,11 +159,57 @@ void read_field(const grid::Grid& g, const std::string& path, const std::string&
   h5::Handle memory(h5::check_id(H5Screate_simple(3, mem_dims, nullptr), "memory space"), H5Sclose);
   h5::Handle xfer = h5::collective_transfer();
   h5::check(H5Dread(dataset, H5T_NATIVE_DOUBLE, memory, selection, xfer, packed.data()), "read " + path);
+  check_finite(packed, path, dataset_name(dataset), nx, ny, g.z_begin(), g.comm());
   f.fill_zero();
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x)
         f.real()[g.physical_index(z, y, x)] = packed[(static_cast<std::size_t>(z) * ny + y) * nx + x];
+}
+
+FieldShape field_shape(const std::string& path, const std::string& name, MPI_Comm comm) {
+  h5::Handle file = open_input(path, comm);
+  h5::Handle dataset = open_dataset(file, path, name);
+  FieldShape shape;
+  shape.dataset = dataset_name(dataset);
+  const auto dims = h5::dataset_dims(dataset);
+  if (dims.size() != 3)
+    throw InputError(path + ": dataset '" + shape.dataset + "' has " + std::to_string(dims.size()) +
+                     " dimensions (allowed: 3, a FLUSI field nz x ny x nx)");
+  shape.n = {static_cast<int>(dims[2]), static_cast<int>(dims[1]), static_cast<int>(dims[0])};
+  const auto attribute = [&](const char* key, std::size_t count) {
+    std::vector<double> v;
+    if (h5::has_attribute(dataset, key)) v = h5::read_double_attribute(dataset, key);
+    if (!v.empty() && v.size() != count)
+      throw InputError(path + ": attribute " + key + " of '" + shape.dataset + "' has " + std::to_string(v.size()) +
+                       " values (allowed: " + std::to_string(count) + ")");
+    return v;
+  };
+  if (const auto L = attribute("domain_size", 3); !L.empty()) shape.length = {L[0], L[1], L[2]};
+  if (const auto t = attribute("time", 1); !t.empty()) shape.time = t[0];
+  if (const auto nu = attribute("viscosity", 1); !nu.empty()) shape.viscosity = nu[0];
+  return shape;
+}
+
+std::vector<double> read_field_planes(const std::string& path, const FieldShape& shape, int z_begin, int z_count,
+                                      MPI_Comm comm) {
+  h5::Handle file = open_input(path, comm);
+  h5::Handle dataset = open_dataset(file, path, shape.dataset);
+  const auto dims = h5::dataset_dims(dataset);
+  const hsize_t want[3] = {static_cast<hsize_t>(shape.n[2]), static_cast<hsize_t>(shape.n[1]),
+                           static_cast<hsize_t>(shape.n[0])};
+  if (dims.size() != 3 || dims[0] != want[0] || dims[1] != want[1] || dims[2] != want[2])
+    throw InputError(path + ": dataset '" + shape.dataset + "' changed its shape while being read");
+  h5::Handle space(h5::check_id(H5Dget_space(dataset), "space of " + path), H5Sclose);
+  const hsize_t start[3] = {static_cast<hsize_t>(z_begin), 0, 0};
+  const hsize_t count[3] = {static_cast<hsize_t>(z_count), want[1], want[2]};
+  h5::check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), "hyperslab");
+  h5::Handle memory(h5::check_id(H5Screate_simple(3, count, nullptr), "memory space"), H5Sclose);
+  std::vector<double> v(static_cast<std::size_t>(z_count) * want[1] * want[2]);
+  h5::Handle xfer = h5::collective_transfer();
+  h5::check(H5Dread(dataset, H5T_NATIVE_DOUBLE, memory, space, xfer, v.data()), "read " + path);
+  check_finite(v, path, shape.dataset, shape.n[0], shape.n[1], z_begin, comm);
+  return v;
 }
 
 }  // namespace wingbeat::io

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "fft/field.hpp"
 #include "grid/grid.hpp"
@@ -36,5 +37,23 @@ void read_field(const grid::Grid& g, const std::string& path, const std::string&
 
 /// The checks of read_field without reading the data (for `wingbeat check`): throws InputError.
 void check_field_file(const grid::Grid& g, const std::string& path, const std::string& name);
+
+/// What a field file holds, read from its dataset (dims) and attributes (collective on comm).
+struct FieldShape {
+  std::string dataset;
+  std::array<int, 3> n{};             ///< nx, ny, nz
+  std::array<double, 3> length{};     ///< domain_size (0 where the file has none)
+  double time = 0.0, viscosity = 0.0; ///< the attributes (0 where absent)
+};
+/// Throws InputError naming the file when it is not HDF5, lacks the dataset (or, with an empty
+/// name, has not exactly one) or the dataset is not three-dimensional.
+FieldShape field_shape(const std::string& path, const std::string& name, MPI_Comm comm);
+
+/// Reads the z planes [z_begin, z_begin + z_count) of a field file of any nx whose ny and nz are
+/// the given ones (a frozen inflow field): values in C order (z_count, ny, nx). Collective.
+/// Throws InputError naming the file and dataset for another ny or nz and for a value that
+/// is not finite (NaN, ±inf; the first one's indices are named).
+std::vector<double> read_field_planes(const std::string& path, const FieldShape& shape, int z_begin, int z_count,
+                                      MPI_Comm comm);
 
 }  // namespace wingbeat::io

@@ -1,15 +1,29 @@
 #include "io/hdf5_handle.hpp"
 
+#include <cerrno>
+#include <cstring>
+
 #include <stdexcept>
 
 namespace wingbeat::io::h5 {
 
+namespace {
+/// The system's reason for a failed write, where it is one of those a user can act on (a full
+/// disk, a quota or file-size limit, a read-only or forbidden folder). errno may be stale from
+/// an earlier call HDF5 made, so other values are not shown.
+std::string reason() {
+  const int e = errno;
+  const bool telling = e == EFBIG || e == ENOSPC || e == EDQUOT || e == EROFS || e == EACCES;
+  return telling ? std::string(" (") + std::strerror(e) + ")" : std::string();
+}
+}  // namespace
+
 void check(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5 error: " + what);
+  if (status < 0) throw std::runtime_error("HDF5 error: " + what + reason());
 }
 
 hid_t check_id(hid_t id, const std::string& what) {
-  if (id < 0) throw std::runtime_error("HDF5 error: " + what);
+  if (id < 0) throw std::runtime_error("HDF5 error: " + what + reason());
   return id;
 }
 

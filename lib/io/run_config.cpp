@@ -94,6 +94,7 @@ RunConfig RunConfig::from(const Parameters& p) {
   ph.sponge_thickness = static_cast<int>(p.integer("Sponge", "sponge_thickness"));
   ph.laminar_inlet = p.boolean("TurbulentInlet", "laminar_inlet");
   ph.inlet_thickness = static_cast<int>(p.integer("TurbulentInlet", "inlet_thickness"));
+  ph.inlet = read_inlet_config(p);
   if (ph.mask == "Insect") {
     ph.insect = true;
     if (!p.boolean("Penalization", "iMoving"))
@@ -111,17 +112,25 @@ RunConfig RunConfig::from(const Parameters& p) {
     if (insect.free_flight && !coupled)
       throw InputError(p.where(insect.section, "BodyMotion") +
                        "free_flight needs [Time] iTimeMethodFluid=AB2_rigid_solid (FLUSI's coupled stepper)");
-  const bool solids = ph.mask != "none" || ph.channel != "no" || ph.laminar_inlet;
+  const bool solids = ph.mask != "none" || ph.channel != "no" || ph.laminar_inlet || ph.inlet.turbulent;
   if (solids && !ph.penalization)
     throw InputError(p.where("Penalization", "iPenalization") +
-                     "iMask, iChannel or laminar_inlet need iPenalization=1 (allowed: 1 with a solid)");
+                     "iMask, iChannel, laminar_inlet or use_turbulent_inlet need iPenalization=1 (allowed: 1 with a solid)");
+  if (ph.inlet.turbulent && ph.laminar_inlet)
+    throw InputError(p.where("TurbulentInlet", "laminar_inlet") +
+                     "the laminar inlet is the turbulent one without u': set one of laminar_inlet, use_turbulent_inlet");
+  if (ph.inlet.turbulent && !p.boolean("Penalization", "iMoving"))
+    throw InputError(p.where("Penalization", "iMoving") + "use_turbulent_inlet redraws its layer every step: needs iMoving=1 (FLUSI)");
+  if (ph.inlet.turbulent && ph.mean_flow_modes[0] != "fixed")
+    throw InputError(p.where("MeanFlow", "iMeanFlow_x") +
+                     "use_turbulent_inlet carries its field at the mean flow ux: needs iMeanFlow_x=fixed (allowed: fixed)");
   for (int i = 0; i < 3; ++i)
     if (ph.mean_flow_modes[i] == "dynamic" && !ph.penalization)
       throw InputError(p.where("MeanFlow", std::string("iMeanFlow_") + "xyz"[i]) +
                        "dynamic mean flow reacts to the penalization force: needs iPenalization=1");
   if (ph.sponge && ph.sponge_thickness > c.box.n[0])
     throw InputError(p.where("Sponge", "sponge_thickness") + "thicker than nx = " + std::to_string(c.box.n[0]));
-  if (ph.laminar_inlet && ph.inlet_thickness > c.box.n[0])
+  if ((ph.laminar_inlet || ph.inlet.turbulent) && ph.inlet_thickness > c.box.n[0])
     throw InputError(p.where("TurbulentInlet", "inlet_thickness") + "thicker than nx = " + std::to_string(c.box.n[0]));
   if (s.solid_velocity && !ph.penalization)
     throw InputError(p.where("Saving", "iSaveSolidVelocity") + "there is no solid without iPenalization=1");
@@ -164,6 +173,7 @@ grid::Grid make_grid(const RunConfig& c, const Parameters& p, MPI_Comm comm) {
 }
 
 void check_initial_condition(const RunConfig& c, const Parameters& p, const grid::Grid& g) {
+  if (c.physics.inlet.turbulent) check_inlet_files(c.physics.inlet, g);
   if (c.inicond != "infile") return;
   const char* keys[3] = {"file_ux", "file_uy", "file_uz"};
   for (int i = 0; i < 3; ++i) {

@@ -11,6 +11,7 @@
 #include "fft/transform.hpp"
 #include "grid/grid.hpp"
 #include "io/field_file.hpp"
+#include "io/inlet_files.hpp"
 #include "io/insect_config.hpp"
 #include "io/parameters.hpp"
 #include "solver/navier_stokes.hpp"
@@ -47,6 +48,7 @@ struct PhysicsConfig {
   int sponge_thickness = 32;
   bool laminar_inlet = false;
   int inlet_thickness = 48;
+  InletConfig inlet;                  ///< [TurbulentInlet]: the turbulent inlet
   bool insect = false;                 ///< iMask=Insect
   std::vector<InsectConfig> insects;   ///< [Insects], [Insects2], …
   /// True if any insect flies free (the loads are then needed every step).
@@ -85,7 +87,8 @@ struct RunConfig {
 /// [Resolution] and the file.
 grid::Grid make_grid(const RunConfig& c, const Parameters& p, MPI_Comm comm);
 
-/// Checks what the initial condition reads (infile: the three HDF5 files) without reading it.
+/// Checks the field files a run reads (infile: the initial velocity; use_turbulent_inlet: the
+/// frozen field) without reading their values.
 void check_initial_condition(const RunConfig& c, const Parameters& p, const grid::Grid& g);
 /// Fills u (physical) with the initial condition of the run.
 void initial_velocity(const RunConfig& c, const grid::Grid& g, const fft::Transform& fft, fft::VectorField& u);

@@ -1,10 +1,13 @@
 #include "io/time_series.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 namespace wingbeat::io {
@@ -18,6 +21,27 @@ TimeSeriesFile::TimeSeriesFile(std::string path, std::vector<std::string> column
   out << '\n';
 }
 
+namespace {
+
+/// Whether a row holds exactly `columns` numbers (a row cut short by a kill holds fewer, or ends
+/// in a cut number).
+bool whole_row(const std::string& line, std::size_t columns) {
+  const char* p = line.c_str();
+  std::size_t n = 0;
+  for (;;) {
+    while (*p == ' ' || *p == '\t') ++p;
+    if (*p == '\0') break;
+    char* end = nullptr;
+    std::strtod(p, &end);
+    if (end == p || (*end != '\0' && *end != ' ' && *end != '\t')) return false;
+    ++n;
+    p = end;
+  }
+  return n == columns;
+}
+
+}  // namespace
+
 TimeSeriesFile::TimeSeriesFile(std::string path, std::vector<std::string> columns, double t_restart)
     : path_(std::move(path)), columns_(columns.size()) {
   std::ifstream in(path_);
@@ -25,16 +49,22 @@ TimeSeriesFile::TimeSeriesFile(std::string path, std::vector<std::string> column
     TimeSeriesFile fresh(path_, columns);
     return;
   }
-  std::string kept, line;
-  while (std::getline(in, line)) {
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::string kept;
+  for (std::size_t begin = 0; begin < text.size();) {
+    const std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) break;  // a last line without its newline: torn by a kill, dropped
+    const std::string line = text.substr(begin, end - begin);
+    begin = end + 1;
     if (!line.empty() && line[0] != '%') {
-      // A row belongs to the continued run if its time is not after the checkpoint's.
+      // A row belongs to the continued run if it is whole and its time is not after the checkpoint's.
+      if (!whole_row(line, columns_)) continue;
       const double t = std::strtod(line.c_str(), nullptr);
       if (t > t_restart + 1e-12 * std::max(1.0, std::abs(t_restart))) continue;
     }
     kept += line + '\n';
   }
-  in.close();
   const std::string tmp = path_ + ".tmp";
   {
     std::ofstream out(tmp, std::ios::trunc);
@@ -66,8 +96,13 @@ void TimeSeriesFile::append(const std::vector<double>& row) {
 
 void TimeSeriesFile::flush() {
   if (buffer_.empty()) return;
+  errno = 0;
   std::ofstream out(path_, std::ios::app);
-  if (!(out << buffer_)) throw std::runtime_error("cannot append to time series '" + path_ + "'");
+  out << buffer_;
+  out.close();  // the data reach the file here: a full disk or a file-size limit shows now
+  if (!out)
+    throw std::runtime_error("cannot append to time series '" + path_ + "'" +
+                             (errno ? std::string(": ") + std::strerror(errno) : std::string()));
   buffer_.clear();
 }
 

@@ -73,6 +73,12 @@ class MaskRegion {
     chi_[k] = chi, colour_[k] = static_cast<std::int8_t>(colour), partner_[k] = 0;
     for (auto& u : us_) u[k] = 0.0;
   }
+  /// Sets local point k with its solid velocity (a layer whose target changes every step: the
+  /// turbulent inlet).
+  void set_point(std::size_t k, double chi, std::array<double, 3> us, int colour) {
+    chi_[k] = chi, colour_[k] = static_cast<std::int8_t>(colour), partner_[k] = 0;
+    for (int c = 0; c < 3; ++c) us_[c][k] = us[c];
+  }
 
   const std::string& name() const { return name_; }
   std::size_t size() const { return chi_.size(); }

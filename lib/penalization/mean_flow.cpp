@@ -14,7 +14,7 @@ MeanFlowMode parse_mean_flow_mode(const std::string& s) {
 
 MeanFlow::MeanFlow(const grid::Grid& g, std::array<MeanFlowMode, 3> modes, std::array<double, 3> value,
                    double m_fluid, const Penalization* penalization)
-    : g_(g), modes_(modes), value_(value), m_fluid_(m_fluid), penalization_(penalization),
+    : modes_(modes), value_(value), m_fluid_(m_fluid), penalization_(penalization),
       owns_mean_mode_(g.s0_begin() == 0 && g.s0_count() > 0) {
   for (auto m : modes)
     if (m == MeanFlowMode::dynamic && (penalization == nullptr || !(m_fluid > 0.0)))

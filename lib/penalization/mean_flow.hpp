@@ -26,7 +26,6 @@ class MeanFlow : public solver::Term {
   void after_step(fft::VectorField& uhat, double t) override;
 
  private:
-  const grid::Grid& g_;
   std::array<MeanFlowMode, 3> modes_;
   std::array<double, 3> value_;
   double m_fluid_;

@@ -55,10 +55,11 @@ void add_channel_wall(MaskStore& store, grid::Axis axis, double position, double
   });
 }
 
-void add_inlet_layer(MaskStore& store, int columns, std::array<double, 3> target) {
+MaskRegion& add_inlet_layer(MaskStore& store, int columns, std::array<double, 3> target) {
   const grid::Grid& g = store.grid();
-  store.add_region("inlet", {0, 0, 0}, {columns, g.n(grid::Y), g.n(grid::Z)})
-      .draw([=](double, double, double) { return SolidPoint{1.0, target, 0}; });
+  MaskRegion& r = store.add_region("inlet", {0, 0, 0}, {columns, g.n(grid::Y), g.n(grid::Z)});
+  r.draw([=](double, double, double) { return SolidPoint{1.0, target, 0}; });
+  return r;
 }
 
 }  // namespace wingbeat::penal

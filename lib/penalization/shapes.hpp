@@ -19,7 +19,8 @@ void add_cylinder(MaskStore& store, double cx, double cy, double diameter, doubl
 /// at rest. In the periodic box it closes a channel of width L − thickness.
 void add_channel_wall(MaskStore& store, grid::Axis axis, double position, double thickness, double h);
 
-/// The inlet layer: grid columns x index 0 .. columns−1, χ = 1, colour 0, u_s = target.
-void add_inlet_layer(MaskStore& store, int columns, std::array<double, 3> target);
+/// The inlet layer: grid columns x index 0 .. columns−1, χ = 1, colour 0, u_s = target (the
+/// laminar inlet; the turbulent one, inflow::TurbulentInlet, redraws the region every step).
+MaskRegion& add_inlet_layer(MaskStore& store, int columns, std::array<double, 3> target);
 
 }  // namespace wingbeat::penal

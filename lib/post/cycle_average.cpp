@@ -1,5 +1,6 @@
 #include "post/cycle_average.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -28,10 +29,11 @@ TimeSeries read_time_series(const std::string& path) {
     while (ss >> token) {
       char* end = nullptr;
       const double v = std::strtod(token.c_str(), &end);
-      if (end == token.c_str() || *end != '\0')
-        throw std::runtime_error(path + ":" + std::to_string(number) + ": '" + token + "' is not a number");
+      if (end == token.c_str() || *end != '\0' || !std::isfinite(v))
+        throw std::runtime_error(path + ":" + std::to_string(number) + ": '" + token + "' is not a finite number");
       row.push_back(v);
     }
+    if (row.empty()) continue;  // only whitespace the blank test above does not know (\v, \f)
     if (!s.rows.empty() && row.size() != s.rows.front().size())
       throw std::runtime_error(path + ":" + std::to_string(number) + ": " + std::to_string(row.size()) +
                                " columns, the first row has " + std::to_string(s.rows.front().size()));
@@ -64,23 +66,32 @@ std::vector<CycleMean> cycle_means(const TimeSeries& s, double period, double t0
   const double first = s.rows.front()[0], last = s.rows.back()[0];
   const double tolerance = 1e-9 * period;
   std::vector<CycleMean> out;
-  for (int k = 0;; ++k) {
+  // The whole beats [t0 + kT, t0 + (k+1)T], k >= 0, inside [first, last], counted without a loop
+  // over beats the series does not cover (its times may be anything a file holds).
+  const double k_begin = std::max(0.0, std::ceil((first - tolerance - t0) / period));
+  const double k_end = std::floor((last + tolerance - t0) / period);  // beats k < k_end end in time
+  if (k_end - k_begin > 1e6)
+    throw std::invalid_argument("the series spans " + std::to_string(k_end - k_begin) + " periods of " +
+                                std::to_string(period) + " (more than 10^6): is the period right?");
+  for (double kk = k_begin; kk < k_end; kk += 1.0) {
+    const int k = static_cast<int>(kk);
     const double a = t0 + k * period, b = a + period;
-    if (b > last + tolerance) break;
-    if (a < first - tolerance) continue;
+    if (b > last + tolerance || a < first - tolerance) continue;  // rounding at the ends
     CycleMean m{k + 1, a, b, std::vector<double>(columns - 1, 0.0)};
-    std::size_t hint = 0;
+    // The beat's knots: its two ends and every row strictly inside (rows sorted by time).
+    const auto inside = std::upper_bound(s.rows.begin(), s.rows.end(), a + tolerance,
+                                         [](double t, const std::vector<double>& row) { return t < row[0]; });
+    const std::size_t before = inside == s.rows.begin() ? 0 : static_cast<std::size_t>(inside - s.rows.begin()) - 1;
+    std::size_t hint = before;
     for (std::size_t c = 1; c < columns; ++c) {
-      // The beat's knots: its two ends and every row strictly inside.
       double integral = 0.0, t_prev = a, v_prev = value_at(s, c, a, hint);
-      for (const auto& row : s.rows) {
-        if (row[0] <= a + tolerance || row[0] >= b - tolerance) continue;
-        integral += 0.5 * (v_prev + row[c]) * (row[0] - t_prev);
-        t_prev = row[0], v_prev = row[c];
+      for (auto row = inside; row != s.rows.end() && (*row)[0] < b - tolerance; ++row) {
+        integral += 0.5 * (v_prev + (*row)[c]) * ((*row)[0] - t_prev);
+        t_prev = (*row)[0], v_prev = (*row)[c];
       }
       integral += 0.5 * (v_prev + value_at(s, c, std::min(b, last), hint)) * (b - t_prev);
       m.means[c - 1] = integral / period;
-      hint = 0;
+      hint = before;
     }
     out.push_back(std::move(m));
   }

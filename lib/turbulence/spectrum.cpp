@@ -89,6 +89,29 @@ HitStatistics hit_statistics(const grid::Grid& g, const fft::VectorField& uhat, 
   return hit_statistics(g, shell_spectrum(g, uhat), ops::dissipation(g, uhat, nu), nu);
 }
 
+HitStatistics rescaled_statistics(const grid::Grid& g, const fft::VectorField& uhat, double l, double S, double nu) {
+  grid::Box box = g.box();
+  for (double& L : box.length) L *= l;
+  const grid::Grid scaled(box, g.comm(), g.order());  // the same modes, wavenumbers / l
+  std::vector<double> e = shell_spectrum(scaled, uhat);
+  for (double& x : e) x *= S * S;
+  // ε = 2ν Σ|k|² ½|û|² with k / l and û × S: the field's own ε at ν, times (S/l)² ν_new/ν.
+  const double eps = ops::dissipation(scaled, uhat, nu) * S * S;
+  return hit_statistics(scaled, e, eps, nu);
+}
+
+HitStatistics mean_statistics(const std::vector<HitStatistics>& rows) {
+  HitStatistics m;
+  if (rows.empty()) return m;
+  const double w = 1.0 / static_cast<double>(rows.size());
+  for (const auto& r : rows) {
+    m.energy += w * r.energy, m.dissipation += w * r.dissipation, m.u_rms += w * r.u_rms;
+    m.integral += w * r.integral, m.taylor += w * r.taylor, m.kolmogorov += w * r.kolmogorov;
+    m.turnover += w * r.turnover, m.re_lambda += w * r.re_lambda, m.kmax_eta += w * r.kmax_eta;
+  }
+  return m;
+}
+
 std::vector<std::string> statistics_columns() {
   return {"time", "E", "epsilon", "u_rms", "Lambda", "lambda", "eta", "T0", "Re_lambda", "kmax_eta"};
 }

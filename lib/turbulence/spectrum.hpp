@@ -40,6 +40,14 @@ HitStatistics hit_statistics(const grid::Grid& g, const fft::VectorField& uhat, 
 /// The same from a spectrum already computed (ε and E given), for saved spectra.
 HitStatistics hit_statistics(const grid::Grid& g, const std::vector<double>& spectrum, double dissipation, double nu);
 
+/// The statistics the same field has in other units: lengths × l (the box and every scale),
+/// velocities × S, at viscosity nu (a precursor's field in insect units: l = L/L_hit, S the
+/// inlet's rescale, nu the tunnel's). Collective.
+HitStatistics rescaled_statistics(const grid::Grid& g, const fft::VectorField& uhat, double l, double S, double nu);
+
+/// The mean of each quantity over rows (the paper's Table I averages over time).
+HitStatistics mean_statistics(const std::vector<HitStatistics>& rows);
+
 /// Column names of turbulence.t and a row at time t.
 std::vector<std::string> statistics_columns();
 std::vector<double> statistics_row(double t, const HitStatistics& s);

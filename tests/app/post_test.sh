@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # `wingbeat post cycle-average`: on a forces.t of FLUSI's 15 columns with Fz = 2 mg + a sine,
 # the beat means are Fz/mg = 1 exactly (the sine averages out over whole beats at these rows),
-# the table is written, and bad calls exit 2 with a message naming the problem.
+# the table is written, and bad calls exit 2 with a message naming the problem. `post hit-plan`:
+# the parameter file it writes is one `wingbeat check` accepts, and its insect-units row has the
+# asked I and Lambda; bad calls of the turbulence commands exit 2.
 # Usage: post_test.sh WINGBEAT
 set -euo pipefail
 exe=$1
@@ -40,3 +42,16 @@ set +e
 set -e
 [ $code4 -eq 2 ] && grep -q "must all be > 0" out4 || { cat out4; echo "FAIL: bee-units --rho 0"; exit 1; }
 echo "post bee-units: 3 passed"
+
+"$exe" post hit-plan --I 0.33 --Lambda 0.77 --u-inf 1.246 --nu 5.9204e-4 --n 64 --L 4 --out pre.ini > plan
+grep -q "^insect units (Table I)  *0.330  *0.77 " plan || { cat plan; echo "FAIL: hit-plan row"; exit 1; }
+"$exe" check pre.ini > check.log || { cat check.log; echo "FAIL: hit-plan wrote a file check refuses"; exit 1; }
+grep -q "rescale=0.41118" pre.ini || { cat pre.ini; echo "FAIL: hit-plan's rescale"; exit 1; }
+set +e
+"$exe" post hit-plan --I 0.33 --Lambda 0.77 > p1 2>&1; c1=$?
+"$exe" post upsample nothing_ux.h5 out_ux.h5 --n 8 8 8 > p2 2>&1; c2=$?
+"$exe" post turbulence no_u.h5 > p3 2>&1; c3=$?
+set -e
+[ $c1 -eq 2 ] && grep -q "missing option --u-inf" p1 && [ $c2 -eq 2 ] && grep -q "nothing_ux.h5: missing, unreadable" p2 &&
+  [ $c3 -eq 2 ] && grep -q "no_u.h5: missing, unreadable" p3 || { cat p1 p2 p3; echo "FAIL: bad turbulence calls"; exit 1; }
+echo "post test passed"

@@ -95,9 +95,9 @@ TEST(Parameters, UnknownKeysWarnOrFailWhenStrict) {
 }
 
 TEST(Parameters, FlusiKeysNotSupportedYetAreListedOrRefused) {
-  const Parameters p = parse(std::string(kMinimal) + "[Insects]\nb_body=0.2;\n[TurbulentInlet]\nuse_turbulent_inlet=no;\n");
+  const Parameters p = parse(std::string(kMinimal) + "[Insects]\nb_body=0.2;\n[Saving]\nsave_only_one_period=no;\n");
   EXPECT_EQ(p.not_supported_yet().size(), 2u);
-  const std::string e = error_of(std::string(kMinimal) + "[TurbulentInlet]\nuse_turbulent_inlet=yes;\n");
+  const std::string e = error_of(std::string(kMinimal) + "[Saving]\nsave_only_one_period=yes;\n");
   EXPECT_NE(e.find("not supported yet by Wingbeat"), std::string::npos) << e;
 }
 

@@ -77,3 +77,24 @@ TEST(CycleAverage, ReadsFlusiFilesAndNamesTheLineOfABadOne) {
   EXPECT_THROW(read_time_series(write_file("back.t", "% t f\n1 0\n0.5 0\n")), std::runtime_error);
   EXPECT_THROW(read_time_series(testing::TempDir() + "missing.t"), std::runtime_error);
 }
+
+TEST(CycleMeans, HugeOrNonFiniteTimesAreClearErrorsNotLoops) {
+  // Found by fuzz_time_series (tests/fuzz/regressions/time_series): a time of 1e39 made the beat
+  // counter overflow, one of 4e33 allocated a beat per period until memory ran out.
+  TimeSeries s;
+  s.columns = {"time", "a"};
+  s.rows = {{0.0, 1.0}, {4e33, 2.0}};
+  EXPECT_THROW(cycle_means(s, 1.0), std::invalid_argument);
+  s.rows = {{1e39, 1.0}, {2e39, 2.0}};
+  EXPECT_THROW(cycle_means(s, 1.0), std::invalid_argument);
+  s.rows = {{0.0, 1.0}, {1.0, 3.0}, {2.0, 1.0}};
+  const auto m = cycle_means(s, 1.0);
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_DOUBLE_EQ(m[0].means[0], 2.0);
+  const std::string path = ::testing::TempDir() + "wingbeat_nan.t";
+  {
+    std::ofstream out(path);
+    out << "% time a\n0 1\nnan 2\n";
+  }
+  EXPECT_THROW(read_time_series(path), std::runtime_error);
+}

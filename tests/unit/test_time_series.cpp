@@ -33,3 +33,21 @@ TEST(TimeSeriesFile, UnwritablePathIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.t"), std::string::npos);
   }
 }
+
+TEST(TimeSeriesFile, ResumingKeepsWholeRowsUpToTheCheckpointOnly) {
+  const std::string path = ::testing::TempDir() + "wingbeat_resume.t";
+  {
+    std::ofstream out(path);
+    // Rows to t = 3 on disk, a row cut short inside its last number (no newline: killed while
+    // writing), and before it a row cut inside its time — its "1.5" must not pass for t = 1.5.
+    out << "% time E\n 1.0e+00 1\n 2.0e+00 2\n 1.5\n 3.0e+00 3\n 1.0e+01 4\n 1.1e+01 5.2";
+  }
+  {
+    TimeSeriesFile resumed(path, {"time", "E"}, 3.0);
+    resumed.append({4.0, 6.0});
+  }
+  std::ifstream in(path);
+  std::stringstream all;
+  all << in.rdbuf();
+  EXPECT_EQ(all.str(), "% time E\n 1.0e+00 1\n 2.0e+00 2\n 3.0e+00 3\n  4.00000000e+00  6.00000000e+00\n");
+}

@@ -7,6 +7,7 @@
 #include "operators/diagnostics.hpp"
 #include "operators/spectral_loop.hpp"
 #include "turbulence/forcing.hpp"
+#include "turbulence/precursor_plan.hpp"
 #include "turbulence/rogallo.hpp"
 #include "turbulence/spectrum.hpp"
 #include "test_fields.hpp"
@@ -132,4 +133,62 @@ TEST(HitForcing, FeedsInTheDissipationOrTheGivenPowerOnItsBandAlone) {
     EXPECT_GT(in_band, 0.0);
     EXPECT_EQ(all, in_band);
   }
+}
+
+TEST(PrecursorPlan, RescaledRowHasTheTargetAndTheSameReynoldsNumber) {
+  turbulence::InflowTarget t;  // the paper's state A/B: I = 0.33, Λ = 0.77 R at the tunnel's ν
+  const auto p = turbulence::plan_precursor(t);
+  EXPECT_FALSE(p.integral_capped);
+  EXPECT_NEAR(p.insect.u_rms / t.u_inf, 0.33, 1e-12);
+  EXPECT_NEAR(p.insect.integral, 0.77, 1e-12);
+  EXPECT_NEAR(p.precursor.u_rms, 1.0, 1e-12);
+  // Dynamic similarity: the dimensionless numbers do not change with the units.
+  EXPECT_NEAR(p.insect.re_lambda, p.precursor.re_lambda, 1e-9 * p.precursor.re_lambda);
+  EXPECT_NEAR(p.insect.kmax_eta, p.precursor.kmax_eta, 1e-12);
+  EXPECT_NEAR(p.insect.taylor, p.precursor.taylor * p.length_scale, 1e-12);
+  EXPECT_NEAR(p.nu * p.length_scale * p.rescale, t.nu, 1e-15);
+  // The model's own relations: Re_λ² = 15 u Λ / (C_ε ν), C_ε from Donzis et al. at that Re_λ.
+  EXPECT_NEAR(p.c_epsilon, turbulence::dissipation_coefficient(p.precursor.re_lambda), 1e-12);
+  EXPECT_NEAR(p.precursor.re_lambda * p.precursor.re_lambda, 15.0 * p.precursor.integral / (p.c_epsilon * p.nu),
+              1e-9 * p.precursor.re_lambda * p.precursor.re_lambda);
+  // A larger Λ than kf = 1 allows in the box is capped and said so.
+  t.integral = 1.54;
+  const auto capped = turbulence::plan_precursor(t);
+  EXPECT_TRUE(capped.integral_capped);
+  EXPECT_DOUBLE_EQ(capped.kf, 1.0);
+  t.n = 15;
+  EXPECT_THROW(turbulence::plan_precursor(t), std::invalid_argument);
+}
+
+TEST(PrecursorPlan, MomentsGiveWhatTheStatisticsOfAFieldGive) {
+  grid::Grid g({{32, 32, 32}, {4.0, 4.0, 4.0}}, MPI_COMM_WORLD);
+  fft::Transform t(g);
+  auto uhat = fft::make_vector_field(g);
+  single_mode(g, t, 0.7, 3, uhat);
+  const auto s = turbulence::hit_statistics(g, uhat, 1e-2);
+  const auto m = turbulence::statistics_from_moments(s.energy, s.dissipation, s.integral, 1e-2, 32, 4.0);
+  EXPECT_NEAR(m.taylor, s.taylor, 1e-14);
+  EXPECT_NEAR(m.kolmogorov, s.kolmogorov, 1e-14);
+  EXPECT_NEAR(m.re_lambda, s.re_lambda, 1e-10);
+  EXPECT_NEAR(m.kmax_eta, s.kmax_eta, 1e-14);
+  EXPECT_NEAR(m.turnover, s.turnover, 1e-14);
+}
+
+TEST(HitStatistics, RescaledToOtherUnitsEqualTheFieldBuiltInThoseUnits) {
+  grid::Grid hit({{32, 32, 32}, {tau, tau, tau}}, MPI_COMM_WORLD), tunnel({{32, 32, 32}, {4.0, 4.0, 4.0}}, MPI_COMM_WORLD);
+  fft::Transform th(hit), tt(tunnel);
+  auto a = fft::make_vector_field(hit), b = fft::make_vector_field(tunnel);
+  single_mode(hit, th, 1.0, 3, a);
+  single_mode(tunnel, tt, 0.4, 3, b);  // the same mode in a box of 4 with 0.4 times the amplitude
+  const auto r = turbulence::rescaled_statistics(hit, a, 4.0 / tau, 0.4, 5.9e-4);
+  const auto d = turbulence::hit_statistics(tunnel, b, 5.9e-4);
+  EXPECT_NEAR(r.energy, d.energy, 1e-14);
+  EXPECT_NEAR(r.dissipation, d.dissipation, 1e-14);
+  EXPECT_NEAR(r.integral, d.integral, 1e-13);
+  EXPECT_NEAR(r.taylor, d.taylor, 1e-13);
+  EXPECT_NEAR(r.kolmogorov, d.kolmogorov, 1e-14);
+  EXPECT_NEAR(r.re_lambda, d.re_lambda, 1e-9);
+  EXPECT_NEAR(r.kmax_eta, d.kmax_eta, 1e-13);
+  const auto m = turbulence::mean_statistics({r, d});
+  EXPECT_NEAR(m.taylor, d.taylor, 1e-13);
 }

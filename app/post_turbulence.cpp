@@ -1,0 +1,255 @@
+// The turbulence chain's post commands: they parse options, call lib/turbulence and lib/inflow,
+// and print. Every rank runs them; only rank 0 prints and writes text files.
+#include "post_turbulence.hpp"
+
+#include <mpi.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include "fft/transform.hpp"
+#include "inflow/resample.hpp"
+#include "io/field_file.hpp"
+#include "io/ini_file.hpp"
+#include "turbulence/precursor_plan.hpp"
+
+namespace wingbeat::app {
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: wingbeat post hit-plan --I I --Lambda L --u-inf U --nu NU --n N --L BOX [--saves K] [--out FILE.ini]\n"
+    "  plans a HIT precursor whose field, rescaled to insect units (box BOX = the tunnel's lateral size),\n"
+    "  has intensity I, integral scale L (R) and the tunnel's Re_lambda; writes FILE.ini (default\n"
+    "  hit_precursor.ini, K = 3 fields 10 T0 apart) and prints the Table-I row it expects.\n"
+    "       wingbeat post turbulence UX.h5... [--u-inf U --nu NU --L BOX --rescale S]\n"
+    "  the Table-I statistics of saved velocity fields (uy, uz beside each ux file), in the field's units\n"
+    "  and, given u-inf and nu (and L, S), in insect units; a mean over the files.\n"
+    "       wingbeat post upsample UX_IN.h5 UX_OUT.h5 --n NX NY NZ [--rescale S]\n"
+    "  spectral zero padding (or truncation) of the velocity (uy, uz beside ux) to the new grid, times S;\n"
+    "  e.g. `post upsample ux_000039.h5 ux_turb.h5 --n 96 128 128` writes ux_turb.h5, uy_turb.h5, uz_turb.h5.\n";
+
+bool root() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r == 0;
+}
+
+double number(const std::string& key, const std::string& value) {
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0') throw std::invalid_argument(key + " " + value + ": not a number");
+  return v;
+}
+
+/// Options of the form --key value (after the command and its positional arguments).
+struct Options {
+  std::map<std::string, std::vector<std::string>> values;
+  std::vector<std::string> positional;
+  bool has(const std::string& k) const { return values.count(k) != 0; }
+  double real(const std::string& k) const {
+    if (!has(k)) throw std::invalid_argument("missing option " + k);
+    return number(k, values.at(k).front());
+  }
+  double real(const std::string& k, double fallback) const { return has(k) ? real(k) : fallback; }
+};
+
+/// counts: how many values each option takes (options not listed are an error).
+Options parse(const std::vector<std::string>& args, const std::map<std::string, int>& counts) {
+  Options o;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.rfind("--", 0) != 0) { o.positional.push_back(a); continue; }
+    const auto it = counts.find(a);
+    if (it == counts.end()) throw std::invalid_argument("unknown option '" + a + "'");
+    if (i + it->second >= args.size())
+      throw std::invalid_argument("option " + a + " needs " + std::to_string(it->second) + " value(s)");
+    auto& v = o.values[a];
+    for (int k = 0; k < it->second; ++k) v.push_back(args[++i]);
+  }
+  return o;
+}
+
+void print_row(const char* label, const turbulence::HitStatistics& s, double u_inf) {
+  std::printf("%-26s", label);
+  if (u_inf > 0) std::printf(" %7.3f", s.u_rms / u_inf);
+  else std::printf(" %7s", "");
+  std::printf(" %8.4g %8.4g %8.4g %8.4g %8.4g %7.3f   (E %.4g, eps %.4g, u_rms %.4g)\n", s.integral, s.taylor,
+              s.kolmogorov, s.turnover, s.re_lambda, s.kmax_eta, s.energy, s.dissipation, s.u_rms);
+}
+
+void print_header(bool with_i) {
+  std::printf("%-26s%s %8s %8s %8s %8s %8s %7s\n", "", with_i ? "       I" : "", "Lambda", "lambda", "eta", "T0",
+              "Re_lambda", "kmax*eta");
+}
+
+int hit_plan(const std::vector<std::string>& args) {
+  const Options o = parse(args, {{"--I", 1}, {"--Lambda", 1}, {"--u-inf", 1}, {"--nu", 1}, {"--n", 1}, {"--L", 1},
+                                 {"--saves", 1}, {"--out", 1}});
+  if (!o.positional.empty()) throw std::invalid_argument("unexpected argument '" + o.positional.front() + "'");
+  turbulence::InflowTarget t;
+  t.intensity = o.real("--I");
+  t.integral = o.real("--Lambda");
+  t.u_inf = o.real("--u-inf");
+  t.nu = o.real("--nu");
+  t.n = static_cast<int>(o.real("--n"));
+  t.box = o.real("--L");
+  const int saves = static_cast<int>(o.real("--saves", 3));
+  if (saves < 1) throw std::invalid_argument("--saves must be >= 1");
+  const std::string out = o.has("--out") ? o.values.at("--out").front() : "hit_precursor.ini";
+  const turbulence::PrecursorPlan p = turbulence::plan_precursor(t);
+  if (!root()) return 0;
+  std::printf("precursor: %d^3 in a 2pi box, u_rms = 1 (omega1 = %g), kaneda forcing at kf = %.4g, nu = %.6g\n", t.n,
+              p.energy, p.kf, p.nu);
+  std::printf("into insect units: lengths x %.6g (box %g R), velocities x %.6g ([TurbulentInlet] rescale)\n",
+              p.length_scale, t.box, p.rescale);
+  if (p.integral_capped)
+    std::printf("note: Lambda = %g R is larger than kf >= 1 allows in a %g R box; the plan uses kf = 1 (Lambda %.3g R)\n",
+                t.integral, t.box, p.insect.integral);
+  std::printf("expected (model: Lambda kf = 1.38, C_eps(Re_lambda) of Donzis et al. 2005, here %.3f):\n", p.c_epsilon);
+  print_header(true);
+  print_row("precursor units", p.precursor, 0);
+  print_row("insect units (Table I)", p.insect, t.u_inf);
+  if (p.precursor.kmax_eta < 1.0)
+    std::printf("note: kmax*eta = %.2f < 1: the precursor under-resolves the dissipation range at n = %d\n",
+                p.precursor.kmax_eta, t.n);
+  std::ofstream f(out);
+  f << turbulence::precursor_parameter_file(t, p, saves, 10.0);
+  if (!f) throw std::runtime_error("cannot write " + out);
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
+
+/// The file of component c (0, 1, 2) beside an ux file: its last "ux" replaced by uy or uz.
+std::string component_file(const std::string& ux, int c) {
+  if (c == 0) return ux;
+  const auto slash = ux.find_last_of('/');
+  const auto at = ux.rfind("ux");
+  if (at == std::string::npos || (slash != std::string::npos && at < slash))
+    throw std::invalid_argument(ux + ": the file name must contain 'ux' (uy, uz are found by replacing it)");
+  std::string f = ux;
+  f[at + 1] = c == 1 ? 'y' : 'z';
+  return f;
+}
+
+/// The grid of a field file (its nxyz and domain_size); InputError without domain_size.
+grid::Box box_of_file(const io::FieldShape& s, const std::string& path) {
+  grid::Box b;
+  b.n = s.n;
+  b.length = s.length;
+  if (!(s.length[0] > 0 && s.length[1] > 0 && s.length[2] > 0))
+    throw io::InputError(path + ": dataset '" + s.dataset + "' has no attribute domain_size (allowed: a FLUSI field file)");
+  return b;
+}
+
+/// The three components of the velocity whose ux file is given, as a spectral field on g.
+void read_velocity_hat(const grid::Grid& g, const fft::Transform& fft, const std::string& ux, fft::VectorField& uhat) {
+  for (int c = 0; c < 3; ++c) {
+    io::read_field(g, component_file(ux, c), "", uhat[c]);
+    fft.forward(uhat[c]);
+  }
+}
+
+int turbulence_stats(const std::vector<std::string>& args) {
+  const Options o = parse(args, {{"--u-inf", 1}, {"--nu", 1}, {"--L", 1}, {"--rescale", 1}, {"--nu-field", 1}});
+  if (o.positional.empty()) throw std::invalid_argument("no ux field file given");
+  const bool insect = o.has("--u-inf") || o.has("--nu");
+  if (insect && !(o.has("--u-inf") && o.has("--nu"))) throw std::invalid_argument("insect units need both --u-inf and --nu");
+  const double u_inf = o.real("--u-inf", 0.0), nu_t = o.real("--nu", 0.0), S = o.real("--rescale", 1.0);
+  if (root()) {
+    std::printf("Table-I statistics of %zu field(s)%s\n", o.positional.size(),
+                insect ? " (insect units: the field's lateral box -> L, velocities x rescale, the tunnel's nu)" : "");
+    print_header(insect);
+  }
+  std::vector<turbulence::HitStatistics> field_rows, insect_rows;
+  for (const std::string& ux : o.positional) {
+    const io::FieldShape shape = io::field_shape(ux, "", MPI_COMM_WORLD);
+    const grid::Box box = box_of_file(shape, ux);
+    const double nu = o.real("--nu-field", shape.viscosity);
+    if (!(nu > 0)) throw io::InputError(ux + ": no viscosity attribute (or 0): give the field's viscosity as --nu-field");
+    const grid::Grid g(box, MPI_COMM_WORLD);
+    const fft::Transform fft(g);
+    fft::VectorField uhat = fft::make_vector_field(g);
+    read_velocity_hat(g, fft, ux, uhat);
+    field_rows.push_back(turbulence::hit_statistics(g, uhat, nu));
+    if (root()) print_row(("t = " + std::to_string(shape.time).substr(0, 8) + " field").c_str(), field_rows.back(), 0);
+    if (!insect) continue;
+    const double l = o.real("--L", box.length[1]) / box.length[1];  // lateral size -> L
+    insect_rows.push_back(turbulence::rescaled_statistics(g, uhat, l, S, nu_t));
+    if (root()) print_row("  insect units", insect_rows.back(), u_inf);
+  }
+  if (o.positional.size() > 1 && root()) {
+    print_row("mean, field units", turbulence::mean_statistics(field_rows), 0);
+    if (insect) print_row("mean, insect units", turbulence::mean_statistics(insect_rows), u_inf);
+  }
+  return 0;
+}
+
+int upsample(const std::vector<std::string>& args) {
+  const Options o = parse(args, {{"--n", 3}, {"--rescale", 1}});
+  if (o.positional.size() != 2) throw std::invalid_argument("needs the input and the output ux file");
+  if (!o.has("--n")) throw std::invalid_argument("missing option --n NX NY NZ");
+  const std::string& in = o.positional[0];
+  const std::string& out = o.positional[1];
+  const double S = o.real("--rescale", 1.0);
+  const io::FieldShape shape = io::field_shape(in, "", MPI_COMM_WORLD);
+  grid::Box target = box_of_file(shape, in);
+  for (int a = 0; a < 3; ++a) target.n[a] = static_cast<int>(number("--n", o.values.at("--n")[a]));
+  const grid::Grid from(box_of_file(shape, in), MPI_COMM_WORLD), to(target, MPI_COMM_WORLD);
+  const fft::Transform fft_from(from), fft_to(to);
+  fft::Field f(from), t(to);
+  double energy_in = 0, energy_out = 0, nyquist = 0;
+  for (int c = 0; c < 3; ++c) {
+    const std::string src = component_file(in, c), dst = component_file(out, c);
+    const io::FieldShape s = io::field_shape(src, "", MPI_COMM_WORLD);
+    io::read_field(from, src, "", f);
+    fft_from.forward(f);
+    nyquist += inflow::resample_spectrum(from, f, to, t);
+    energy_in += inflow::spectral_energy(from, f);
+    energy_out += inflow::spectral_energy(to, t);
+    fft_to.backward(t);
+    for (std::size_t p = 0; p < 2 * t.capacity(); ++p) t.real()[p] *= S;
+    io::FieldAttributes a;
+    a.time = s.time;
+    a.viscosity = s.viscosity;
+    a.params = "; upsampled by wingbeat post upsample from " + src;
+    io::write_field(to, t, dst, s.dataset, a, io::Precision::double_);
+    if (root()) std::printf("%s (%d x %d x %d) -> %s (%d x %d x %d)\n", src.c_str(), s.n[0], s.n[1], s.n[2], dst.c_str(),
+                            target.n[0], target.n[1], target.n[2]);
+  }
+  if (root()) {
+    std::printf("energy 1/2<|u|^2>: in %.10g, out %.10g before the factor %g (relative change %.2e)\n", energy_in,
+                energy_out, S, (energy_out - energy_in) / energy_in);
+    if (nyquist > 0) std::printf("note: left out the input's Nyquist modes, energy %.3e\n", nyquist);
+  }
+  return 0;
+}
+
+}  // namespace
+
+bool is_turbulence_post(const std::vector<std::string>& args) {
+  return !args.empty() && (args[0] == "hit-plan" || args[0] == "turbulence" || args[0] == "upsample");
+}
+
+int post_turbulence(const std::vector<std::string>& args) {
+  try {
+    if (args[0] == "hit-plan") return hit_plan(args);
+    if (args[0] == "turbulence") return turbulence_stats(args);
+    return upsample(args);
+  } catch (const io::InputError& e) {
+    if (root()) std::fprintf(stderr, "wingbeat post %s: error in input:\n%s\n", args[0].c_str(), e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    if (root()) std::fprintf(stderr, "wingbeat post %s: %s\n%s", args[0].c_str(), e.what(), kUsage);
+    return 2;
+  } catch (const std::exception& e) {  // a write that failed on some rank: the others must not wait
+    std::fprintf(stderr, "wingbeat post %s: %s\n", args[0].c_str(), e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  return 1;
+}
+
+}  // namespace wingbeat::app
