@@ -6,8 +6,9 @@
 # twins on one rank: 570 of the 750 s all took under the sanitizers) and the FLUSI regressions
 # (label regression: the same insect, free-flight and penalization code as the app tests, at
 # FLUSI's sizes, 130 s more) and the kill test (SIGKILLs at timed moments: what it proves is the
-# restart logic, which the other app tests exercise under the sanitizers). The coverage build runs them all. Measured in a fresh clone,
-# 2026-12-14: ci/test.sh 1029 s, this step 813 s with the regressions (build 358, tests 455).
+# restart logic, which the other app tests exercise under the sanitizers). The coverage build
+# runs them all. Measured in a fresh clone, 2026-12-15: ci/test.sh 973 s, this step 563 s
+# (build 321, tests 238, threaded unit tests 4), ci/fuzz.sh 215 s.
 # Leak checking is off: every MPI program reports ~117 kB "leaked" at exit by Open MPI's plugins,
 # FFTW's planner and the sanitizer runtimes themselves, mostly without usable stacks (unloaded
 # modules), so they cannot be told apart from ours by suppressions. Out-of-bounds accesses,
