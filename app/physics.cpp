@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "inflow/inlet_term.hpp"
+#include "solver/fault_injection.hpp"
 #include "penalization/mean_flow.hpp"
 #include "penalization/shapes.hpp"
 #include "sponge/vorticity_sponge.hpp"
@@ -104,6 +106,14 @@ Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Tran
     ns.add_term(std::make_unique<sponge::VorticitySponge>(g, fft, physics.mask.get(),
                                                           sponge::parse_sponge_type(p.sponge_type),
                                                           p.sponge_thickness, p.c_sponge));
+  // Test hook (tests/app/stop_test.sh): WINGBEAT_TEST_NAN_AT_STEP=STEP[:RANK], RANK default the last.
+  if (const char* v = std::getenv("WINGBEAT_TEST_NAN_AT_STEP")) {
+    const std::string spec = v;
+    const auto colon = spec.find(':');
+    const long step = std::atol(spec.substr(0, colon).c_str());
+    const int rank = colon == std::string::npos ? g.ranks() - 1 : std::atoi(spec.substr(colon + 1).c_str());
+    ns.add_term(std::make_unique<solver::NanInjection>(g, step, rank));
+  }
   return physics;
 }
 

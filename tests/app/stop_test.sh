@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Stopping a run, at RANKS ranks: (1) CFL above 1 stops with a message naming step and time,
 # exit code 3 and a checkpoint of the last good state; (2) the runtime_control file
-# (save_stop) and (3) SIGUSR1 stop cleanly: checkpoint, exit 0, and the run continues from it.
+# (save_stop) and (3) SIGUSR1 stop cleanly: checkpoint, exit 0, and the run continues from it;
+# (4) a NaN on one rank stops every rank (exit 3, last good state checkpointed, resumable).
 # Usage: stop_test.sh WINGBEAT RANKS MPIEXEC
 set -uo pipefail
 exe=$1 ranks=$2 mpiexec=$3
@@ -50,6 +51,23 @@ mkdir "$work/wall" && sed 's/^nt=20;/nt=0;/; s/^it_log=5;/it_log=1000;\n[Saving]
 (cd "$work/wall" && run case.ini > log 2>&1); code=$?
 [ "$code" -eq 0 ] && grep -q "stop requested: wall-time limit wtimemax" "$work/wall/log" && ok ||
   fail "wtimemax: exit $code, $(tail -2 "$work/wall/log")"
+
+# (4) A NaN that only the last rank meets (the test term of WINGBEAT_TEST_NAN_AT_STEP, in the
+# right-hand side of step 8): every rank stops with exit 3, the step named, the state of step 7
+# checkpointed; resumed from it (no fault) the run ends where an uninterrupted one does, to the
+# 9 digits of ekin.t (the good state is rebuilt from u(t), a transform pair away from the lost û).
+mkdir "$work/nan" "$work/clean" && cp "$here/restart_case.ini" "$work/nan/case.ini" && cp "$here/restart_case.ini" "$work/clean/case.ini"
+(cd "$work/clean" && run case.ini > log 2>&1) || fail "NaN: the uninterrupted run failed"
+(cd "$work/nan" && WINGBEAT_TEST_NAN_AT_STEP=7 run case.ini > log 2>&1); code=$?
+[ "$code" -eq 3 ] && ok || fail "NaN on one rank: exit code $code, expected 3"
+grep -q "error: non-finite velocity at step 8, t = " "$work/nan/log" && ok || fail "NaN: message: $(grep error "$work/nan/log")"
+grep -q "checkpoint checkpoint_0.h5 (last good state before the failure) at step 7" "$work/nan/log" && ok ||
+  fail "NaN: no checkpoint of the last good state"
+(cd "$work/nan" && run case.ini --restart auto > log2 2>&1) && ok || fail "NaN: the resumed run failed: $(tail -3 "$work/nan/log2")"
+last_energy() { awk '!/^%/ { e = $2 } END { print e }' "$1/ekin.t"; }
+awk -v a="$(last_energy "$work/clean")" -v b="$(last_energy "$work/nan")" \
+  'BEGIN { d = (a - b) / a; if (d < 0) d = -d; printf "NaN: resumed energy %s vs %s (relative %.1e)\n", b, a, d; exit !(d < 1e-10) }' &&
+  ok || fail "NaN: the resumed run does not end where the uninterrupted one does"
 
 echo "stop test at $ranks ranks: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
