@@ -16,13 +16,14 @@ trap 'rm -rf "$work"' EXIT
 RANDOM=$seed
 total_kills=0
 
-# One case: $1 name, $2 case file. Checkpoints every 3 steps, 120 steps.
+# One case: $1 name, $2 case file. Checkpoints every 3 steps, 24 steps per kill wanted (120 for
+# CI's 5), so that the kills come before the run can finish.
 survive() {
   local name=$1 case_file=$2 full=$work/$1_full killed=$work/$1_killed
   mkdir -p "$full" "$killed"
   for d in "$full" "$killed"; do
     cp "$here/../../app/cases/bumblebee_kinematics.ini" "$d/"
-    sed -e 's/^nt=20;/nt=120;/' -e 's/^it_checkpoint=0;/it_checkpoint=3;/' -e 's/^tsave=.*/tsave=1000;/' "$case_file" > "$d/case.ini"
+    sed -e 's/^nt=20;/nt='"$((24 * kills_wanted))"';/' -e 's/^it_checkpoint=0;/it_checkpoint=3;/' -e 's/^tsave=.*/tsave=1000;/' "$case_file" > "$d/case.ini"
     grep -q '^it_checkpoint=' "$d/case.ini" || sed -i 's/^\[Saving\]/[Saving]\nit_checkpoint=3;/' "$d/case.ini"
   done
   local t0=$SECONDS
@@ -39,9 +40,9 @@ survive() {
       "$mpiexec" -np "$ranks" --oversubscribe "$exe" run case.ini "${args[@]}" > "log_$attempt" 2>&1) &
     local pid=$!
     if [ "$kills" -lt "$kills_wanted" ] && [ "$hook" -eq 0 ]; then
-      # A random moment of the run's life, up to 15 % of an uninterrupted run's time (start-up
-      # included), so that the kills come before the run can finish.
-      local delay_ms=$((200 + (RANDOM * 32768 + RANDOM) % (150 * whole)))
+      # A random moment of the run's life, up to 0.75/KILLS of an uninterrupted run's time
+      # (start-up included; 15 % for 5 kills).
+      local delay_ms=$((200 + (RANDOM * 32768 + RANDOM) % (750 * whole / kills_wanted + 1)))
       sleep "$((delay_ms / 1000)).$(printf '%03d' $((delay_ms % 1000)))"
       if kill -0 "$pid" 2> /dev/null; then
         # mpirun's ranks have process groups of their own but stay in its session: kill the
