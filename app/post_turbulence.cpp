@@ -4,6 +4,7 @@
 
 #include <mpi.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -30,7 +31,7 @@ constexpr const char* kUsage =
     "  and, given u-inf and nu (and L, S), in insect units; a mean over the files.\n"
     "       wingbeat post upsample UX_IN.h5 UX_OUT.h5 --n NX NY NZ [--rescale S]\n"
     "  spectral zero padding (or truncation) of the velocity (uy, uz beside ux) to the new grid, times S;\n"
-    "  e.g. `post upsample ux_000039.h5 ux_turb.h5 --n 96 128 128` writes ux_turb.h5, uy_turb.h5, uz_turb.h5.\n";
+    "  e.g. `post upsample ux_000039.h5 ux_turb.h5 --n 256 256 256` writes ux_turb.h5, uy_turb.h5, uz_turb.h5.\n";
 
 bool root() {
   int r = 0;
@@ -224,6 +225,10 @@ int upsample(const std::vector<std::string>& args) {
     std::printf("energy 1/2<|u|^2>: in %.10g, out %.10g before the factor %g (relative change %.2e)\n", energy_in,
                 energy_out, S, (energy_out - energy_in) / energy_in);
     if (nyquist > 0) std::printf("note: left out the input's Nyquist modes, energy %.3e\n", nyquist);
+    const double dx = target.length[0] / target.n[0], dy = target.length[1] / target.n[1];
+    if (std::abs(dx - dy) > 1e-12 * dy)
+      std::printf("note: dx = %.6g differs from dy = %.6g: a turbulent inlet reads a field with the spacing of y\n"
+                  "      (FLUSI's rule), so it would stretch this one in x by %.6g\n", dx, dy, dy / dx);
   }
   return 0;
 }
