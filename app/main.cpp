@@ -11,6 +11,7 @@
 #include "fft/runtime.hpp"
 #include "io/ini_file.hpp"
 #include "io/schema.hpp"
+#include "command_line.hpp"
 #include "post.hpp"
 #include "post_turbulence.hpp"
 #include "run.hpp"
@@ -28,11 +29,7 @@ const char* kUsage =
     "       wingbeat --help | --version\n"
     "Run with MPI as: mpirun -np N wingbeat run PARAMS.ini\n";
 
-bool root() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r == 0;
-}
+using wingbeat::app::root;
 
 int usage_error(const std::string& why) {
   if (root()) std::fprintf(stderr, "wingbeat: %s\n%s", why.c_str(), kUsage);

@@ -4,10 +4,12 @@
 // parses and prints.
 #include "post.hpp"
 
+#include "command_line.hpp"
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
+#include "command_line.hpp"
 #include "io/time_series.hpp"
 #include "insect/bee_units.hpp"
 #include "post/cycle_average.hpp"
@@ -23,13 +25,6 @@ constexpr const char* kPostUsage =
     "  Writes OUT.t (default FILE_cycles.t).\n"
     "       wingbeat post bee-units [--rho KG_M3] [--mass-mg M] [--R-mm R] [--f-hz F]\n"
     "  the bumblebee's mass, inertia and gravity as FLUSI's [Insects] keys (default: the paper's bee, rho 1.225).\n";
-
-double number(const std::string& key, const std::string& value) {
-  char* end = nullptr;
-  const double v = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0') throw std::invalid_argument(key + " " + value + ": not a number");
-  return v;
-}
 
 /// `post bee-units`: the [Insects] lines of a free-flight case file for the bee (MODEL.md §5.6).
 int bee_units(const std::vector<std::string>& args) {

@@ -2,6 +2,8 @@
 // and print. Every rank runs them; only rank 0 prints and writes text files.
 #include "post_turbulence.hpp"
 
+#include "command_line.hpp"
+
 #include <mpi.h>
 
 #include <cmath>
@@ -32,19 +34,6 @@ constexpr const char* kUsage =
     "       wingbeat post upsample UX_IN.h5 UX_OUT.h5 --n NX NY NZ [--rescale S]\n"
     "  spectral zero padding (or truncation) of the velocity (uy, uz beside ux) to the new grid, times S;\n"
     "  e.g. `post upsample ux_000039.h5 ux_turb.h5 --n 256 256 256` writes ux_turb.h5, uy_turb.h5, uz_turb.h5.\n";
-
-bool root() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r == 0;
-}
-
-double number(const std::string& key, const std::string& value) {
-  char* end = nullptr;
-  const double v = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0') throw std::invalid_argument(key + " " + value + ": not a number");
-  return v;
-}
 
 /// Options of the form --key value (after the command and its positional arguments).
 struct Options {

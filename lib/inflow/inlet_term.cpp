@@ -21,11 +21,14 @@ std::string TurbulentInlet::name() const {
 
 void TurbulentInlet::before_rhs(double t) {
   const double s = shift(t), dx = g_.spacing(grid::X);
-  const int z0 = g_.z_begin();
-  // Points are grouped by column only through their indices; the weights are per column and cheap.
+  const int z0 = g_.z_begin(), first = region_.start()[0];
+  // The interpolation weights depend on the grid column only: once per column, not per point.
+  columns_.resize(static_cast<std::size_t>(region_.extent()[0]));
+  for (std::size_t c = 0; c < columns_.size(); ++c)
+    columns_[c] = field_.columns_at((first + static_cast<int>(c)) * dx - s);
   for (std::size_t k = 0; k < region_.size(); ++k) {
     const auto ijk = region_.grid_index(k);
-    const FrozenField::Columns at = field_.columns_at(ijk[0] * dx - s);
+    const FrozenField::Columns& at = columns_[static_cast<std::size_t>(ijk[0] - first)];
     const int y = ijk[1], z = ijk[2] - z0;
     region_.set_point(k, 1.0,
                       {mean_flow_[0] + field_.value(0, at, y, z), mean_flow_[1] + field_.value(1, at, y, z),

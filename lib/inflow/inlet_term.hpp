@@ -42,6 +42,7 @@ class TurbulentInlet : public solver::Term {
   FrozenField field_;
   std::array<double, 3> mean_flow_;
   double shift_ = 0.0, time_ = 0.0;  // the clock: s at the last completed step's time
+  std::vector<FrozenField::Columns> columns_;  // this right-hand side's weights per grid column
 };
 
 }  // namespace wingbeat::inflow
