@@ -10,6 +10,7 @@
 
 #include "fft/runtime.hpp"
 #include "io/ini_file.hpp"
+#include "io/run_folder.hpp"
 #include "io/schema.hpp"
 #include "command_line.hpp"
 #include "post.hpp"
@@ -83,6 +84,10 @@ int main(int argc, char** argv) {
   } catch (const wingbeat::io::InputError& e) {
     if (root()) std::fprintf(stderr, "wingbeat: error in input:\n%s\n", e.what());
     return 2;
+  } catch (const wingbeat::io::RunFolderError& e) {
+    // Thrown on every rank alike: one message, no abort needed.
+    if (root()) std::fprintf(stderr, "wingbeat: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wingbeat: %s\n", e.what());
     MPI_Abort(MPI_COMM_WORLD, 1);

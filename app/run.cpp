@@ -15,6 +15,7 @@
 #include "io/progress.hpp"
 #include "io/run_config.hpp"
 #include "io/run_control.hpp"
+#include "io/run_folder.hpp"
 #include "io/run_outputs.hpp"
 #include "operators/diagnostics.hpp"
 #include "physics.hpp"
@@ -77,6 +78,9 @@ int run(const RunOptions& o) {
   const io::RunConfig c = io::RunConfig::from(p);
   const grid::Grid g = io::make_grid(c, p, MPI_COMM_WORLD);
   io::check_initial_condition(c, p, g);
+  // Held to the end of the run: from here on this process owns the folder's files.
+  const io::RunFolderClaim folder(MPI_COMM_WORLD);
+  if (!folder.warning().empty()) say("warning: " + folder.warning());
   std::string restart = o.restart;
   if (restart == "auto") {
     std::vector<std::string> skipped;

@@ -13,6 +13,8 @@
 # FFTW's planner and the sanitizer runtimes themselves, mostly without usable stacks (unloaded
 # modules), so they cannot be told apart from ours by suppressions. Out-of-bounds accesses,
 # use-after-free, double frees and undefined behaviour are all on and fatal.
+# Then ThreadSanitizer (the `tsan` preset) on the threaded layers' unit tests and on a whole run at
+# 2 threads, after a canary race proves that it sees the threads.
 # Prints the time of its build and test stages at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,4 +42,45 @@ for t in test_grid_fft test_operators test_solver test_penalization test_turbule
     { cat "$build/$t.omp2.log"; echo "sanitize: $t failed with OMP_NUM_THREADS=2"; exit 1; }
   echo "sanitize: $t passed with OMP_NUM_THREADS=2"
 done
-echo "== sanitize stage times (s): build $((built - start)), tests $((tested - built)), threaded $((SECONDS - tested)), total $((SECONDS - start)) =="
+threaded=$SECONDS
+
+# --- ThreadSanitizer: the same threaded unit tests and the whole app step, 2 threads ------------
+# clang with LLVM's OpenMP runtime (libomp), whose Archer tool (OMP_TOOL_LIBRARIES) tells
+# ThreadSanitizer about OpenMP's barriers and reductions; GCC's libgomp cannot, and would make
+# every parallel loop a false report. FFTW's threads are POSIX threads, which TSan sees itself.
+# Open MPI and FFTW are not instrumented: ignore_noninstrumented_modules keeps their internal
+# accesses out of the reports, while races between our threads are still found (the canary).
+tsan=build/tsan
+cmake --preset tsan -DWINGBEAT_SHARED_DIR="$shared" >/dev/null
+tsan_tests=(test_grid_fft test_operators test_solver test_penalization test_turbulence test_inflow)
+cmake --build "$tsan" -j "$jobs" --target tsan_canary wingbeat "${tsan_tests[@]}"
+tsan_built=$SECONDS
+export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so
+export TSAN_OPTIONS="halt_on_error=1:ignore_noninstrumented_modules=1:second_deadlock_stack=1"
+if OMP_NUM_THREADS=2 "$tsan/tests/tsan_canary" > "$tsan/canary.log" 2>&1 ||
+   ! grep -q 'WARNING: ThreadSanitizer: data race' "$tsan/canary.log"; then
+  cat "$tsan/canary.log"; echo "sanitize: ThreadSanitizer missed the canary's race: it does not see the threads"; exit 1
+fi
+echo "sanitize: ThreadSanitizer reports the canary's deliberate race"
+for t in "${tsan_tests[@]}"; do
+  OMP_NUM_THREADS=2 "$tsan/tests/$t" --gtest_brief=1 > "$tsan/$t.log" 2>&1 ||
+    { cat "$tsan/$t.log"; echo "sanitize: $t fails under ThreadSanitizer (2 threads)"; exit 1; }
+  echo "sanitize: $t clean under ThreadSanitizer (2 threads)"
+done
+# The whole step in place (mask, free flight, sponge, AB2, diagnostics, checkpoint): the free
+# bee of the restart test, 1 rank x 2 threads and 2 ranks x 2 threads.
+run_dir=$(mktemp -d)
+cp tests/app/restart_free_case.ini app/cases/bumblebee_kinematics.ini "$run_dir/"
+mpi_env=(OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
+for ranks in 1 2; do
+  (cd "$run_dir" && rm -f ./*.t ./*.h5 &&
+   env "${mpi_env[@]}" mpirun -np "$ranks" --oversubscribe -x OMP_NUM_THREADS=2 -x OMP_TOOL_LIBRARIES \
+     -x TSAN_OPTIONS "$root/$tsan/app/wingbeat" run restart_free_case.ini > "run_np$ranks.log" 2>&1) ||
+    { cat "$run_dir/run_np$ranks.log"; echo "sanitize: wingbeat run fails under ThreadSanitizer ($ranks ranks x 2 threads)"; exit 1; }
+  if grep -q ThreadSanitizer "$run_dir/run_np$ranks.log"; then
+    cat "$run_dir/run_np$ranks.log"; echo "sanitize: ThreadSanitizer report in wingbeat run ($ranks ranks)"; exit 1
+  fi
+  echo "sanitize: wingbeat run (free bee, 20 steps) clean under ThreadSanitizer, $ranks rank(s) x 2 threads"
+done
+rm -rf "$run_dir"
+echo "== sanitize stage times (s): build $((built - start)), tests $((tested - built)), threaded $((threaded - tested)), tsan build $((tsan_built - threaded)), tsan runs $((SECONDS - tsan_built)), total $((SECONDS - start)) =="

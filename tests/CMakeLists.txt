@@ -16,15 +16,22 @@ wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wing
 wingbeat_add_gtest(NAME test_turbulence MPI SOURCES unit/test_turbulence.cpp LIBS wingbeat::turbulence)
 wingbeat_add_gtest(NAME test_inflow MPI SOURCES unit/test_inflow.cpp LIBS wingbeat::inflow wingbeat::turbulence)
 wingbeat_add_gtest(NAME test_insect SOURCES unit/test_insect.cpp LIBS wingbeat::insect)
-wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp LIBS wingbeat::io)
+wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp unit/test_run_folder.cpp LIBS wingbeat::io)
 wingbeat_add_gtest(NAME test_post SOURCES unit/test_post.cpp LIBS wingbeat::post)
 wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wingbeat::io
                    SHARED_FILTER "FlusiFiles.*")
 
+# ci/sanitize.sh's proof that ThreadSanitizer sees OpenMP's threads (tsan preset only).
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=thread")
+  add_executable(tsan_canary support/tsan_canary.cpp)
+  target_link_libraries(tsan_canary PRIVATE OpenMP::OpenMP_CXX)
+endif()
+
 # Tests of the wingbeat program itself (label app): restart, outputs, stopping, bad input.
 set(WINGBEAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and h5py (Debian's)")
 foreach(ranks 1 2)
-  foreach(script restart fields stop penalization free_fall free_symmetry four_bees inlet disk_full kill bad_checkpoint)
+  foreach(script restart fields stop penalization free_fall free_symmetry four_bees inlet disk_full unwritable kill
+                 bad_checkpoint)
     set(args $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE})
     if(NOT script STREQUAL "stop")
       list(APPEND args ${WINGBEAT_PYTHON})

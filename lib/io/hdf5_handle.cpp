@@ -1,5 +1,8 @@
 #include "io/hdf5_handle.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 
@@ -38,7 +41,16 @@ Handle mpio_access(MPI_Comm comm) {
 Handle create_file(const std::string& path, MPI_Comm comm) {
   Handle fapl = mpio_access(comm);
   const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  if (f < 0) throw std::runtime_error("cannot create HDF5 file '" + path + "'");
+  if (f < 0) {
+    // MPI-IO does not always leave the system's reason in errno (at one rank it does not), so a
+    // folder the file cannot be created in is found out by asking.
+    std::string why = reason();
+    const auto slash = path.rfind('/');
+    const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+    if (why.empty() && faccessat(AT_FDCWD, folder.c_str(), W_OK | X_OK, AT_EACCESS) != 0)
+      why = " (its folder: " + std::string(std::strerror(errno)) + ")";
+    throw std::runtime_error("cannot create HDF5 file '" + path + "'" + why);
+  }
   return {f, H5Fclose};
 }
 

@@ -14,8 +14,11 @@ namespace wingbeat::io {
 
 TimeSeriesFile::TimeSeriesFile(std::string path, std::vector<std::string> columns)
     : path_(std::move(path)), columns_(columns.size()) {
+  errno = 0;
   std::ofstream out(path_, std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write time series '" + path_ + "'");
+  if (!out)
+    throw std::runtime_error("cannot write time series '" + path_ + "'" +
+                             (errno ? std::string(" (") + std::strerror(errno) + ")" : std::string()));
   out << '%';
   for (const auto& c : columns) out << ' ' << c;
   out << '\n';
