@@ -3,6 +3,7 @@
 #include "post_turbulence.hpp"
 
 #include "command_line.hpp"
+#include "post_files.hpp"
 
 #include <mpi.h>
 
@@ -34,34 +35,6 @@ constexpr const char* kUsage =
     "       wingbeat post upsample UX_IN.h5 UX_OUT.h5 --n NX NY NZ [--rescale S]\n"
     "  spectral zero padding (or truncation) of the velocity (uy, uz beside ux) to the new grid, times S;\n"
     "  e.g. `post upsample ux_000039.h5 ux_turb.h5 --n 256 256 256` writes ux_turb.h5, uy_turb.h5, uz_turb.h5.\n";
-
-/// Options of the form --key value (after the command and its positional arguments).
-struct Options {
-  std::map<std::string, std::vector<std::string>> values;
-  std::vector<std::string> positional;
-  bool has(const std::string& k) const { return values.count(k) != 0; }
-  double real(const std::string& k) const {
-    if (!has(k)) throw std::invalid_argument("missing option " + k);
-    return number(k, values.at(k).front());
-  }
-  double real(const std::string& k, double fallback) const { return has(k) ? real(k) : fallback; }
-};
-
-/// counts: how many values each option takes (options not listed are an error).
-Options parse(const std::vector<std::string>& args, const std::map<std::string, int>& counts) {
-  Options o;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a.rfind("--", 0) != 0) { o.positional.push_back(a); continue; }
-    const auto it = counts.find(a);
-    if (it == counts.end()) throw std::invalid_argument("unknown option '" + a + "'");
-    if (i + it->second >= args.size())
-      throw std::invalid_argument("option " + a + " needs " + std::to_string(it->second) + " value(s)");
-    auto& v = o.values[a];
-    for (int k = 0; k < it->second; ++k) v.push_back(args[++i]);
-  }
-  return o;
-}
 
 void print_row(const char* label, const turbulence::HitStatistics& s, double u_inf) {
   std::printf("%-26s", label);
@@ -111,36 +84,6 @@ int hit_plan(const std::vector<std::string>& args) {
   if (!f) throw std::runtime_error("cannot write " + out);
   std::printf("wrote %s\n", out.c_str());
   return 0;
-}
-
-/// The file of component c (0, 1, 2) beside an ux file: its last "ux" replaced by uy or uz.
-std::string component_file(const std::string& ux, int c) {
-  if (c == 0) return ux;
-  const auto slash = ux.find_last_of('/');
-  const auto at = ux.rfind("ux");
-  if (at == std::string::npos || (slash != std::string::npos && at < slash))
-    throw std::invalid_argument(ux + ": the file name must contain 'ux' (uy, uz are found by replacing it)");
-  std::string f = ux;
-  f[at + 1] = c == 1 ? 'y' : 'z';
-  return f;
-}
-
-/// The grid of a field file (its nxyz and domain_size); InputError without domain_size.
-grid::Box box_of_file(const io::FieldShape& s, const std::string& path) {
-  grid::Box b;
-  b.n = s.n;
-  b.length = s.length;
-  if (!(s.length[0] > 0 && s.length[1] > 0 && s.length[2] > 0))
-    throw io::InputError(path + ": dataset '" + s.dataset + "' has no attribute domain_size (allowed: a FLUSI field file)");
-  return b;
-}
-
-/// The three components of the velocity whose ux file is given, as a spectral field on g.
-void read_velocity_hat(const grid::Grid& g, const fft::Transform& fft, const std::string& ux, fft::VectorField& uhat) {
-  for (int c = 0; c < 3; ++c) {
-    io::read_field(g, component_file(ux, c), "", uhat[c]);
-    fft.forward(uhat[c]);
-  }
 }
 
 int turbulence_stats(const std::vector<std::string>& args) {
@@ -229,21 +172,11 @@ bool is_turbulence_post(const std::vector<std::string>& args) {
 }
 
 int post_turbulence(const std::vector<std::string>& args) {
-  try {
+  return run_collective(args[0], kUsage, [&] {
     if (args[0] == "hit-plan") return hit_plan(args);
     if (args[0] == "turbulence") return turbulence_stats(args);
     return upsample(args);
-  } catch (const io::InputError& e) {
-    if (root()) std::fprintf(stderr, "wingbeat post %s: error in input:\n%s\n", args[0].c_str(), e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    if (root()) std::fprintf(stderr, "wingbeat post %s: %s\n%s", args[0].c_str(), e.what(), kUsage);
-    return 2;
-  } catch (const std::exception& e) {  // a write that failed on some rank: the others must not wait
-    std::fprintf(stderr, "wingbeat post %s: %s\n", args[0].c_str(), e.what());
-    MPI_Abort(MPI_COMM_WORLD, 1);
-  }
-  return 1;
+  });
 }
 
 }  // namespace wingbeat::app

@@ -51,6 +51,7 @@ wingbeat_layer(io SOURCES io/time_series.cpp io/ini_file.cpp io/schema.cpp io/pa
                DEPS wingbeat::sponge wingbeat::insect wingbeat::turbulence wingbeat::inflow HDF5::HDF5)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::io)
 
-# Post-processing of the run outputs (cycle averages); reads files only.
-wingbeat_layer(post SOURCES post/cycle_average.cpp DEPS wingbeat::insect)
+# Post-processing of the run outputs: cycle averages, derived fields (vorticity, Q, ...), FLUSI's
+# key values and series comparison.
+wingbeat_layer(post SOURCES post/cycle_average.cpp post/derived_fields.cpp post/flusi_checks.cpp DEPS wingbeat::insect)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::post)

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
-"""Plots the energy spectra of a turbulence run (spectrum_NNNNNN.t: k, E(k) as a density, shell)
-on log axes with a k^(-5/3) line, and marks the wavenumbers 1/Lambda, 1/lambda and 1/eta of the
-last row of turbulence.t (integral, Taylor and Kolmogorov scales; docs/turbulence.md).
-Usage: plot_spectrum.py RUN_DIR OUT.png [TITLE]"""
+"""Plots energy spectra (spectrum_NNNNNN.t: k, E(k) as a density, shell; written by a turbulence
+run or by `wingbeat post spectrum`) on log axes with a k^(-5/3) line, and, where the folder has a
+turbulence.t, marks the wavenumbers 1/Lambda, 1/lambda and 1/eta of its last row (integral,
+Taylor and Kolmogorov scales; docs/turbulence.md).
+Usage: plot_spectrum.py RUN_DIR|SPECTRUM.t OUT.png [TITLE]"""
 import glob
+import os
 import sys
 
 import matplotlib
@@ -14,30 +16,35 @@ import numpy as np
 
 run, png = sys.argv[1], sys.argv[2]
 title = sys.argv[3] if len(sys.argv) > 3 else "Energy spectra"
-files = sorted(glob.glob(f"{run}/spectrum_*.t"))
+files = [run] if os.path.isfile(run) else sorted(glob.glob(f"{run}/spectrum_*.t"))
 if not files:
     sys.exit(f"no spectrum_*.t in {run}")
+folder = os.path.dirname(run) if os.path.isfile(run) else run
 fig, ax = plt.subplots(figsize=(7, 5))
 colours = plt.cm.viridis(np.linspace(0, 1, len(files)))
 for f, c in zip(files, colours):
     d = np.loadtxt(f, comments="%", ndmin=2)
     keep = (d[:, 0] > 0) & (d[:, 1] > 0)
-    t = int(f.rsplit("_", 1)[1].split(".")[0]) / 1000.0
-    ax.loglog(d[keep, 0], d[keep, 1], color=c, lw=1.0, label=f"t = {t:g}")
+    number = os.path.basename(f).rsplit("_", 1)[-1].split(".")[0]
+    label = f"t = {int(number) / 1000.0:g}" if number.isdigit() else os.path.basename(f)
+    ax.loglog(d[keep, 0], d[keep, 1], color=c, lw=1.0, label=label)
 last = np.loadtxt(files[-1], comments="%", ndmin=2)
 k = last[last[:, 0] > 0, 0]
 e = last[last[:, 0] > 0, 1]
 k0 = k[np.argmax(e)]
 ref = np.array([k0, k[e > 1e-8 * e.max()][-1]])  # up to the last resolved shell
 ax.loglog(ref, e.max() * (ref / k0) ** (-5.0 / 3.0), "k--", lw=0.8, label=r"$k^{-5/3}$")
-stats = np.loadtxt(f"{run}/turbulence.t", comments="%", ndmin=2)[-1]
-for value, name, style in [(stats[4], r"$1/\Lambda$", ":"), (stats[5], r"$1/\lambda$", "-."), (stats[6], r"$1/\eta$", "--")]:
-    if value > 0:
-        ax.axvline(1.0 / value, color="gray", ls=style, lw=0.8, label=f"{name} = {1.0 / value:.3g}")
+statistics = os.path.join(folder or ".", "turbulence.t")
+stats = np.loadtxt(statistics, comments="%", ndmin=2)[-1] if os.path.isfile(statistics) else None
+if stats is not None:
+    for value, name, style in [(stats[4], r"$1/\Lambda$", ":"), (stats[5], r"$1/\lambda$", "-."),
+                               (stats[6], r"$1/\eta$", "--")]:
+        if value > 0:
+            ax.axvline(1.0 / value, color="gray", ls=style, lw=0.8, label=f"{name} = {1.0 / value:.3g}")
 ax.set_ylim(e[e > 0].min() * 0.5, e.max() * 3)
 ax.set_xlabel("k")
 ax.set_ylabel("E(k)")
-ax.set_title(f"{title}\nRe_λ = {stats[8]:.1f}, k_max η = {stats[9]:.2f} at t = {stats[0]:g}")
+ax.set_title(title if stats is None else f"{title}\nRe_λ = {stats[8]:.1f}, k_max η = {stats[9]:.2f} at t = {stats[0]:g}")
 ax.legend(fontsize=7, ncol=2)
 ax.grid(alpha=0.3, which="both")
 fig.tight_layout()

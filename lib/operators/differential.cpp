@@ -36,6 +36,19 @@ void divergence(const grid::Grid& g, const VectorField& u, Field& out) {
   });
 }
 
+void derivative(const grid::Grid& g, const Field& f, int axis, Field& out) {
+  const auto& kx = g.k(2);
+  const int nk = g.nkx();
+  const fft::Complex* s = f.spectral();
+  fft::Complex* d = out.spectral();
+  for_each_row(g, [&](const SpectralRow& r) {
+    for (int i = 0; i < nk; ++i) {
+      const double k = axis == 0 ? kx[i] : axis == 1 ? r.ky : r.kz;
+      d[r.offset + i] = I * k * s[r.offset + i];
+    }
+  });
+}
+
 void gradient(const grid::Grid& g, const Field& f, VectorField& out) {
   const auto& kx = g.k(2);
   const int nk = g.nkx();

@@ -15,6 +15,8 @@ using fft::VectorField;
 void curl(const grid::Grid& g, const VectorField& u, VectorField& out);
 /// d̂ = i k · û.
 void divergence(const grid::Grid& g, const VectorField& u, Field& out);
+/// One partial derivative ∂f/∂x_axis: ĝ = i k_axis f̂ (axis 0, 1, 2 = x, y, z).
+void derivative(const grid::Grid& g, const Field& f, int axis, Field& out);
 /// ĝ = i k f̂.
 void gradient(const grid::Grid& g, const Field& f, VectorField& out);
 /// Leray projection onto divergence-free fields, in place: û −= k (k·û)/|k|² (k ≠ 0).

@@ -1,0 +1,87 @@
+// Shared by the collective post commands: options, file names beside a field, reading velocity.
+#include "post_files.hpp"
+
+#include <mpi.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "command_line.hpp"
+#include "io/ini_file.hpp"
+
+namespace wingbeat::app {
+
+double Options::real(const std::string& k) const {
+  if (!has(k)) throw std::invalid_argument("missing option " + k);
+  return number(k, values.at(k).front());
+}
+
+Options parse(const std::vector<std::string>& args, const std::map<std::string, int>& counts) {
+  Options o;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.rfind("--", 0) != 0) { o.positional.push_back(a); continue; }
+    const auto it = counts.find(a);
+    if (it == counts.end()) throw std::invalid_argument("unknown option '" + a + "'");
+    if (i + it->second >= args.size())
+      throw std::invalid_argument("option " + a + " needs " + std::to_string(it->second) + " value(s)");
+    auto& v = o.values[a];
+    for (int k = 0; k < it->second; ++k) v.push_back(args[++i]);
+  }
+  return o;
+}
+
+std::string component_file(const std::string& ux, int c) {
+  if (c == 0) return ux;
+  const auto slash = ux.find_last_of('/');
+  const auto at = ux.rfind("ux");
+  if (at == std::string::npos || (slash != std::string::npos && at < slash))
+    throw std::invalid_argument(ux + ": the file name must contain 'ux' (uy, uz are found by replacing it)");
+  std::string f = ux;
+  f[at + 1] = c == 1 ? 'y' : 'z';
+  return f;
+}
+
+std::string derived_file(const std::string& input, const std::string& prefix) {
+  const auto slash = input.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "" : input.substr(0, slash + 1);
+  const std::string name = input.substr(folder.size());
+  const auto underscore = name.find_last_of('_');
+  if (underscore != std::string::npos) return folder + prefix + name.substr(underscore);
+  const auto dot = name.rfind(".h5");
+  return folder + (dot == std::string::npos ? name : name.substr(0, dot)) + "_" + prefix + ".h5";
+}
+
+grid::Box box_of_file(const io::FieldShape& s, const std::string& path) {
+  grid::Box b;
+  b.n = s.n;
+  b.length = s.length;
+  if (!(s.length[0] > 0 && s.length[1] > 0 && s.length[2] > 0))
+    throw io::InputError(path + ": dataset '" + s.dataset + "' has no attribute domain_size (allowed: a FLUSI field file)");
+  return b;
+}
+
+void read_velocity_hat(const grid::Grid& g, const fft::Transform& fft, const std::string& ux, fft::VectorField& uhat) {
+  for (int c = 0; c < 3; ++c) {
+    io::read_field(g, component_file(ux, c), "", uhat[c]);
+    fft.forward(uhat[c]);
+  }
+}
+
+int run_collective(const std::string& command, const char* usage, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const io::InputError& e) {
+    if (root()) std::fprintf(stderr, "wingbeat post %s: error in input:\n%s\n", command.c_str(), e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    if (root()) std::fprintf(stderr, "wingbeat post %s: %s\n%s", command.c_str(), e.what(), usage);
+    return 2;
+  } catch (const std::exception& e) {  // a write that failed on some rank: the others must not wait
+    std::fprintf(stderr, "wingbeat post %s: %s\n", command.c_str(), e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  return 1;
+}
+
+}  // namespace wingbeat::app

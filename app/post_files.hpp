@@ -1,0 +1,50 @@
+#pragma once
+/// \file post_files.hpp
+/// What the collective post commands share: `--key value` options, the velocity components
+/// beside an ux file, a field file's grid, and the error handling that turns bad input into
+/// exit 2 with a message naming the file.
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fft/field.hpp"
+#include "fft/transform.hpp"
+#include "grid/grid.hpp"
+#include "io/field_file.hpp"
+
+namespace wingbeat::app {
+
+/// Options of the form --key value (after the command) and the positional arguments.
+struct Options {
+  std::map<std::string, std::vector<std::string>> values;
+  std::vector<std::string> positional;
+  bool has(const std::string& k) const { return values.count(k) != 0; }
+  double real(const std::string& k) const;
+  double real(const std::string& k, double fallback) const { return has(k) ? real(k) : fallback; }
+  std::string text(const std::string& k, const std::string& fallback) const {
+    return has(k) ? values.at(k).front() : fallback;
+  }
+};
+
+/// counts: how many values each option takes (an option not listed is std::invalid_argument).
+Options parse(const std::vector<std::string>& args, const std::map<std::string, int>& counts);
+
+/// The file of component c (0, 1, 2) beside an ux file: its last "ux" replaced by uy or uz.
+std::string component_file(const std::string& ux, int c);
+/// The file name beside `input` with its field prefix replaced: ("out/ux_000100.h5", "vorx")
+/// gives "out/vorx_000100.h5"; a name without '_' gets "_" + prefix before ".h5".
+std::string derived_file(const std::string& input, const std::string& prefix);
+
+/// The grid of a field file (its nxyz and domain_size); InputError without domain_size.
+grid::Box box_of_file(const io::FieldShape& s, const std::string& path);
+
+/// The three components of the velocity whose ux file is given, as a spectral field on g.
+void read_velocity_hat(const grid::Grid& g, const fft::Transform& fft, const std::string& ux, fft::VectorField& uhat);
+
+/// Runs a post command on every rank: InputError and std::invalid_argument become exit 2 with
+/// the message (and `usage` for the latter), any other failure aborts every rank with exit 1.
+int run_collective(const std::string& command, const char* usage, const std::function<int()>& body);
+
+}  // namespace wingbeat::app
