@@ -32,7 +32,7 @@ endif()
 set(WINGBEAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and h5py (Debian's)")
 foreach(ranks 1 2)
   foreach(script restart fields stop penalization free_fall free_symmetry four_bees inlet disk_full unwritable kill
-                 bad_checkpoint post_fields)
+                 bad_checkpoint post_fields post_pressure)
     set(args $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE})
     if(NOT script STREQUAL "stop")
       list(APPEND args ${WINGBEAT_PYTHON})
