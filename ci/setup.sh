@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Wingbeat needs, only those that are missing.
 # Non-interactive and idempotent: a second run installs nothing.
+#   bash ci/setup.sh           what builds, runs and tests Wingbeat
+#   bash ci/setup.sh render    also ParaView and a virtual X server, for the rendered flow
+#                              pictures (app/scripts/render_flow.sh; 140 MB, about 800 MB installed)
 set -euo pipefail
 
 packages=(
@@ -15,6 +18,9 @@ packages=(
   procps util-linux
   clang libclang-rt-14-dev libomp-dev
 )
+if [ "${1:-}" = render ]; then
+  packages+=(paraview python3-paraview xvfb xauth)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

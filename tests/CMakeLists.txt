@@ -55,6 +55,11 @@ set_tests_properties(app_bad_inputs PROPERTIES LABELS "app;mpi" PROCESSORS 2
 add_test(NAME data_hit_table1 COMMAND ${WINGBEAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/app/hit_table_test.py
          ${PROJECT_SOURCE_DIR}/verification/reference/hit_table1.csv)
 set_tests_properties(data_hit_table1 PROPERTIES LABELS "unit")
+# The rendered flow picture (ParaView, headless): skipped where ParaView cannot start.
+add_test(NAME app_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/render_test.sh $<TARGET_FILE:wingbeat>
+         ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON})
+set_tests_properties(app_render PROPERTIES LABELS "app" SKIP_RETURN_CODE 77
+  ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1" TIMEOUT 300)
 add_test(NAME app_post COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/post_test.sh $<TARGET_FILE:wingbeat>)
 set_tests_properties(app_post PROPERTIES LABELS "app")
 add_test(NAME app_docs_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/docs_schema_test.sh

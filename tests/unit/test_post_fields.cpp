@@ -2,8 +2,12 @@
 // statistics, and FLUSI's key values and comparison rules.
 #include <gtest/gtest.h>
 
+#include <mpi.h>
+
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "fft/transform.hpp"
 #include "post/derived_fields.hpp"
@@ -142,7 +146,9 @@ TEST(FlusiChecks, KeyValuesOfAConstantAndOfAKnownField) {
 
 TEST(FlusiChecks, KeyLineReadsBackAndTheComparisonFollowsFlusisRule) {
   const post::KeyValues r{0.25, 1.0, -2.0, 1e-8, 0.5, 3.0};
-  const std::string path = ::testing::TempDir() + "wingbeat_test.key";
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);  // each rank its own file: they run this test side by side
+  const std::string path = ::testing::TempDir() + "wingbeat_test_" + std::to_string(rank) + ".key";
   {
     std::FILE* f = std::fopen(path.c_str(), "w");
     std::fprintf(f, "%s\n", post::key_line(r).c_str());
