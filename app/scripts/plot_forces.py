@@ -3,7 +3,9 @@
 lift F_z, thrust −F_x (the bee faces −x, into the mean flow +x), side force F_y in units of the
 bee's weight mg (the paper's bee: 175 mg, R = 13.2 mm, f = 152 Hz, air 1.225 kg/m³, the
 normalization of `wingbeat post cycle-average`), with the mg line, and the aerodynamic power in
-W/kg; forces include the unsteady corrections when the run computed them. Several runs (e.g.
+W/kg; forces include the unsteady corrections when the run computed them. Where a folder holds
+forces_cycles.t (`wingbeat post cycle-average forces.t`), each beat's mean is drawn as a bar
+across the beat with a marker at its middle. Several runs (e.g.
 turbulent and laminar inflow) share the axes; a label may follow the folder after '='.
 Usage: plot_forces.py RUN_DIR[=LABEL] [RUN_DIR[=LABEL] ...] OUT.png [--title TITLE]"""
 import sys
@@ -37,6 +39,17 @@ for k, spec in enumerate(runs):
     ax_t.plot(t, -F[:, 0], **style)
     ax_t.plot(t, F[:, 1], color=f"C{k}", lw=0.7, ls=":")
     ax_p.plot(t, d[:, 13] * w_per_kg, **style)
+    # Each complete beat's mean, from `wingbeat post cycle-average forces.t` (forces_cycles.t,
+    # already in mg and W/kg), as a bar across the beat with a marker at its middle.
+    try:
+        cycles = np.loadtxt(f"{folder}/forces_cycles.t", comments="%", ndmin=2)
+    except OSError:
+        cycles = np.empty((0, 25))
+    for row in cycles:
+        mid = 0.5 * (row[1] + row[2])
+        for ax, value in ((ax_l, row[19]), (ax_t, -row[17]), (ax_p, row[23])):
+            ax.hlines(value, row[1], row[2], color=f"C{k}", lw=2.2, alpha=0.6)
+            ax.plot(mid, value, "o", color=f"C{k}", ms=4)
 # The impulsive start's first instants (a spike of tens of mg) would squash the beats: the
 # y ranges are those of t >= 0.05.
 for ax in (ax_l, ax_t, ax_p):
