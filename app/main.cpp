@@ -15,7 +15,7 @@
 #include "command_line.hpp"
 #include "post.hpp"
 #include "post_fields.hpp"
-#include "post_pressure.hpp"
+#include "post_run.hpp"
 #include "post_turbulence.hpp"
 #include "run.hpp"
 
@@ -30,6 +30,7 @@ const char* kUsage =
     "       wingbeat post bee-units [--rho KG_M3]    the bee's mass, inertia, gravity as FLUSI keys\n"
     "       wingbeat post hit-plan | turbulence | upsample ...   the turbulence chain (docs/usage.md)\n"
     "       wingbeat post pressure PARAMS.ini UX.h5 | --checkpoint FILE   p with the run's right-hand side\n"
+    "       wingbeat post to-body-frame PARAMS.ini FIELD.h5 [--checkpoint FILE]   a field in the body frame\n"
     "       wingbeat post vorticity | vorabs | q-criterion | divergence | stats | difference | time-average |\n"
     "                     spectrum | keyvalues | compare-keys | compare-timeseries ...   fields (docs/usage.md)\n"
     "       wingbeat --help | --version\n"
@@ -67,7 +68,7 @@ int main(int argc, char** argv) {
     const std::vector<std::string> post_args(argv + 2, argv + argc);
     if (wingbeat::app::is_turbulence_post(post_args)) return wingbeat::app::post_turbulence(post_args);
     if (wingbeat::app::is_field_post(post_args)) return wingbeat::app::post_fields(post_args);
-    if (!post_args.empty() && post_args[0] == "pressure") return wingbeat::app::post_pressure(post_args);
+    if (wingbeat::app::is_run_post(post_args)) return wingbeat::app::post_run(post_args);
     int code = 0;
     if (root()) code = wingbeat::app::post(post_args);
     MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);

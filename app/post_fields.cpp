@@ -14,7 +14,6 @@
 #include "io/field_file.hpp"
 #include "io/ini_file.hpp"
 #include "io/time_series.hpp"
-#include "io/xdmf.hpp"
 #include "post/derived_fields.hpp"
 #include "post/flusi_checks.hpp"
 #include "post_files.hpp"
@@ -46,21 +45,6 @@ FieldInput field_input(const std::string& path) {
   in.shape = io::field_shape(path, "", MPI_COMM_WORLD);
   in.box = box_of_file(in.shape, path);
   return in;
-}
-
-/// Writes a derived field as a FLUSI field file with its .xmf, and says so.
-void write_derived(const grid::Grid& g, const fft::Field& f, const std::string& path, const std::string& dataset,
-                   const io::FieldShape& from, const std::string& how) {
-  io::FieldAttributes a;
-  a.time = from.time;
-  a.viscosity = from.viscosity;
-  a.params = "; " + how;
-  io::write_field(g, f, path, dataset, a, io::Precision::double_);
-  const auto slash = path.find_last_of('/');
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const std::string xmf = path.substr(0, path.size() - (path.size() >= 3 && path.ends_with(".h5") ? 3 : 0)) + ".xmf";
-  io::write_snapshot_xmf(xmf, g.box(), {from.time, {{dataset, name, dataset}}}, 8, g.rank());
-  if (root()) std::printf("wrote %s (and %s)\n", path.c_str(), xmf.c_str());
 }
 
 /// A velocity command's input: its options (--out), the ux file, its grid and û.

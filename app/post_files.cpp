@@ -8,6 +8,7 @@
 
 #include "command_line.hpp"
 #include "io/ini_file.hpp"
+#include "io/xdmf.hpp"
 
 namespace wingbeat::app {
 
@@ -66,6 +67,20 @@ void read_velocity_hat(const grid::Grid& g, const fft::Transform& fft, const std
     io::read_field(g, component_file(ux, c), "", uhat[c]);
     fft.forward(uhat[c]);
   }
+}
+
+void write_derived(const grid::Grid& g, const fft::Field& f, const std::string& path, const std::string& dataset,
+                   const io::FieldShape& from, const std::string& how) {
+  io::FieldAttributes a;
+  a.time = from.time;
+  a.viscosity = from.viscosity;
+  a.params = "; " + how;
+  io::write_field(g, f, path, dataset, a, io::Precision::double_);
+  const auto slash = path.find_last_of('/');
+  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string xmf = path.substr(0, path.size() - (path.size() >= 3 && path.ends_with(".h5") ? 3 : 0)) + ".xmf";
+  io::write_snapshot_xmf(xmf, g.box(), {from.time, {{dataset, name, dataset}}}, 8, g.rank());
+  if (root()) std::printf("wrote %s (and %s)\n", path.c_str(), xmf.c_str());
 }
 
 int run_collective(const std::string& command, const char* usage, const std::function<int()>& body) {

@@ -43,6 +43,11 @@ grid::Box box_of_file(const io::FieldShape& s, const std::string& path);
 /// The three components of the velocity whose ux file is given, as a spectral field on g.
 void read_velocity_hat(const grid::Grid& g, const fft::Transform& fft, const std::string& ux, fft::VectorField& uhat);
 
+/// Writes a derived field as a double-precision FLUSI field file (time and viscosity of `from`,
+/// `how` in its params attribute) with a one-field .xmf beside it, and says so. Collective.
+void write_derived(const grid::Grid& g, const fft::Field& f, const std::string& path, const std::string& dataset,
+                   const io::FieldShape& from, const std::string& how);
+
 /// Runs a post command on every rank: InputError and std::invalid_argument become exit 2 with
 /// the message (and `usage` for the latter), any other failure aborts every rank with exit 1.
 int run_collective(const std::string& command, const char* usage, const std::function<int()>& body);

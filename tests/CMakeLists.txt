@@ -18,7 +18,7 @@ wingbeat_add_gtest(NAME test_inflow MPI SOURCES unit/test_inflow.cpp LIBS wingbe
 wingbeat_add_gtest(NAME test_insect SOURCES unit/test_insect.cpp LIBS wingbeat::insect)
 wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp unit/test_run_folder.cpp LIBS wingbeat::io)
 wingbeat_add_gtest(NAME test_post SOURCES unit/test_post.cpp LIBS wingbeat::post)
-wingbeat_add_gtest(NAME test_post_fields MPI SOURCES unit/test_post_fields.cpp LIBS wingbeat::post)
+wingbeat_add_gtest(NAME test_post_fields MPI SOURCES unit/test_post_fields.cpp unit/test_frame_resample.cpp LIBS wingbeat::post)
 wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wingbeat::io
                    SHARED_FILTER "FlusiFiles.*")
 
@@ -32,7 +32,7 @@ endif()
 set(WINGBEAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and h5py (Debian's)")
 foreach(ranks 1 2)
   foreach(script restart fields stop penalization free_fall free_symmetry four_bees inlet disk_full unwritable kill
-                 bad_checkpoint post_fields post_pressure)
+                 bad_checkpoint post_fields post_pressure body_frame)
     set(args $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE})
     if(NOT script STREQUAL "stop")
       list(APPEND args ${WINGBEAT_PYTHON})

@@ -7,13 +7,8 @@
 #   - the free bee: from a checkpoint written at a snapshot's step, equal to the run's p; from ux
 #     files it is refused (exit 2: the body's state is not in them).
 # Usage: post_pressure_test.sh WINGBEAT RANKS MPIEXEC PYTHON
-set -euo pipefail
-exe=$1 ranks=$2 mpiexec=$3 python=$4
-here=$(cd "$(dirname "$0")" && pwd)
+source "$(dirname "$0")/ranks_test_setup.sh" "$@"
 kinematics=$here/../../app/cases/bumblebee_kinematics.ini
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-mpi() { "$mpiexec" -np "$ranks" --oversubscribe "$exe" "$@"; }
 saving='s/^tsave=100;/tsave=0.01;\niSaveVelocity=1;\niSavePress=1;\nfield_precision=double;/'
 mkdir "$work/tg" "$work/tethered" "$work/free"
 sed -e 's/^nt=20;/nt=8;/' -e 's/^tsave=0.25;/tsave=0.2;\niSavePress=1;/' "$here/restart_case.ini" > "$work/tg/case.ini"
@@ -32,7 +27,7 @@ set +e
 (cd "$work/free" && mpi post pressure params_used.ini ux_000010.h5 > refused.log 2>&1)
 code=$?
 set -e
-[ "$code" -eq 2 ] && grep -q "a free-flying insect has a state the velocity files do not hold" "$work/free/refused.log" ||
+[ "$code" -eq 2 ] && grep -q "a free-flying insect has a state the field files do not hold" "$work/free/refused.log" ||
   { cat "$work/free/refused.log"; echo "FAIL: pressure of a free bee from ux files (exit $code)"; exit 1; }
 "$python" - "$work" <<'PY'
 import glob
