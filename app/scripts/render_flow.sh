@@ -5,9 +5,16 @@
 # e.g. the bee and its vortices, coloured by u_x, with the pressure on a slice:
 #   bash app/scripts/render_flow.sh bee.png --mask mask_000500.h5 --iso vorabs_000500.h5 --sigma 3 \
 #     --color ux_000500.h5 --slice p_000500.h5 --camera oblique
-# Exit 77 (and how to get ParaView) where pvbatch or xvfb-run is missing or ParaView cannot start.
+# With --state first, writes a ParaView state file for interactive use instead (flow_state.py):
+#   bash app/scripts/render_flow.sh --state bee.pvsm fields_000800.xmf --iso-value 20
+# Exit 77 (and how to get ParaView) where pvbatch or Xvfb is missing or ParaView cannot start.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+script=$here/render_flow.py
+if [ "${1:-}" = --state ]; then  # a ParaView state file instead of a picture: flow_state.py
+  script=$here/flow_state.py
+  shift
+fi
 if ! command -v pvbatch > /dev/null; then
   echo "render_flow: ParaView's pvbatch is not installed: bash ci/setup.sh render (Debian: paraview python3-paraview xvfb)"
   exit 77
@@ -32,18 +39,18 @@ log=$(mktemp)
 # The X server is stopped and waited for: one still shutting down deletes its socket files, which
 # can be those of the next server on the same display number ("bad X server connection").
 trap 'rm -f "$log"; [ -n "${xvfb:-}" ] && kill "$xvfb" 2> /dev/null && wait "$xvfb" 2> /dev/null; true' EXIT
-"${run[@]}" "$here/render_flow.py" "$@" > "$log" 2>&1
+"${run[@]}" "$script" "$@" > "$log" 2>&1
 code=$?
 if [ "$code" -gt 128 ]; then
   # A crash of ParaView itself: one more try, said so.
   echo "render_flow: ParaView crashed (exit $code); trying once more. Its last words:"
   grep -E 'FATL|ERR|rror' "$log" | head -n 5
-  "${run[@]}" "$here/render_flow.py" "$@" > "$log" 2>&1
+  "${run[@]}" "$script" "$@" > "$log" 2>&1
   code=$?
 fi
-grep -v -E '^\s*$|^\(|^Loguru|vtkXOpenGLRenderWindow|^ERR\||^Warning' "$log" | grep 'render_flow\|usage\|error' || true
+grep -v -E '^\s*$|^\(|^Loguru|vtkXOpenGLRenderWindow|^ERR\||^Warning' "$log" | grep 'render_flow\|flow_state\|usage\|error' || true
 if [ "$code" -ne 0 ]; then
-  if grep -q -E 'render_flow: |usage:' "$log"; then exit 2; fi  # the script's own message: bad input
+  if grep -q -E 'render_flow: |flow_state: |usage:' "$log"; then exit 2; fi  # the script's own message: bad input
   cat "$log"
   echo "render_flow: ParaView could not render (exit $code): see above"
   exit 77

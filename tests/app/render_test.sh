@@ -2,7 +2,8 @@
 # app/scripts/render_flow.sh on the fields of a short tethered-bee run (48 × 32 × 32, 10 steps):
 # the picture of the mask, an |omega| isosurface at 2 sigma coloured by u_x and a pressure slice
 # is a PNG of the asked size that is not blank (the variance of its pixels), for each camera
-# preset; a missing field file is exit 2 naming it. Exit 77 (skipped) where ParaView is not
+# preset; the ParaView state file written from the run's XDMF snapshot loads afresh and draws
+# a picture that is not blank; a missing field file is exit 2 naming it. Exit 77 (skipped) where ParaView is not
 # installed or cannot start (bash ci/setup.sh render installs it).
 # Usage: render_test.sh WINGBEAT MPIEXEC PYTHON
 set -euo pipefail
@@ -39,6 +40,15 @@ for path in sys.argv[1:]:
     assert variance > 1e-3, f"{path} looks blank: pixel variance {variance:.2e}"
     print(f"{path}: 480 x 320, pixel variance {variance:.3e}")
 PY
+# The state file for interactive use: written from the run's XDMF snapshot, loaded afresh and drawn.
+bash "$render" --state bee.pvsm "fields_$n.xmf" --iso-value 1 --render bee_state.png > state.log ||
+  { cat state.log; echo "FAIL: the state file"; exit 1; }
+grep -q "loaded bee.pvsm again" state.log && grep -q "type=\"XdmfReader\"" bee.pvsm && grep -q "fields_$n.xmf" bee.pvsm || { cat state.log; echo "FAIL: state"; exit 1; }
+"$python" -c "
+import matplotlib.image as image
+v = float(image.imread('bee_state.png')[..., :3].var())
+assert v > 1e-3, f'the state renders blank: pixel variance {v:.2e}'
+print(f'bee.pvsm loads and renders: pixel variance {v:.3e}')"
 set +e
 bash "$render" nothing.png --mask missing_000000.h5 > missing.log 2>&1
 code=$?
