@@ -14,6 +14,7 @@
 #include "io/schema.hpp"
 #include "command_line.hpp"
 #include "post.hpp"
+#include "post_campaign.hpp"
 #include "post_fields.hpp"
 #include "post_run.hpp"
 #include "post_turbulence.hpp"
@@ -31,6 +32,7 @@ const char* kUsage =
     "       wingbeat post hit-plan | turbulence | upsample ...   the turbulence chain (docs/usage.md)\n"
     "       wingbeat post pressure PARAMS.ini UX.h5 | --checkpoint FILE   p with the run's right-hand side\n"
     "       wingbeat post to-body-frame PARAMS.ini FIELD.h5 [--checkpoint FILE]   a field in the body frame\n"
+    "       wingbeat post campaign-stats DIR [--beats FIRST LAST]   ensemble statistics (docs/campaigns.md)\n"
     "       wingbeat post vorticity | vorabs | q-criterion | divergence | stats | difference | time-average |\n"
     "                     spectrum | keyvalues | compare-keys | compare-timeseries ...   fields (docs/usage.md)\n"
     "       wingbeat --help | --version\n"
@@ -69,8 +71,9 @@ int main(int argc, char** argv) {
     if (wingbeat::app::is_turbulence_post(post_args)) return wingbeat::app::post_turbulence(post_args);
     if (wingbeat::app::is_field_post(post_args)) return wingbeat::app::post_fields(post_args);
     if (wingbeat::app::is_run_post(post_args)) return wingbeat::app::post_run(post_args);
+    const bool campaign = !post_args.empty() && post_args[0] == "campaign-stats";
     int code = 0;
-    if (root()) code = wingbeat::app::post(post_args);
+    if (root()) code = campaign ? wingbeat::app::post_campaign(post_args) : wingbeat::app::post(post_args);
     MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
     return code;
   }

@@ -4,7 +4,7 @@
 // parses and prints.
 #include "post.hpp"
 
-#include "command_line.hpp"
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -13,6 +13,7 @@
 #include "io/time_series.hpp"
 #include "insect/bee_units.hpp"
 #include "post/cycle_average.hpp"
+#include "post/ensemble.hpp"
 
 namespace wingbeat::app {
 
@@ -108,10 +109,8 @@ int post(const std::vector<std::string>& args) {
       std::vector<double> row{static_cast<double>(c.cycle), c.t_begin, c.t_end};
       row.insert(row.end(), c.means.begin(), c.means.end());
       if (forces) {
-        const auto& m = c.means;  // m[k] is column k + 1: F 0-2, F_unst 3-5, M 6-8, M_unst 9-11, P 12, P_in 13
-        const double norm[8] = {(m[0] + m[3]) / mg, (m[1] + m[4]) / mg, (m[2] + m[5]) / mg, (m[6] + m[9]) / mg,
-                                (m[7] + m[10]) / mg, (m[8] + m[11]) / mg, m[12] * wkg, m[13] * wkg};
-        row.insert(row.end(), norm, norm + 8);
+        const std::array<double, 8> norm = post::normalized_loads(c.means, bee);
+        row.insert(row.end(), norm.begin(), norm.end());
         std::printf("%6d %8.3f %8.3f %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %12.2f %12.2f\n", c.cycle, c.t_begin, c.t_end,
                     norm[0], norm[1], norm[2], norm[3], norm[4], norm[5], norm[6], norm[7]);
       } else {

@@ -54,5 +54,6 @@ target_link_libraries(wingbeat_all INTERFACE wingbeat::io)
 # Post-processing of the run outputs: cycle averages, derived fields (vorticity, Q, ...), FLUSI's
 # key values and series comparison.
 wingbeat_layer(post SOURCES post/cycle_average.cpp post/derived_fields.cpp post/flusi_checks.cpp post/frame_resample.cpp
+               post/ensemble.cpp
                DEPS wingbeat::insect)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::post)

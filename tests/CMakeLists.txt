@@ -60,6 +60,9 @@ add_test(NAME app_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/render_tes
          ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON})
 set_tests_properties(app_render PROPERTIES LABELS "app" SKIP_RETURN_CODE 77
   ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1" TIMEOUT 300)
+add_test(NAME app_campaign_stats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/campaign_stats_test.sh
+         $<TARGET_FILE:wingbeat> ${WINGBEAT_PYTHON})
+set_tests_properties(app_campaign_stats PROPERTIES LABELS "app")
 add_test(NAME app_post COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/post_test.sh $<TARGET_FILE:wingbeat>)
 set_tests_properties(app_post PROPERTIES LABELS "app")
 add_test(NAME app_docs_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/docs_schema_test.sh

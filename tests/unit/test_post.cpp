@@ -9,6 +9,7 @@
 #include <string>
 
 #include "post/cycle_average.hpp"
+#include "post/ensemble.hpp"
 
 using namespace wingbeat::post;
 
@@ -97,4 +98,46 @@ TEST(CycleMeans, HugeOrNonFiniteTimesAreClearErrorsNotLoops) {
     out << "% time a\n0 1\nnan 2\n";
   }
   EXPECT_THROW(read_time_series(path), std::runtime_error);
+}
+
+TEST(Ensemble, BoxStatisticsAsNumpyAndThePaperDrawThem) {
+  // numpy: percentile(v, [25, 50, 75]) = 3.25, 5.5, 7.75; mean 14.5; std(ddof=1) 30.15239072887367.
+  const BoxStatistics s = box_statistics({9, 1, 100, 3, 2, 8, 4, 7, 6, 5});
+  EXPECT_EQ(s.n, 10u);
+  EXPECT_DOUBLE_EQ(s.q1, 3.25);
+  EXPECT_DOUBLE_EQ(s.median, 5.5);
+  EXPECT_DOUBLE_EQ(s.q3, 7.75);
+  EXPECT_DOUBLE_EQ(s.mean, 14.5);
+  EXPECT_NEAR(s.std, 30.152390728873666, 1e-12);
+  EXPECT_NEAR(s.cv, 30.152390728873666 / 14.5, 1e-12);
+  // Whiskers at the extreme samples within 1.5 IQR of the quartiles ([−3.5, 14.5]); 100 beyond.
+  EXPECT_DOUBLE_EQ(s.whisker_low, 1.0);
+  EXPECT_DOUBLE_EQ(s.whisker_high, 9.0);
+  ASSERT_EQ(s.outliers.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.outliers[0], 100.0);
+  // Three samples, one negative: quartiles between order statistics.
+  const BoxStatistics t = box_statistics({0.5, -0.25, 2.0});
+  EXPECT_DOUBLE_EQ(t.q1, 0.125);
+  EXPECT_DOUBLE_EQ(t.q3, 1.25);
+  EXPECT_NEAR(t.std, 1.14564392373896, 1e-13);
+  EXPECT_TRUE(t.outliers.empty());
+  const BoxStatistics one = box_statistics({4.0});
+  EXPECT_EQ(one.std, 0.0);
+  EXPECT_EQ(one.whisker_low, 4.0);
+  EXPECT_EQ(one.whisker_high, 4.0);
+  EXPECT_THROW(box_statistics({}), std::invalid_argument);
+  EXPECT_THROW(box_statistics({1.0, std::nan("")}), std::invalid_argument);
+}
+
+TEST(Ensemble, NormalizedLoadsAddTheUnsteadyCorrectionsAndUseTheBeesUnits) {
+  const Bumblebee bee;
+  std::vector<double> m(14, 0.0);
+  m[2] = 0.75 * bee.weight(), m[5] = 0.25 * bee.weight();  // Fz + Fz_unst = mg
+  m[6] = 2 * bee.weight();                                  // Mx = 2 mgR
+  m[12] = 1.0;                                              // P_aero = 1 ρR⁵f³
+  const auto q = normalized_loads(m, bee);
+  EXPECT_DOUBLE_EQ(q[2], 1.0);
+  EXPECT_DOUBLE_EQ(q[3], 2.0);
+  EXPECT_DOUBLE_EQ(q[6], bee.watts_per_kg());
+  EXPECT_THROW(normalized_loads(std::vector<double>(13, 0.0), bee), std::invalid_argument);
 }

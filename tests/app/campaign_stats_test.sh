@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# `wingbeat post campaign-stats` on a made-up campaign folder: a laminar run and three states
+# (two of series A, one of series B), three realizations each, forces.t of 7 beats in FLUSI's 15
+# columns with Fz = mg (c + 0.02 t + sin 2πt), so that beat k's mean is c + 0.02 (k − ½) exactly
+# (the trapezoidal rule integrates the line exactly and the sine to round-off). Checks: every
+# beat's Fz/mg in beats.csv; every state's box statistics in states.csv equal numpy's (percentiles
+# by linear interpolation, sample σ) on those beats, with the one planted beat (+2 mg) as the
+# outlier; a run cut short is left out and reported; plot_campaign.py draws both series; a bad
+# state.ini is exit 2 naming the file and key.
+# Usage: campaign_stats_test.sh WINGBEAT PYTHON
+set -euo pipefail
+exe=$1 python=$2
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+forces() {  # forces C BEATS [BUMP_BEAT] > forces.t: BUMP_BEAT's mean raised by 2 mg (a smooth bump)
+  awk -v c="$1" -v beats="$2" -v bump="${3:-0}" 'BEGIN {
+    mg = 175e-6 * 9.81 / (1.225 * 0.0132^4 * 152^2); pi = 3.141592653589793
+    printf "%% time Fx Fy Fz Fx_unst Fy_unst Fz_unst Mx My Mz Mx_unst My_unst Mz_unst Aero_Power Inert_power\n"
+    for (i = 0; i <= 100 * beats; i++) { t = i / 100
+      extra = (bump > 0 && t >= bump - 1 && t <= bump) ? 2 * (1 - cos(2 * pi * t)) : 0
+      printf "%.8e %.15e 0 %.15e 0 0 0 0 0 0 0 0 0 %.15e 0\n", t, -0.5 * mg, mg * (c + 0.02 * t + sin(2 * pi * t) + extra), 13 + 0.1 * c }
+  }'
+}
+c=$work/campaign
+mkdir -p "$c/laminar"
+forces 0.9 7 > "$c/laminar/forces.t"
+state() {  # state NAME SERIES I LAMBDA C1 C2 C3 [BUMP_BEAT of the third]
+  mkdir -p "$c/$1"
+  printf '[State]\nseries=%s;\nintensity=%s;\nintegral_scale=%s;\n' "$2" "$3" "$4" > "$c/$1/state.ini"
+  mkdir -p "$c/$1/r01" "$c/$1/r02" "$c/$1/r03"
+  forces "$5" 7 > "$c/$1/r01/forces.t"
+  forces "$6" 7 > "$c/$1/r02/forces.t"
+  forces "$7" 7 "${8:-0}" > "$c/$1/r03/forces.t"
+}
+state A_I016 A 0.16 0.77 1.0 1.05 1.1
+state A_I033 A 0.33 0.77 1.0 1.05 1.1 4  # beat 4 of r03: +2 mg, the outlier
+state B_L032 B 0.33 0.32 0.95 1.0 1.02
+mkdir -p "$c/A_I033/r04" && forces 1.0 4 > "$c/A_I033/r04/forces.t"  # cut short: 4 beats
+"$exe" post campaign-stats "$c" > "$work/log"
+grep -q "r04: beat 5 is not complete" "$work/log" && grep -q "1 run(s) left out" "$work/log" ||
+  { cat "$work/log"; echo "FAIL: the run cut short"; exit 1; }
+"$python" - "$c/stats" <<'PY'
+import csv
+import sys
+import numpy as np
+out = sys.argv[1]
+beats = list(csv.DictReader(open(f"{out}/beats.csv")))
+c = {"laminar": [0.9], "A_I016": [1.0, 1.05, 1.1], "A_I033": [1.0, 1.05, 1.1], "B_L032": [0.95, 1.0, 1.02]}
+for row in beats:
+    r = 0 if row["state"] == "laminar" else int(row["realization"][1:]) - 1
+    k = int(row["beat"])
+    expected = c[row["state"]][r] + 0.02 * (k - 0.5) + (2 if (row["state"], r, k) == ("A_I033", 2, 4) else 0)
+    assert abs(float(row["Fz/mg"]) - expected) < 1e-9, (row, expected)
+assert sorted({int(r["beat"]) for r in beats}) == [3, 4, 5, 6]
+states = list(csv.DictReader(open(f"{out}/states.csv")))
+checked = 0
+for s in states:
+    v = np.array([float(r[s["quantity"]]) for r in beats if r["state"] == s["state"]])
+    q1, med, q3 = np.percentile(v, [25, 50, 75])
+    inside = v[(v >= q1 - 1.5 * (q3 - q1)) & (v <= q3 + 1.5 * (q3 - q1))]
+    outliers = sorted(v[(v < q1 - 1.5 * (q3 - q1)) | (v > q3 + 1.5 * (q3 - q1))])
+    mine = [float(x) for x in s["outliers"].split(";") if x]
+    for name, value in [("median", med), ("q1", q1), ("q3", q3), ("mean", v.mean()),
+                        ("std", v.std(ddof=1) if len(v) > 1 else 0.0), ("whisker_low", inside.min()),
+                        ("whisker_high", inside.max())]:
+        assert abs(float(s[name]) - value) <= 1e-8 * max(1.0, abs(value)), (s["state"], s["quantity"], name, s[name], value)
+    assert int(s["N"]) == len(v) and np.allclose(mine, outliers, rtol=1e-5), (s, outliers)
+    checked += 1
+planted = [s for s in states if s["state"] == "A_I033" and s["quantity"] == "Fz/mg"][0]
+assert planted["outliers"] and abs(float(planted["outliers"]) - (1.1 + 0.07 + 2)) < 1e-5, planted  # r03's beat 4
+print(f"campaign-stats: {len(beats)} beats and {checked} state statistics as numpy; "
+      f"A_I033 Fz: median {float(planted['median']):.4f}, the planted outlier {planted['outliers']}")
+PY
+"$python" "$here/../../app/scripts/plot_campaign.py" "$c/stats" > /dev/null
+[ -s "$c/stats/campaign_A.png" ] && [ -s "$c/stats/campaign_B.png" ] && [ -s "$c/stats/states.md" ] ||
+  { ls "$c/stats"; echo "FAIL: figures or Markdown table missing"; exit 1; }
+sed -i 's/^intensity=0.16;/intensity=abc;/' "$c/A_I016/state.ini"
+set +e
+"$exe" post campaign-stats "$c" > "$work/bad.log" 2>&1
+code=$?
+set -e
+[ "$code" -eq 2 ] && grep -q "A_I016/state.ini:3: \[State\] intensity = 'abc'" "$work/bad.log" ||
+  { cat "$work/bad.log"; echo "FAIL: a bad state.ini (exit $code)"; exit 1; }
+echo "campaign-stats test passed"
