@@ -7,7 +7,7 @@
 # (label regression: the same insect, free-flight and penalization code as the app tests, at
 # FLUSI's sizes, 130 s more) and the kill test (SIGKILLs at timed moments: what it proves is the
 # restart logic, which the other app tests exercise under the sanitizers) and the unwritable-
-# folder test (3500-step runs, 97 s under the sanitizers; the folder claim it tests runs at the
+# folder test (1405-step runs, about 40 s under the sanitizers; the folder claim it tests runs at the
 # start of every app test here). The coverage build runs them all. Measured in a fresh clone, 2026-12-15: ci/test.sh 973 s, this step 563 s
 # (build 321, tests 238, threaded unit tests 4), ci/fuzz.sh 215 s.
 # Leak checking is off: every MPI program reports ~117 kB "leaked" at exit by Open MPI's plugins,

@@ -2,15 +2,15 @@
 # Output folders that cannot be written or are already in use (issue: reliability), at RANKS ranks:
 #   1. a folder the run may not write: exit 1 at start-up, the folder named with the system's
 #      reason, nothing written;
-#   2. a folder that becomes read-only after the first checkpoint (step 50): the run stops at its
-#      next file (checkpoint_1.h5.tmp at step 100) with exit != 0 and a message naming it, the
+#   2. a folder that becomes read-only after the first checkpoint (step 200): the run stops at its
+#      next file (checkpoint_1.h5.tmp at step 400) with exit != 0 and a message naming it, the
 #      checkpoint stays whole, and once the folder is writable again `--restart auto` ends bit for
 #      bit where an uninterrupted run ends;
 #   3. a second run started in the folder of a running one: exit 1 naming the folder, nothing
 #      touched (the first run's outputs equal the uninterrupted run's).
 # Permissions do not bind root, so as root cases 1 and 2 run the program as user nobody
 # (setpriv); the test skips them, saying so, where that is not possible.
-# The case: the Taylor–Green run of the restart test at CFL 0.02 (about 3500 steps, a few seconds),
+# The case: the Taylor–Green run of the restart test at CFL 0.05 (1405 steps, 1.5 to 4 seconds),
 # so that the first run of case 3 is still running when the second starts.
 # Usage: unwritable_test.sh WINGBEAT RANKS MPIEXEC PYTHON
 set -euo pipefail
@@ -22,7 +22,7 @@ chmod 755 "$work"
 run() { "$mpiexec" -np "$ranks" --oversubscribe "$exe" run "$@"; }
 make_case() {
   mkdir -p "$1"
-  sed -e 's/^it_checkpoint=0;/it_checkpoint=50;/' -e 's/^nt=20;/nt=100000;/' -e 's/^tsave=0.25;/tsave=1000;/' -e 's/^CFL=0.3;/CFL=0.02;/' \
+  sed -e 's/^it_checkpoint=0;/it_checkpoint=200;/' -e 's/^nt=20;/nt=100000;/' -e 's/^tsave=0.25;/tsave=1000;/' -e 's/^CFL=0.3;/CFL=0.05;/' \
     "$here/restart_case.ini" > "$1/case.ini"
 }
 final() { ls -t "$1"/checkpoint_?.h5 | head -n 1; }
@@ -68,8 +68,8 @@ if [ "${unprivileged[0]:-}" != skip ]; then
   [ "$code" -ne 0 ] && grep -q "checkpoint_1.h5.tmp.*Permission denied" "$work/log2" ||
     { echo "FAIL 2: exit $code"; cat "$work/log2"; exit 1; }
   (cd "$work/becomes_closed" && run case.ini --restart auto > log_resume)
-  grep -q "restarting from checkpoint_0.h5 at step 50" "$work/becomes_closed/log_resume" ||
-    { echo "FAIL 2: not resumed from checkpoint_0.h5 at step 50"; cat "$work/becomes_closed/log_resume"; exit 1; }
+  grep -q "restarting from checkpoint_0.h5 at step 200" "$work/becomes_closed/log_resume" ||
+    { echo "FAIL 2: not resumed from checkpoint_0.h5 at step 200"; cat "$work/becomes_closed/log_resume"; exit 1; }
   "$python" "$here/compare_runs.py" "$(final "$work/reference")" "$(final "$work/becomes_closed")" \
     "$work/reference" "$work/becomes_closed"
   echo "case 2: a folder closed mid-run: stopped at checkpoint_1.h5.tmp, resumed bit for bit"
