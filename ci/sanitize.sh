@@ -8,7 +8,8 @@
 # FLUSI's sizes, 130 s more) and the kill test (SIGKILLs at timed moments: what it proves is the
 # restart logic, which the other app tests exercise under the sanitizers) and the unwritable-
 # folder test (1405-step runs, about 40 s under the sanitizers; the folder claim it tests runs at the
-# start of every app test here). The coverage build runs them all. Measured in a fresh clone, 2026-12-15: ci/test.sh 973 s, this step 563 s
+# start of every app test here) and the render test (ParaView's time, not ours). The coverage
+# build runs them all. Measured in a fresh clone, 2026-12-15: ci/test.sh 973 s, this step 563 s
 # (build 321, tests 238, threaded unit tests 4), ci/fuzz.sh 215 s.
 # Leak checking is off: every MPI program reports ~117 kB "leaked" at exit by Open MPI's plugins,
 # FFTW's planner and the sanitizer runtimes themselves, mostly without usable stacks (unloaded
@@ -34,7 +35,7 @@ built=$SECONDS
 # halt_on_error/-fno-sanitize-recover: a report ends the process with an error, so the test fails.
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir "$build" -LE 'slow|verification|regression' -E '^app_.*_np1$|^app_kill_|^app_unwritable_' -j "$jobs" --output-on-failure --timeout 1200
+ctest --test-dir "$build" -LE 'slow|verification|regression' -E '^app_.*_np1$|^app_kill_|^app_unwritable_|^app_render$' -j "$jobs" --output-on-failure --timeout 1200
 tested=$SECONDS
 # The threaded paths (OpenMP spectral loops, point loops, reductions) under the sanitizers: the
 # unit tests of the layers that have them, 2 threads, 1 rank (ctest pins OMP_NUM_THREADS=1).
