@@ -7,11 +7,11 @@
 # (label regression: the same insect, free-flight and penalization code as the app tests, at
 # FLUSI's sizes, 130 s more) and the kill test (SIGKILLs at timed moments: what it proves is the
 # restart logic, which the other app tests exercise under the sanitizers) and the unwritable-
-# folder test (1405-step runs, about 40 s under the sanitizers; the folder claim it tests runs at the
-# start of every app test here), the render test (ParaView's time, not ours) and the bad-input
+# folder test (1405-step runs, about 40 s under the sanitizers; the folder claim it tests runs at
+# the start of every app test here), the render test (ParaView's time, not ours) and the bad-input
 # corpus (the parameter reader it exercises is fuzzed under these sanitizers by ci/fuzz.sh). The
-# coverage build runs them all. Measured in a fresh clone, 2026-12-15: ci/test.sh 973 s, this step 563 s
-# (build 321, tests 238, threaded unit tests 4), ci/fuzz.sh 215 s.
+# coverage build runs them all. Measured in a fresh clone, 2026-12-15: ci/test.sh 1123 s, this step
+# 615 s (build 346, tests 265, threaded unit tests 4), ci/fuzz.sh 190 s.
 # Leak checking is off: every MPI program reports ~117 kB "leaked" at exit by Open MPI's plugins,
 # FFTW's planner and the sanitizer runtimes themselves, mostly without usable stacks (unloaded
 # modules), so they cannot be told apart from ours by suppressions. Out-of-bounds accesses,
