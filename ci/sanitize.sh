@@ -18,14 +18,7 @@
 # use-after-free, double frees and undefined behaviour are all on and fatal.
 # ThreadSanitizer is ci/tsan.sh, run by hand (its own clang build would take .ci/run past 35 min).
 # Prints the time of its build and test stages at the end.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-root=$(pwd)
-shared=${WINGBEAT_SHARED_DIR:-$root/../shared}
-jobs=$(nproc)
-start=$SECONDS
-
-bash ci/setup.sh
+source "$(dirname "$0")/sanitizer_common.sh"
 build=build/asan
 # Warnings are errors in the coverage build already; under the sanitizers GCC 12 warns falsely
 # inside <regex> (maybe-uninitialized), so they stay warnings here.
@@ -42,7 +35,7 @@ ctest --test-dir "$build" -LE 'slow|verification|regression' -E '^app_.*_np1$|^a
 tested=$SECONDS
 # The threaded paths (OpenMP spectral loops, point loops, reductions) under the sanitizers: the
 # unit tests of the layers that have them, 2 threads, 1 rank (ctest pins OMP_NUM_THREADS=1).
-for t in test_grid_fft test_operators test_solver test_penalization test_turbulence test_inflow; do
+for t in "${threaded_tests[@]}"; do
   OMP_NUM_THREADS=2 "$build/tests/$t" --gtest_brief=1 > "$build/$t.omp2.log" 2>&1 ||
     { cat "$build/$t.omp2.log"; echo "sanitize: $t failed with OMP_NUM_THREADS=2"; exit 1; }
   echo "sanitize: $t passed with OMP_NUM_THREADS=2"

@@ -5,13 +5,7 @@
 # A canary race must be reported first; then the unit tests of the six threaded layers and a
 # whole 20-step run of the free bee with the sponge at 1 rank x 2 threads and 2 ranks x 2
 # threads, any report fatal. Prints its build and run times.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-root=$(pwd)
-shared=${WINGBEAT_SHARED_DIR:-$root/../shared}
-jobs=$(nproc)
-start=$SECONDS
-bash ci/setup.sh
+source "$(dirname "$0")/sanitizer_common.sh"
 
 # --- ThreadSanitizer: the same threaded unit tests and the whole app step, 2 threads ------------
 # clang with LLVM's OpenMP runtime (libomp), whose Archer tool (OMP_TOOL_LIBRARIES) tells
@@ -21,8 +15,7 @@ bash ci/setup.sh
 # accesses out of the reports, while races between our threads are still found (the canary).
 tsan=build/tsan
 cmake --preset tsan -DWINGBEAT_SHARED_DIR="$shared" >/dev/null
-tsan_tests=(test_grid_fft test_operators test_solver test_penalization test_turbulence test_inflow)
-cmake --build "$tsan" -j "$jobs" --target tsan_canary wingbeat "${tsan_tests[@]}"
+cmake --build "$tsan" -j "$jobs" --target tsan_canary wingbeat "${threaded_tests[@]}"
 tsan_built=$SECONDS
 export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so
 export TSAN_OPTIONS="halt_on_error=1:ignore_noninstrumented_modules=1:second_deadlock_stack=1"
@@ -31,7 +24,7 @@ if OMP_NUM_THREADS=2 "$tsan/tests/tsan_canary" > "$tsan/canary.log" 2>&1 ||
   cat "$tsan/canary.log"; echo "tsan: ThreadSanitizer missed the canary's race: it does not see the threads"; exit 1
 fi
 echo "tsan: ThreadSanitizer reports the canary's deliberate race"
-for t in "${tsan_tests[@]}"; do
+for t in "${threaded_tests[@]}"; do
   OMP_NUM_THREADS=2 "$tsan/tests/$t" --gtest_brief=1 > "$tsan/$t.log" 2>&1 ||
     { cat "$tsan/$t.log"; echo "tsan: $t fails under ThreadSanitizer (2 threads)"; exit 1; }
   echo "tsan: $t clean under ThreadSanitizer (2 threads)"
