@@ -12,6 +12,7 @@
 #include "io/ini_file.hpp"
 #include "io/run_folder.hpp"
 #include "io/schema.hpp"
+#include "campaign_task.hpp"
 #include "command_line.hpp"
 #include "post.hpp"
 #include "post_campaign.hpp"
@@ -28,6 +29,7 @@ const char* kUsage =
     "       wingbeat schema                          the parameter table (Markdown)\n"
     "       wingbeat post cycle-average FILE.t [--period T] [--t0 T] [--out OUT.t]\n"
     "                                                per-wing-beat means of forces.t, normalized\n"
+    "       wingbeat campaign CAMPAIGN.ini [--dry-run]   ensembles: precursors, realizations, statistics\n"
     "       wingbeat post bee-units [--rho KG_M3]    the bee's mass, inertia, gravity as FLUSI keys\n"
     "       wingbeat post hit-plan | turbulence | upsample ...   the turbulence chain (docs/usage.md)\n"
     "       wingbeat post pressure PARAMS.ini UX.h5 | --checkpoint FILE   p with the run's right-hand side\n"
@@ -51,6 +53,9 @@ int main(int argc, char** argv) {
   // Past a file-size limit (ulimit -f, a quota-like limit) a write then fails with EFBIG, which
   // the I/O code reports with the file's name, instead of SIGXFSZ killing the run without a word.
   std::signal(SIGXFSZ, SIG_IGN);
+  // A campaign starts runs with mpirun; it must not be an MPI process itself (a singleton's
+  // environment would leak into its children's mpirun).
+  if (argc >= 2 && std::string(argv[1]) == "campaign") return wingbeat::app::campaign_command(argc, argv);
   wingbeat::fft::Runtime runtime(&argc, &argv);
   if (argc < 2) return usage_error("no command given");
   const std::string command = argv[1];

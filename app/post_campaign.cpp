@@ -14,6 +14,7 @@
 #include "io/ini_file.hpp"
 #include "post/cycle_average.hpp"
 #include "post/ensemble.hpp"
+#include "post_campaign_free.hpp"
 
 namespace wingbeat::app {
 
@@ -22,11 +23,13 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: wingbeat post campaign-stats DIR [--beats FIRST LAST] [--period T] [--out OUT_DIR]\n"
+    "usage: wingbeat post campaign-stats DIR [--beats FIRST LAST] [--last-cycles FIRST LAST] [--period T] [--out OUT_DIR]\n"
     "  DIR/laminar/forces.t (the reference) and DIR/STATE/state.ini + DIR/STATE/RUN/forces.t (one folder per\n"
     "  state, one per realization; docs/campaigns.md). Per realization and beat FIRST..LAST (default 3 6, the\n"
     "  paper's) the cycle means of Fx Fy Fz (mg), Mx My Mz (mgR), P_aero (W/kg); per state their box-plot\n"
-    "  statistics. Writes OUT_DIR (default DIR/stats): beats.csv, states.csv, states.md.\n";
+    "  statistics. Writes OUT_DIR (default DIR/stats): beats.csv, states.csv, states.md. Free flight (runs with a\n"
+    "  body.t): |Omega_b|(t) ensemble mean +- std, the means over beats --last-cycles (default 7 8) per component,\n"
+    "  |u_b|/u_inf and the body angles at the end: free_flight_*.csv, free_flight.md.\n";
 
 struct State {
   std::string name, series;  ///< folder name; A (intensity series), B (integral-scale series) or -
@@ -113,12 +116,15 @@ void write_tables(const std::vector<State>& states, const fs::path& out, int fir
 
 int campaign_stats(const std::vector<std::string>& args) {
   std::string dir, out;
-  int first = 3, last = 6;
+  int first = 3, last = 6, last_first = 7, last_last = 8;
   double period = 1.0;
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--beats" && i + 2 < args.size()) {
       first = static_cast<int>(number(a, args[i + 1])), last = static_cast<int>(number(a, args[i + 2]));
+      i += 2;
+    } else if (a == "--last-cycles" && i + 2 < args.size()) {
+      last_first = static_cast<int>(number(a, args[i + 1])), last_last = static_cast<int>(number(a, args[i + 2]));
       i += 2;
     } else if (a == "--period" && i + 1 < args.size()) {
       period = number(a, args[++i]);
@@ -132,6 +138,8 @@ int campaign_stats(const std::vector<std::string>& args) {
   }
   if (dir.empty()) throw std::invalid_argument("no campaign folder given");
   if (first < 1 || last < first) throw std::invalid_argument("--beats FIRST LAST: allowed 1 <= FIRST <= LAST");
+  if (last_first < 1 || last_last < last_first)
+    throw std::invalid_argument("--last-cycles FIRST LAST: allowed 1 <= FIRST <= LAST");
   if (!(period > 0)) throw std::invalid_argument("--period: allowed > 0");
   if (!fs::is_directory(dir)) throw io::InputError(dir + ": not a folder");
   if (out.empty()) out = (fs::path(dir) / "stats").string();
@@ -142,6 +150,7 @@ int campaign_stats(const std::vector<std::string>& args) {
   std::sort(folders.begin(), folders.end());
   if (folders.empty()) throw io::InputError(dir + ": no state folder (a folder with a state.ini; docs/campaigns.md)");
   std::vector<State> states;
+  std::vector<CampaignGroup> groups{{"laminar", "-", 0.0, 0.0, {fs::path(dir) / "laminar"}}};
   int failed = 0;
   State laminar;
   laminar.name = "laminar", laminar.series = "-";
@@ -161,8 +170,9 @@ int campaign_stats(const std::vector<std::string>& args) {
     s.integral = state_number(ini, "integral_scale", ini_path);
     std::vector<fs::path> runs;
     for (const auto& e : fs::directory_iterator(folder))
-      if (e.is_directory()) runs.push_back(e.path());
+      if (e.is_directory() && e.path().filename() != "precursor") runs.push_back(e.path());  // the campaign's HIT run
     std::sort(runs.begin(), runs.end());
+    groups.push_back({s.name, s.series, s.intensity, s.integral, runs});
     for (const fs::path& run : runs) {
       const std::string problem = read_beats(run, first, last, period, s);
       if (!problem.empty()) {
@@ -175,6 +185,7 @@ int campaign_stats(const std::vector<std::string>& args) {
     states.push_back(std::move(s));
   }
   write_tables(states, out, first, last);
+  free_flight_tables(groups, last_first, last_last, period, out);
   std::printf("wrote %s/beats.csv, states.csv, states.md (beats %d-%d)%s\n", out.c_str(), first, last,
               failed ? (", " + std::to_string(failed) + " run(s) left out").c_str() : "");
   std::printf("plot: /usr/bin/python3 app/scripts/plot_campaign.py %s\n", out.c_str());

@@ -9,7 +9,10 @@
 # restart logic, which the other app tests exercise under the sanitizers) and the unwritable-
 # folder test (1405-step runs, about 40 s under the sanitizers; the folder claim it tests runs at
 # the start of every app test here), the render test (ParaView's time, not ours) and the bad-input
-# corpus (the parameter reader it exercises is fuzzed under these sanitizers by ci/fuzz.sh). The
+# corpus (the parameter reader it exercises is fuzzed under these sanitizers by ci/fuzz.sh) and
+# the campaign tests app_campaign and app_campaign_slurm (22 runs of the solver, 157 s under the
+# sanitizers; by hand, 2026-12-15, app_campaign passed here with zero reports; the campaign's
+# file reading, planning and statistics run here in test_campaign and app_campaign_stats). The
 # coverage build runs them all. Measured in a fresh clone, 2026-12-15: ci/test.sh 1123 s, this step
 # 615 s (build 346, tests 265, threaded unit tests 4), ci/fuzz.sh 190 s.
 # Leak checking is off: every MPI program reports ~117 kB "leaked" at exit by Open MPI's plugins,
@@ -31,7 +34,7 @@ built=$SECONDS
 # halt_on_error/-fno-sanitize-recover: a report ends the process with an error, so the test fails.
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir "$build" -LE 'slow|verification|regression' -E '^app_.*_np1$|^app_kill_|^app_unwritable_|^app_render$|^app_bad_inputs$' -j "$jobs" --output-on-failure --timeout 1200
+ctest --test-dir "$build" -LE 'slow|verification|regression' -E '^app_.*_np1$|^app_kill_|^app_unwritable_|^app_render$|^app_bad_inputs$|^app_campaign$|^app_campaign_slurm$' -j "$jobs" --output-on-failure --timeout 1200
 tested=$SECONDS
 # The threaded paths (OpenMP spectral loops, point loops, reductions) under the sanitizers: the
 # unit tests of the layers that have them, 2 threads, 1 rank (ctest pins OMP_NUM_THREADS=1).

@@ -4,6 +4,9 @@
 #   bash ci/setup.sh           what builds, runs and tests Wingbeat
 #   bash ci/setup.sh render    also ParaView and a virtual X server, for the rendered flow
 #                              pictures (app/scripts/render_flow.sh; 140 MB, about 800 MB installed)
+#   bash ci/setup.sh slurm     also Slurm and munge, for the campaign's Slurm launcher and its test
+#                              (tests/app/campaign_slurm_test.sh starts a one-node cluster)
+# (several extras at once: bash ci/setup.sh render slurm)
 set -euo pipefail
 
 packages=(
@@ -18,9 +21,13 @@ packages=(
   procps util-linux
   clang libclang-rt-14-dev libomp-dev
 )
-if [ "${1:-}" = render ]; then
-  packages+=(paraview python3-paraview xvfb xauth)
-fi
+for extra in "$@"; do
+  case $extra in
+    render) packages+=(paraview python3-paraview xvfb xauth) ;;
+    slurm) packages+=(slurm-wlm munge) ;;
+    *) echo "setup: unknown extra '$extra' (allowed: render, slurm)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, then runs every CTest except label `slow`:
 #   coverage  unit, app and regression tests in a gcov build (warnings as errors), line coverage of lib/
-#             (ParaView for the render test is installed meanwhile: bash ci/setup.sh render)
+#             (ParaView for the render test and Slurm for the campaign's are installed meanwhile:
+#             bash ci/setup.sh render slurm)
 #   noshared  the tests that read ../shared (label `shared`), with the folder pointed at a missing
 #             path: each must skip, as in a clone that has no ../shared beside it
 #   verify    the verification studies (label `verification`) in an optimized build: instrumented,
@@ -30,10 +31,11 @@ print_stage_times() {
 trap print_stage_times EXIT
 
 bash ci/setup.sh
-# ParaView and Xvfb for the render test (app_render), installed while the coverage build runs
-# (the install is mostly unpacking, the build is compiling); waited for before the tests.
+# ParaView and Xvfb for the render test (app_render), Slurm and munge for the campaign's Slurm
+# test (app_campaign_slurm), installed while the coverage build runs (the install is mostly
+# unpacking, the build is compiling); waited for before the tests.
 mkdir -p build
-bash ci/setup.sh render > build/setup_render.log 2>&1 &
+bash ci/setup.sh render slurm > build/setup_render.log 2>&1 &
 render_setup=$!
 end_stage setup
 
@@ -46,7 +48,7 @@ if wait "$render_setup"; then
   tail -n 1 build/setup_render.log
 else  # without it the render test skips, saying so; everything else still runs
   cat build/setup_render.log
-  echo "setup: ParaView could not be installed: app_render will skip"
+  echo "setup: ParaView or Slurm could not be installed: app_render or app_campaign_slurm will skip"
 fi
 end_stage render-setup
 find "$cov" -name '*.gcda' -delete  # old counters would mix into this run's coverage

@@ -17,6 +17,7 @@ wingbeat_add_gtest(NAME test_turbulence MPI SOURCES unit/test_turbulence.cpp LIB
 wingbeat_add_gtest(NAME test_inflow MPI SOURCES unit/test_inflow.cpp LIBS wingbeat::inflow wingbeat::turbulence)
 wingbeat_add_gtest(NAME test_insect SOURCES unit/test_insect.cpp LIBS wingbeat::insect)
 wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp unit/test_run_folder.cpp LIBS wingbeat::io)
+wingbeat_add_gtest(NAME test_campaign SOURCES unit/test_campaign.cpp LIBS wingbeat::campaign)
 wingbeat_add_gtest(NAME test_post SOURCES unit/test_post.cpp LIBS wingbeat::post)
 wingbeat_add_gtest(NAME test_post_fields MPI SOURCES unit/test_post_fields.cpp unit/test_frame_resample.cpp LIBS wingbeat::post)
 wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wingbeat::io
@@ -63,6 +64,14 @@ set_tests_properties(app_render PROPERTIES LABELS "app" SKIP_RETURN_CODE 77
 add_test(NAME app_campaign_stats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/campaign_stats_test.sh
          $<TARGET_FILE:wingbeat> ${WINGBEAT_PYTHON})
 set_tests_properties(app_campaign_stats PROPERTIES LABELS "app")
+# Campaigns: the local launcher end to end with a kill and a resume, and the Slurm launcher
+# against a one-node Slurm the test starts (skips where Slurm is missing or cannot start).
+add_test(NAME app_campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/campaign_test.sh
+         $<TARGET_FILE:wingbeat> ${MPIEXEC_EXECUTABLE})
+add_test(NAME app_campaign_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/campaign_slurm_test.sh
+         $<TARGET_FILE:wingbeat> ${MPIEXEC_EXECUTABLE})
+set_tests_properties(app_campaign app_campaign_slurm PROPERTIES LABELS "app" SKIP_RETURN_CODE 77
+  ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1" TIMEOUT 600)
 add_test(NAME app_post COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/post_test.sh $<TARGET_FILE:wingbeat>)
 set_tests_properties(app_post PROPERTIES LABELS "app")
 add_test(NAME app_docs_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/docs_schema_test.sh

@@ -5,7 +5,11 @@ turbulence intensity I for series A and against the integral scale Lambda for se
 laminar reference's mean as a dashed line, outliers as diamonds. The boxes are those
 `wingbeat post campaign-stats` computed (states.csv: median, quartiles, whiskers at 1.5 IQR,
 outliers), drawn with matplotlib's bxp, not recomputed.
-Usage: plot_campaign.py STATS_DIR   (writes STATS_DIR/campaign_A.png and/or campaign_B.png)"""
+In free flight (free_flight_*.csv present), also as the paper's Fig. 9: |Omega_b|(t) per state with
+the realizations as thin grey lines, the ensemble mean thick, +-std shaded and the laminar run dashed
+(free_flight_omega.png), and the last cycles' mean Omega_b components as box plots against I
+(free_flight_last_cycles.png).
+Usage: plot_campaign.py STATS_DIR   (writes STATS_DIR/campaign_A.png and/or campaign_B.png, ...)"""
 import csv
 import os
 import sys
@@ -61,4 +65,69 @@ for series, key, xlabel in [("A", "I", "turbulence intensity $I$"), ("B", "Lambd
     png = os.path.join(folder, f"campaign_{series}.png")
     fig.savefig(png, dpi=110)
     wrote.append(png)
+
+
+def free_flight(folder):
+    """The free-flight figures; returns the files written."""
+    path = os.path.join(folder, "free_flight_omega.csv")
+    if not os.path.exists(path):
+        return []
+    mean = list(csv.DictReader(open(path)))
+    each = list(csv.DictReader(open(os.path.join(folder, "free_flight_realizations.csv"))))
+    boxes = list(csv.DictReader(open(os.path.join(folder, "free_flight_states.csv"))))
+    names = [s for s in dict.fromkeys(r["state"] for r in mean) if s != "laminar"]
+    lam = [(float(r["t"]), float(r["mean_abs"])) for r in mean if r["state"] == "laminar"]
+    out = []
+    if names:
+        fig, axes = plt.subplots(len(names), 1, figsize=(8, 2.6 * len(names)), sharex=True, squeeze=False)
+        for ax, name in zip(axes[:, 0], names):
+            for run in dict.fromkeys(r["realization"] for r in each if r["state"] == name):
+                pts = [(float(r["t"]), float(r["abs"])) for r in each if r["state"] == name and r["realization"] == run]
+                ax.plot(*zip(*pts), color="0.6", lw=0.6)
+            rows = [r for r in mean if r["state"] == name]
+            t = [float(r["t"]) for r in rows]
+            m = [float(r["mean_abs"]) for r in rows]
+            sd = [float(r["std_abs"]) for r in rows]
+            ax.fill_between(t, [a - b for a, b in zip(m, sd)], [a + b for a, b in zip(m, sd)], color="C0", alpha=0.25,
+                            label="mean ± σ")
+            ax.plot(t, m, color="C0", lw=2.2, label=f"ensemble mean (N = {rows[0]['N']})")
+            if lam:
+                ax.plot(*zip(*lam), "k--", lw=1.0, label="laminar")
+            ax.set_ylabel(r"$|\Omega_b|$ [°/s]")
+            ax.set_title(f"{name}: I = {rows[0]['I']}, Λ = {rows[0]['Lambda']} R", fontsize=9)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=7, loc="upper left")
+        axes[-1, 0].set_xlabel("t [T]")
+        fig.tight_layout()
+        out.append(os.path.join(folder, "free_flight_omega.png"))
+        fig.savefig(out[-1], dpi=110)
+    series_a = [r for r in boxes if r["series"] == "A"]
+    if series_a:
+        quantities = [("Omega_roll_deg/s", "roll"), ("Omega_pitch_deg/s", "pitch"), ("Omega_yaw_deg/s", "yaw"),
+                      ("Omega_abs_deg/s", r"$|\Omega_b|$")]
+        positions = sorted({float(r["I"]) for r in series_a})
+        width = 0.35 * (min(b - a for a, b in zip(positions, positions[1:])) if len(positions) > 1 else 0.2)
+        fig, axes = plt.subplots(1, 4, figsize=(14, 3.6))
+        laminar_last = {r["quantity"]: float(r["mean"]) for r in boxes if r["state"] == "laminar"}
+        for ax, (q, label) in zip(axes, quantities):
+            chosen = [r for r in series_a if r["quantity"] == q]
+            ax.bxp([{"med": float(r["median"]), "q1": float(r["q1"]), "q3": float(r["q3"]),
+                     "whislo": float(r["whisker_low"]), "whishi": float(r["whisker_high"]),
+                     "fliers": [float(v) for v in r["outliers"].split(";") if v], "mean": float(r["mean"])}
+                    for r in chosen], positions=[float(r["I"]) for r in chosen], widths=width, showmeans=True,
+                   manage_ticks=False, flierprops={"marker": "D", "markersize": 4, "markerfacecolor": "none"},
+                   meanprops={"marker": "+", "markeredgecolor": "k"})
+            if q in laminar_last:
+                ax.axhline(laminar_last[q], color="k", ls="--", lw=0.9)
+            ax.set_xlim(positions[0] - 2 * width, positions[-1] + 2 * width)
+            ax.set_xlabel("turbulence intensity $I$")
+            ax.set_ylabel(f"{label}, last cycles [°/s]")
+            ax.grid(alpha=0.3)
+        fig.tight_layout()
+        out.append(os.path.join(folder, "free_flight_last_cycles.png"))
+        fig.savefig(out[-1], dpi=110)
+    return out
+
+
+wrote += free_flight(folder)
 print("wrote " + ", ".join(wrote) if wrote else "plot_campaign: no state of series A or B")

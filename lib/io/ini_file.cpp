@@ -6,15 +6,15 @@
 
 namespace wingbeat::io {
 
-namespace {
-
-std::string trim(const std::string& s) {
+std::string trim_blanks(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return "";
   const auto e = s.find_last_not_of(" \t\r\n");
   return s.substr(b, e - b + 1);
 }
 
+namespace {
+const auto trim = trim_blanks;
 }  // namespace
 
 IniFile IniFile::read(const std::string& path) {

@@ -46,6 +46,9 @@ class IniFile {
   std::vector<std::string> sections_;
 };
 
+/// `s` without its leading and trailing blanks (space, tab, CR, LF): the dialect's trimming.
+std::string trim_blanks(const std::string& s);
+
 /// "file:line: [Section] key = 'value': " — the prefix of every message about an entry.
 std::string where(const std::string& file, const IniEntry& e);
 

@@ -49,4 +49,48 @@ BoxStatistics box_statistics(std::vector<double> v) {
   return s;
 }
 
+std::vector<double> column_at(const TimeSeries& series, std::size_t column, const std::vector<double>& times) {
+  if (series.rows.empty() || column == 0 || column >= series.rows.front().size())
+    throw std::invalid_argument("column_at: no such column (or no rows)");
+  const auto& rows = series.rows;
+  std::vector<double> out;
+  out.reserve(times.size());
+  std::size_t i = 0;
+  for (double t : times) {
+    if (t < rows.front()[0] || t > rows.back()[0]) throw std::invalid_argument("column_at: a time outside the series");
+    while (i + 1 < rows.size() && rows[i + 1][0] < t) ++i;  // times ascending: one pass
+    if (i + 1 >= rows.size() || rows[i][0] >= t) {
+      out.push_back(rows[i][column]);
+      continue;
+    }
+    const double w = (t - rows[i][0]) / (rows[i + 1][0] - rows[i][0]);
+    out.push_back((1.0 - w) * rows[i][column] + w * rows[i + 1][column]);
+  }
+  return out;
+}
+
+std::vector<double> unwrapped_degrees(const TimeSeries& series, std::size_t column) {
+  std::vector<double> out;
+  double shift = 0.0;
+  for (std::size_t r = 0; r < series.rows.size(); ++r) {
+    const double v = series.rows[r].at(column);
+    if (r > 0) {
+      const double step = v + shift - out.back();
+      shift -= 360.0 * std::round(step / 360.0);
+    }
+    out.push_back(v + shift);
+  }
+  return out;
+}
+
+MeanStd mean_std(const std::vector<double>& v) {
+  if (v.empty()) throw std::invalid_argument("mean of no samples");
+  MeanStd m;
+  m.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  double spread = 0;
+  for (double x : v) spread += (x - m.mean) * (x - m.mean);
+  m.std = v.size() > 1 ? std::sqrt(spread / static_cast<double>(v.size() - 1)) : 0.0;
+  return m;
+}
+
 }  // namespace wingbeat::post

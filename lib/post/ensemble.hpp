@@ -33,4 +33,17 @@ struct BoxStatistics {
 /// Throws std::invalid_argument for no samples or a sample that is not finite.
 BoxStatistics box_statistics(std::vector<double> samples);
 
+/// Free flight (the paper's Fig. 9): a column of a `.t` series at given times, linear between
+/// its rows. Throws std::invalid_argument for a time outside the series or a missing column.
+std::vector<double> column_at(const TimeSeries& series, std::size_t column, const std::vector<double>& times);
+
+/// An angle column in degrees made continuous (a jump of more than 180° between rows taken as
+/// a wrap, as numpy's unwrap), e.g. a yaw of 180° that the formulas report as −180°.
+std::vector<double> unwrapped_degrees(const TimeSeries& series, std::size_t column);
+
+struct MeanStd {
+  double mean = 0, std = 0;  ///< std: the sample standard deviation (N − 1; 0 for one sample)
+};
+MeanStd mean_std(const std::vector<double>& samples);
+
 }  // namespace wingbeat::post

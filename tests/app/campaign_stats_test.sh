@@ -12,7 +12,7 @@ set -euo pipefail
 exe=$1 python=$2
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+trap '[ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
 forces() {  # forces C BEATS [BUMP_BEAT] > forces.t: BUMP_BEAT's mean raised by 2 mg (a smooth bump)
   awk -v c="$1" -v beats="$2" -v bump="${3:-0}" 'BEGIN {
     mg = 175e-6 * 9.81 / (1.225 * 0.0132^4 * 152^2); pi = 3.141592653589793
@@ -25,6 +25,16 @@ forces() {  # forces C BEATS [BUMP_BEAT] > forces.t: BUMP_BEAT's mean raised by 
 c=$work/campaign
 mkdir -p "$c/laminar"
 forces 0.9 7 > "$c/laminar/forces.t"
+body() {  # body C > body.t: 8 beats of a free flight with |Omega_b| = 50 C t + 30 sin 2 pi t, roll rate
+  # 40 C t, pitch rate -20 C t, yaw rate 10 t, |u_b|/u_inf = 0.1 t, and a yaw of 170 + 5 t that the
+  # file wraps to -180 .. 180 (as body.t does) past t = 2
+  awk -v c="$1" 'BEGIN { pi = 3.141592653589793
+    printf "%% time yaw pitch roll Omega_roll Omega_pitch Omega_yaw |Omega_b| |u_b| |u_b|/u_inf\n"
+    for (i = 0; i <= 800; i++) { t = i / 100; yaw = 170 + 5 * t; if (yaw > 180) yaw -= 360
+      printf "%.8e %.15e %.15e %.15e %.15e %.15e %.15e %.15e %.15e %.15e\n", t, yaw, -24.5 - 2 * c * t, 3 * t,
+        40 * c * t, -20 * c * t, 10 * t, 50 * c * t + 30 * sin(2 * pi * t), 0.1246 * t, 0.1 * t }
+  }'
+}
 state() {  # state NAME SERIES I LAMBDA C1 C2 C3 [BUMP_BEAT of the third]
   mkdir -p "$c/$1"
   printf '[State]\nseries=%s;\nintensity=%s;\nintegral_scale=%s;\n' "$2" "$3" "$4" > "$c/$1/state.ini"
@@ -32,7 +42,9 @@ state() {  # state NAME SERIES I LAMBDA C1 C2 C3 [BUMP_BEAT of the third]
   forces "$5" 7 > "$c/$1/r01/forces.t"
   forces "$6" 7 > "$c/$1/r02/forces.t"
   forces "$7" 7 "${8:-0}" > "$c/$1/r03/forces.t"
+  body "$5" > "$c/$1/r01/body.t"; body "$6" > "$c/$1/r02/body.t"; body "$7" > "$c/$1/r03/body.t"
 }
+body 0.9 > "$c/laminar/body.t"
 state A_I016 A 0.16 0.77 1.0 1.05 1.1
 state A_I033 A 0.33 0.77 1.0 1.05 1.1 4  # beat 4 of r03: +2 mg, the outlier
 state B_L032 B 0.33 0.32 0.95 1.0 1.02
@@ -71,9 +83,32 @@ planted = [s for s in states if s["state"] == "A_I033" and s["quantity"] == "Fz/
 assert planted["outliers"] and abs(float(planted["outliers"]) - (1.1 + 0.07 + 2)) < 1e-5, planted  # r03's beat 4
 print(f"campaign-stats: {len(beats)} beats and {checked} state statistics as numpy; "
       f"A_I033 Fz: median {float(planted['median']):.4f}, the planted outlier {planted['outliers']}")
+# free flight: beats 7-8 of a + b t average a + 7 b; the sine's beat means vanish
+free = {(r["state"], r["quantity"]): r for r in csv.DictReader(open(f"{out}/free_flight_states.csv"))}
+end = {(r["state"], r["quantity"]): r for r in csv.DictReader(open(f"{out}/free_flight_end.csv"))}
+omega = list(csv.DictReader(open(f"{out}/free_flight_omega.csv")))
+n_checked = 0
+for state, cs in c.items():
+    cs = np.array(cs)
+    for q, values in [("Omega_abs_deg/s", 50 * 7 * cs), ("Omega_roll_deg/s", 40 * 7 * cs),
+                      ("Omega_pitch_deg/s", -20 * 7 * cs), ("Omega_yaw_deg/s", 70 + 0 * cs), ("u_b/u_inf", 0.7 + 0 * cs)]:
+        row = free[(state, q)]
+        sd = values.std(ddof=1) if len(values) > 1 else 0.0
+        assert int(row["N"]) == len(values), row
+        for name, value in [("mean", values.mean()), ("std", sd), ("median", np.median(values))]:
+            assert abs(float(row[name]) - value) <= 1e-9 * max(1.0, abs(value)), (state, q, name, row[name], value)
+        n_checked += 1
+    for q, value in [("delta_yaw_deg", 40.0), ("delta_pitch_deg", -16 * cs.mean()), ("delta_roll_deg", 24.0)]:
+        assert abs(float(end[(state, q)]["mean"]) - value) < 1e-9, (state, q, end[(state, q)], value)
+    at4 = [r for r in omega if r["state"] == state and abs(float(r["t"]) - 4.0) < 1e-12][0]
+    assert abs(float(at4["mean_abs"]) - 200 * cs.mean()) < 1e-9, at4
+    assert abs(float(at4["std_abs"]) - (200 * cs.std(ddof=1) if len(cs) > 1 else 0)) < 1e-9, at4
+print(f"free flight: {n_checked} last-cycle statistics, the unwrapped end angles and the ensemble mean and "
+      f"std of |Omega_b| at t = 4 as expected")
 PY
 "$python" "$here/../../app/scripts/plot_campaign.py" "$c/stats" > /dev/null
-[ -s "$c/stats/campaign_A.png" ] && [ -s "$c/stats/campaign_B.png" ] && [ -s "$c/stats/states.md" ] ||
+[ -s "$c/stats/campaign_A.png" ] && [ -s "$c/stats/campaign_B.png" ] && [ -s "$c/stats/states.md" ] &&
+  [ -s "$c/stats/free_flight_omega.png" ] && [ -s "$c/stats/free_flight_last_cycles.png" ] && [ -s "$c/stats/free_flight.md" ] ||
   { ls "$c/stats"; echo "FAIL: figures or Markdown table missing"; exit 1; }
 sed -i 's/^intensity=0.16;/intensity=abc;/' "$c/A_I016/state.ini"
 set +e

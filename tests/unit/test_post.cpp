@@ -141,3 +141,35 @@ TEST(Ensemble, NormalizedLoadsAddTheUnsteadyCorrectionsAndUseTheBeesUnits) {
   EXPECT_DOUBLE_EQ(q[6], bee.watts_per_kg());
   EXPECT_THROW(normalized_loads(std::vector<double>(13, 0.0), bee), std::invalid_argument);
 }
+
+TEST(Ensemble, ColumnAtInterpolatesLinearlyAndRefusesTimesOutside) {
+  TimeSeries s;
+  s.columns = {"time", "a"};
+  s.rows = {{0.0, 1.0}, {0.5, 2.0}, {2.0, 5.0}};
+  const auto v = column_at(s, 1, {0.0, 0.25, 0.5, 1.25, 2.0});
+  ASSERT_EQ(v.size(), 5u);
+  EXPECT_DOUBLE_EQ(v[0], 1.0);
+  EXPECT_DOUBLE_EQ(v[1], 1.5);
+  EXPECT_DOUBLE_EQ(v[2], 2.0);
+  EXPECT_DOUBLE_EQ(v[3], 3.5);
+  EXPECT_DOUBLE_EQ(v[4], 5.0);
+  EXPECT_THROW(column_at(s, 1, {2.1}), std::invalid_argument);
+  EXPECT_THROW(column_at(s, 2, {1.0}), std::invalid_argument);
+}
+
+TEST(Ensemble, UnwrappedDegreesRemoveTheJumpsAtPlusMinus180) {
+  TimeSeries s;
+  s.columns = {"time", "yaw"};
+  for (int k = 0; k <= 40; ++k) {  // 170 + 5 t, wrapped into (-180, 180], twice around
+    double yaw = 170.0 + 20.0 * k;
+    yaw -= 360.0 * std::round(yaw / 360.0);
+    s.rows.push_back({0.1 * k, yaw});
+  }
+  const auto u = unwrapped_degrees(s, 1);
+  for (int k = 0; k <= 40; ++k) EXPECT_NEAR(u[static_cast<std::size_t>(k)], 170.0 + 20.0 * k, 1e-12) << k;
+  const MeanStd m = mean_std({1.0, 2.0, 3.0, 6.0});
+  EXPECT_DOUBLE_EQ(m.mean, 3.0);
+  EXPECT_NEAR(m.std, std::sqrt(14.0 / 3.0), 1e-15);
+  EXPECT_EQ(mean_std({4.0}).std, 0.0);
+  EXPECT_THROW(mean_std({}), std::invalid_argument);
+}
