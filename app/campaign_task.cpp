@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "campaign_process.hpp"
+#include "io/atomic_file.hpp"
 #include "io/ini_edit.hpp"
 #include "post/cycle_average.hpp"
 #include "post/ensemble.hpp"
@@ -35,18 +36,6 @@ std::string read_text(const fs::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-/// Writes a file whole or not at all (a kill leaves the old one or none, never a torn one).
-void write_atomically(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
 }
 
 std::string now_text() {
@@ -137,7 +126,7 @@ int prepare_inflow(const campaign::CampaignConfig& c, const Task& t, const fs::p
   }
   for (const char* f : campaign::kInflowFiles) fs::rename(staging / f, folder / f);
   fs::remove_all(staging);
-  write_atomically(folder / "inflow_source.txt", "the inflow of this realization: " + ux.string() + " (uy, uz beside)\n");
+  io::write_file_atomically(folder / "inflow_source.txt", "the inflow of this realization: " + ux.string() + " (uy, uz beside)\n");
   return 0;
 }
 
@@ -213,7 +202,7 @@ int execute_task(const campaign::CampaignConfig& c, const campaign::CampaignPlan
   fs::create_directories(folder);
   fs::remove(folder / kFailed);
   for (const auto& s : c.states)
-    if (s.name == t.state) write_atomically(folder.parent_path() / "state.ini", campaign::state_file_text(s));
+    if (s.name == t.state) io::write_file_atomically(folder.parent_path() / "state.ini", campaign::state_file_text(s));
   std::string parameters = t.parameters;
   if (t.kind == TaskKind::realization) {
     // The field's own u_rms, measured by its precursor, sets the rescale, so that the inflow has
@@ -239,7 +228,7 @@ int execute_task(const campaign::CampaignConfig& c, const campaign::CampaignPlan
   }
   // The same text every time: a resumed run reads the parameters it started with.
   if (!fs::exists(folder / t.parameter_file) || read_text(folder / t.parameter_file) != parameters)
-    write_atomically(folder / t.parameter_file, parameters);
+    io::write_file_atomically(folder / t.parameter_file, parameters);
 
   const auto started = std::chrono::steady_clock::now();
   int code = t.kind == TaskKind::realization ? prepare_inflow(c, t, folder) : 0;
@@ -265,13 +254,13 @@ int execute_task(const campaign::CampaignConfig& c, const campaign::CampaignPlan
   if (code == 0) {
     std::snprintf(line, sizeof line, "finished=%s wall_s=%.1f ranks=%d core_hours=%.6g (this attempt%s)\n",
                   now_text().c_str(), seconds, t.ranks, seconds * t.ranks / 3600.0, resume ? ", resumed" : "");
-    write_atomically(folder / kDone, line);
+    io::write_file_atomically((folder / kDone).string(), line);
     std::printf("task %s: done in %.1f s\n", t.id.c_str(), seconds);
     return 0;
   }
   std::snprintf(line, sizeof line, "failed=%s exit=%d wall_s=%.1f log=%s\n", now_text().c_str(), code, seconds,
                 (folder / kLog).c_str());
-  write_atomically(folder / kFailed, line);
+  io::write_file_atomically((folder / kFailed).string(), line);
   std::printf("task %s: FAILED with exit %d after %.1f s; from %s:\n%s", t.id.c_str(), code, seconds,
               (folder / kLog).c_str(), failure_lines(folder / kLog, 8).c_str());
   return code;

@@ -134,8 +134,7 @@ CampaignPlan plan_campaign(const CampaignConfig& c) {
       field_folder = pre.folder;
       plan.tasks.push_back(pre);
     }
-    const double dx = c.base.length[1] / static_cast<double>(c.base.n[1]);
-    const int thickness = c.inlet_thickness > 0 ? c.inlet_thickness : std::max(2, static_cast<int>(std::lround(0.25 / dx)));
+    const int thickness = c.inlet_thickness;  // read_campaign resolved the default (0.25 R)
     for (int r = 1; r <= c.realizations; ++r) {
       Task t;
       char id[16];

@@ -1,5 +1,7 @@
 #include "io/xdmf.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -14,15 +16,6 @@ std::string header() {
   return "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"2.0\">\n <Domain>\n";
 }
 std::string footer() { return " </Domain>\n</Xdmf>\n"; }
-
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!(out << text)) throw std::runtime_error("cannot write '" + tmp + "'");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename '" + tmp + "'");
-}
 
 std::string data_item(const std::string& dims, int precision, const XdmfField& f) {
   return "<DataItem Dimensions=\"" + dims + "\" NumberType=\"Float\" Precision=\"" +
@@ -69,7 +62,7 @@ std::string xdmf_grid(const grid::Box& box, const XdmfSnapshot& s, int precision
 void write_snapshot_xmf(const std::string& path, const grid::Box& box, const XdmfSnapshot& s,
                         int precision, int rank) {
   if (rank != 0) return;
-  write_atomically(path, header() + xdmf_grid(box, s, precision) + footer());
+  write_file_atomically(path, header() + xdmf_grid(box, s, precision) + footer());
 }
 
 void write_series_xmf(const std::string& path, const grid::Box& box,
@@ -78,7 +71,7 @@ void write_series_xmf(const std::string& path, const grid::Box& box,
   std::string text = header() + "  <Grid Name=\"series\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& s : series) text += xdmf_grid(box, s, precision);
   text += "  </Grid>\n" + footer();
-  write_atomically(path, text);
+  write_file_atomically(path, text);
 }
 
 }  // namespace wingbeat::io

@@ -31,10 +31,8 @@ BoxStatistics box_statistics(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   BoxStatistics s;
   s.n = v.size();
-  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(s.n);
-  double spread = 0;
-  for (double x : v) spread += (x - s.mean) * (x - s.mean);
-  s.std = s.n > 1 ? std::sqrt(spread / static_cast<double>(s.n - 1)) : 0.0;
+  const MeanStd m = mean_std(v);
+  s.mean = m.mean, s.std = m.std;
   s.cv = s.mean != 0 ? s.std / std::abs(s.mean) : 0.0;
   s.median = quantile(v, 0.5), s.q1 = quantile(v, 0.25), s.q3 = quantile(v, 0.75);
   const double reach = 1.5 * (s.q3 - s.q1), low = s.q1 - reach, high = s.q3 + reach;
