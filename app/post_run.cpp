@@ -18,6 +18,7 @@
 #include "io/ini_file.hpp"
 #include "io/parameters.hpp"
 #include "io/run_config.hpp"
+#include "operators/dealias.hpp"
 #include "physics.hpp"
 #include "post/frame_resample.hpp"
 #include "post_files.hpp"
@@ -50,7 +51,7 @@ struct RebuiltRun {
   Physics physics;
   explicit RebuiltRun(const std::string& params)
       : p(io::Parameters::load(params, false)), c(io::RunConfig::from(p)), g(io::make_grid(c, p, MPI_COMM_WORLD)),
-        fft(g, c.planner, c.wisdom_file), ns(g, fft, c.fluid), physics(add_physics(c, g, fft, ns)) {}
+        fft(g, c.planner, c.wisdom_file, ops::dealias_box(g, c.fluid.dealias), c.prune), ns(g, fft, c.fluid), physics(add_physics(c, g, fft, ns)) {}
 
   /// The state of a checkpoint: û, the clock and every term's own state.
   void restore(const std::string& checkpoint) {

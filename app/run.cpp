@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fft/runtime.hpp"
 #include "fft/transform.hpp"
 #include "io/checkpoint.hpp"
 #include "io/parameters.hpp"
@@ -17,6 +18,7 @@
 #include "io/run_control.hpp"
 #include "io/run_folder.hpp"
 #include "io/run_outputs.hpp"
+#include "operators/dealias.hpp"
 #include "operators/diagnostics.hpp"
 #include "physics.hpp"
 #include "solver/navier_stokes.hpp"
@@ -46,12 +48,30 @@ void report_setup(const io::Parameters& p, const grid::Grid& g, const solver::Na
     for (const auto& k : p.not_supported_yet()) say("  " + k);
   }
   char b[256];
-  std::snprintf(b, sizeof b, "grid %d x %d x %d, box %g x %g x %g, %d ranks x %d threads, nu = %g",
+  std::snprintf(b, sizeof b, "grid %d x %d x %d, box %g x %g x %g, %d ranks x %d threads (threads from %s), nu = %g",
                 g.n(grid::X), g.n(grid::Y), g.n(grid::Z), g.length(grid::X), g.length(grid::Y),
-                g.length(grid::Z), g.ranks(), omp_get_max_threads(), ns.parameters().nu);
+                g.length(grid::Z), g.ranks(), omp_get_max_threads(), fft::threads_reason().c_str(), ns.parameters().nu);
   say(b);
   say("right-hand side terms:");
   for (const auto& t : ns.term_names()) say("  " + t);
+}
+
+/// What the transforms cost to set up and what they prune.
+void report_fft(const fft::Transform& fft) {
+  char b[400];
+  const fft::PrunedTransform* pruned = fft.pruned();
+  if (pruned && pruned->prunes()) {
+    const auto& box = pruned->box();
+    std::snprintf(b, sizeof b, "FFT: pruned 2/3-rule transforms (kx < %d, |my| <= %d, |mz| <= %d), planned in %.2f s",
+                  box.kx_count, box.my_max, box.mz_max, fft.planning_seconds());
+  } else {
+    std::snprintf(b, sizeof b, "FFT: %s transforms, planned in %.2f s", pruned ? "unpruned ([FFT] prune = 0)" : "full",
+                  fft.planning_seconds());
+  }
+  say(b);
+  if (!fft.wisdom_file().empty())
+    say("FFT wisdom: " + fft.wisdom_file() + (fft.wisdom_read() ? " (read, rewritten)" : " (new)"));
+  if (!fft.wisdom_problem().empty()) say("warning: " + fft.wisdom_problem() + " (the run goes on, planning again next time)");
 }
 
 /// A time is due when t has reached it (to a relative 1e-9 of the interval).
@@ -89,12 +109,12 @@ int run(const RunOptions& o) {
     if (restart.empty()) throw io::InputError("--restart auto: no complete checkpoint_0.h5 or checkpoint_1.h5 here");
   }
 
-  const fft::Transform fft(g, c.planner, c.wisdom_file);
+  const fft::Transform fft(g, c.planner, c.wisdom_file, ops::dealias_box(g, c.fluid.dealias), c.prune);
   solver::NavierStokes ns(g, fft, c.fluid);
   const Physics physics = add_physics(c, g, fft, ns);
   io::CheckpointContent resumed;
   if (restart.empty()) {
-    auto u = fft::make_vector_field(g);
+    fft::VectorField& u = ns.initial_velocity_buffer();
     io::initial_velocity(c, g, fft, u);
     ns.set_velocity(std::move(u));
   } else {
@@ -110,6 +130,7 @@ int run(const RunOptions& o) {
         std::to_string(ns.time()));
   }
   report_setup(p, g, ns);
+  report_fft(fft);
   if (physics.mask) {
     double held[2] = {0.0, static_cast<double>(physics.mask->bytes())};
     for (const auto& r : physics.mask->regions()) held[0] += static_cast<double>(r.size());
@@ -253,6 +274,7 @@ int run(const RunOptions& o) {
   const std::string table = timers.report(MPI_COMM_WORLD, static_cast<double>(g.points()),
                                           ns.step_count() - step0, loop, omp_get_max_threads());
   if (root()) std::printf("%s", table.c_str());
+  say(io::peak_memory_line(MPI_COMM_WORLD, static_cast<double>(g.z_count()) * g.n(grid::Y) * g.n(grid::X)));
   say("done: " + std::to_string(ns.step_count() - step0) + " steps in " + io::hms(loop) +
       "; outputs in the current folder (*.t, *_NNNNNN.h5, fields.xmf, checkpoint_*.h5)");
   return exit_code;

@@ -8,4 +8,4 @@ shared=${WINGBEAT_SHARED_DIR:-$root/../shared}
 jobs=$(nproc)
 start=$SECONDS
 bash ci/setup.sh
-threaded_tests=(test_grid_fft test_operators test_solver test_penalization test_turbulence test_inflow)
+threaded_tests=(test_grid_fft test_pruned_transform test_operators test_solver test_penalization test_turbulence test_inflow)

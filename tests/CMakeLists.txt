@@ -9,6 +9,7 @@ target_compile_definitions(wingbeat_test_main PUBLIC WINGBEAT_SOURCE_DIR="${PROJ
 wingbeat_add_gtest(NAME test_time SOURCES unit/test_time.cpp LIBS wingbeat::time)
 wingbeat_add_gtest(NAME test_grid_fft MPI SOURCES unit/test_grid.cpp unit/test_fft.cpp
                    LIBS wingbeat::operators)
+wingbeat_add_gtest(NAME test_pruned_transform MPI SOURCES unit/test_pruned_transform.cpp LIBS wingbeat::solver)
 wingbeat_add_gtest(NAME test_operators MPI SOURCES unit/test_operators.cpp LIBS wingbeat::operators)
 wingbeat_add_gtest(NAME test_solver MPI SOURCES unit/test_solver.cpp LIBS wingbeat::solver)
 wingbeat_add_gtest(NAME test_penalization MPI SOURCES unit/test_penalization.cpp LIBS wingbeat::sponge)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
 namespace wingbeat::io {
 
@@ -51,6 +52,28 @@ std::string Timers::report(MPI_Comm comm, double points, long steps, double loop
                 core_seconds > 0 ? points * steps / core_seconds : 0.0, ranks, threads_per_rank, steps);
   out += b;
   return rank == 0 ? out : "";
+}
+
+double peak_rss_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  double kb = 0.0;
+  while (status >> key)
+    if (key == "VmHWM:") {
+      status >> kb;
+      break;
+    }
+  return kb * 1024.0;
+}
+
+std::string peak_memory_line(MPI_Comm comm, double points_per_rank) {
+  const double bytes = peak_rss_bytes();
+  double mine[2] = {bytes, bytes / std::max(points_per_rank, 1.0)};
+  MPI_Allreduce(MPI_IN_PLACE, mine, 2, MPI_DOUBLE, MPI_MAX, comm);
+  char b[160];
+  std::snprintf(b, sizeof b, "peak resident memory: %.1f MB on the largest rank, %.1f B per grid point of its slab",
+                mine[0] / 1e6, mine[1]);
+  return b;
 }
 
 }  // namespace wingbeat::io

@@ -45,4 +45,11 @@ class Timers {
   std::map<std::string, Entry> entries_;
 };
 
+/// Peak resident memory of this process in bytes (VmHWM of /proc/self/status; 0 if unknown).
+double peak_rss_bytes();
+
+/// "peak resident memory: ..." — the largest peak RSS (VmHWM) of the ranks, in MB and in bytes
+/// per grid point of that rank's slab (the memory budget's unit). Collective over comm.
+std::string peak_memory_line(MPI_Comm comm, double points_per_rank);
+
 }  // namespace wingbeat::io

@@ -160,6 +160,7 @@ RunConfig RunConfig::from(const Parameters& p) {
 
   c.planner = fft::parse_planner(p.text("FFT", "planner"));
   c.wisdom_file = p.text("FFT", "wisdom_file");
+  c.prune = p.boolean("FFT", "prune");
   return c;
 }
 

@@ -78,6 +78,7 @@ struct RunConfig {
   TurbulenceConfig turbulence;
   fft::Planner planner = fft::Planner::measure;
   std::string wisdom_file;
+  bool prune = true;  ///< pruned dealiased transforms ([FFT] prune)
 
   time::DtRule dt_rule() const;
   static RunConfig from(const Parameters& p);

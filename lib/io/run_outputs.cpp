@@ -159,9 +159,10 @@ void RunOutputs::write_solid_snapshot(double t, long number) {
   };
   mask_->fill_mask(work_);
   save(work_, "mask");
-  auto us = fft::make_vector_field(g_);
-  mask_->fill_solid_velocity(us);
-  save(us[0], "usx"), save(us[1], "usy"), save(us[2], "usz");
+  // One component at a time in one field: a snapshot adds one field, not three, to the peak memory.
+  const char* names[3] = {"usx", "usy", "usz"};
+  fft::Field us(g_);
+  for (int c = 0; c < 3; ++c) mask_->fill_solid_velocity(c, us), save(us, names[c]);
   for (auto& f : insects_)
     if (f.kinematics) f.kinematics->append(f.term->kinematics_row(t));
   record_snapshot(snapshot, number);
@@ -204,19 +205,25 @@ void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
     write_field(g_, f, file, name, attributes, c_.saving.precision);
     snapshot.fields.push_back({name, file, name});
   };
-  auto u = fft::make_vector_field(g_);
+  // One component at a time in one field (and work_): a snapshot adds one field to the peak
+  // memory instead of three.
+  fft::Field one(g_);
   if (c_.saving.velocity) {
-    ns.velocity_now(u);
-    save(u[0], "ux"), save(u[1], "uy"), save(u[2], "uz");
+    const char* names[3] = {"ux", "uy", "uz"};
+    for (int c = 0; c < 3; ++c) ns.velocity_now(c, one), save(one, names[c]);
   }
   if (c_.saving.vorticity || c_.saving.vorticity_magnitude) {
-    ops::curl(g_, ns.velocity_hat(), u);
-    fft_.backward(u);
-    if (c_.saving.vorticity) save(u[0], "vorx"), save(u[1], "vory"), save(u[2], "vorz");
+    const char* names[3] = {"vorx", "vory", "vorz"};
+    if (c_.saving.vorticity_magnitude) work_.fill_zero();
+    for (int c = 0; c < 3; ++c) {
+      ops::curl_component(g_, ns.velocity_hat(), c, one);
+      fft_.backward(one);
+      if (c_.saving.vorticity) save(one, names[c]);
+      if (c_.saving.vorticity_magnitude)
+        for (std::size_t p = 0; p < 2 * work_.capacity(); ++p) work_.real()[p] += one.real()[p] * one.real()[p];
+    }
     if (c_.saving.vorticity_magnitude) {
-      for (std::size_t p = 0; p < 2 * work_.capacity(); ++p)
-        work_.real()[p] = std::sqrt(u[0].real()[p] * u[0].real()[p] + u[1].real()[p] * u[1].real()[p] +
-                                    u[2].real()[p] * u[2].real()[p]);
+      for (std::size_t p = 0; p < 2 * work_.capacity(); ++p) work_.real()[p] = std::sqrt(work_.real()[p]);
       save(work_, "vorabs");
     }
   }
@@ -229,8 +236,8 @@ void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
     save(work_, "mask");
   }
   if (mask_ && c_.saving.solid_velocity) {
-    mask_->fill_solid_velocity(u);
-    save(u[0], "usx"), save(u[1], "usy"), save(u[2], "usz");
+    const char* names[3] = {"usx", "usy", "usz"};
+    for (int c = 0; c < 3; ++c) mask_->fill_solid_velocity(c, one), save(one, names[c]);
   }
   if (c_.turbulence.statistics) write_spectrum(ns, number);
   record_snapshot(snapshot, number);

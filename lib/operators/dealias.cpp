@@ -4,13 +4,32 @@
 
 namespace wingbeat::ops {
 
+namespace {
+/// (m/t)² along axis a, as the mask computes it, so that box and mask agree exactly.
+double q_of(const grid::Grid& g, grid::Axis a, int m) {
+  const double t = (2.0 / 3.0) * (g.n(a) / 2 - 1);
+  return (m / t) * (m / t);
+}
+/// Largest |m| <= n/2 the 2/3 rule keeps along axis a.
+int largest_kept(const grid::Grid& g, grid::Axis a) {
+  int m = 0;
+  while (m + 1 <= g.n(a) / 2 && DealiasMask::keeps(q_of(g, a, m + 1))) ++m;
+  return m;
+}
+}  // namespace
+
+std::optional<fft::SpectralBox> dealias_box(const grid::Grid& g, bool enabled) {
+  if (!enabled) return std::nullopt;
+  return fft::SpectralBox{largest_kept(g, grid::X) + 1, largest_kept(g, grid::Y), largest_kept(g, grid::Z)};
+}
+
+std::optional<fft::SpectralBox> DealiasMask::box() const { return dealias_box(g_, enabled_); }
+
 DealiasMask::DealiasMask(const grid::Grid& g, bool enabled) : g_(g), enabled_(enabled) {
   for (int d = 0; d < 3; ++d) {
-    const int n = g.n(g.spectral_axis(d));
-    const double t = (2.0 / 3.0) * (n / 2 - 1);
     const auto& m = g.m(d);
     q_[d].resize(m.size());
-    for (std::size_t j = 0; j < m.size(); ++j) q_[d][j] = enabled ? (m[j] / t) * (m[j] / t) : 0.0;
+    for (std::size_t j = 0; j < m.size(); ++j) q_[d][j] = enabled ? q_of(g, g.spectral_axis(d), m[j]) : 0.0;
   }
 }
 

@@ -5,9 +5,11 @@
 /// Stored as three 1-D tables of (m/t)², so testing a mode costs two additions.
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "fft/field.hpp"
+#include "fft/pruned_transform.hpp"
 #include "grid/grid.hpp"
 
 namespace wingbeat::ops {
@@ -22,6 +24,9 @@ class DealiasMask {
   const std::vector<double>& q(int d) const { return q_[d]; }
   static bool keeps(double q_sum) { return q_sum < 1.0; }
   bool enabled() const { return enabled_; }
+  /// The smallest box of modes holding every kept mode (what a pruned transform may keep);
+  /// none when disabled.
+  std::optional<fft::SpectralBox> box() const;
 
   /// Zeroes the removed modes of a spectral field, in place.
   void apply(fft::Field& f) const;
@@ -32,5 +37,8 @@ class DealiasMask {
   bool enabled_;
   std::array<std::vector<double>, 3> q_;
 };
+
+/// The box of DealiasMask(g, enabled).box() without building the mask (for wiring transforms).
+std::optional<fft::SpectralBox> dealias_box(const grid::Grid& g, bool enabled = true);
 
 }  // namespace wingbeat::ops

@@ -23,6 +23,20 @@ void curl(const grid::Grid& g, const VectorField& u, VectorField& out) {
   });
 }
 
+void curl_component(const grid::Grid& g, const VectorField& u, int c, Field& out) {
+  const auto& kx = g.k(2);
+  const int nk = g.nkx();
+  const fft::Complex *ux = u[0].spectral(), *uy = u[1].spectral(), *uz = u[2].spectral();
+  fft::Complex* o = out.spectral();
+  for_each_row(g, [&](const SpectralRow& r) {
+    for (int i = 0; i < nk; ++i) {
+      const std::size_t j = r.offset + i;
+      o[j] = c == 0 ? I * (r.ky * uz[j] - r.kz * uy[j]) : c == 1 ? I * (r.kz * ux[j] - kx[i] * uz[j])
+                                                               : I * (kx[i] * uy[j] - r.ky * ux[j]);
+    }
+  });
+}
+
 void divergence(const grid::Grid& g, const VectorField& u, Field& out) {
   const auto& kx = g.k(2);
   const int nk = g.nkx();

@@ -13,6 +13,8 @@ using fft::VectorField;
 
 /// ω̂ = i k × û. out must not alias u.
 void curl(const grid::Grid& g, const VectorField& u, VectorField& out);
+/// Component c (0, 1, 2 = x, y, z) of i k × û alone (one output field instead of three).
+void curl_component(const grid::Grid& g, const VectorField& u, int c, Field& out);
 /// d̂ = i k · û.
 void divergence(const grid::Grid& g, const VectorField& u, Field& out);
 /// One partial derivative ∂f/∂x_axis: ĝ = i k_axis f̂ (axis 0, 1, 2 = x, y, z).

@@ -5,8 +5,12 @@
 /// themselves so it vectorizes.
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
+#include <cstdlib>
+#include <vector>
 
+#include "fft/pruned_transform.hpp"
 #include "grid/grid.hpp"
 
 namespace wingbeat::ops {
@@ -36,6 +40,41 @@ void for_each_row(const grid::Grid& g, RowFunction&& f) {
 #pragma omp parallel for collapse(2) schedule(static)
   for (int a = 0; a < n0; ++a)
     for (int b = 0; b < n1; ++b) f(spectral_row(g, a, b));
+}
+
+/// The local rows (a, b) whose (m_y, m_z) lie in a truncation box, and how many kx modes of
+/// each the box keeps: the only modes a pruned solver reads or writes (all rows and nkx
+/// without a box).
+struct BoxRows {
+  std::vector<std::array<int, 2>> rows;
+  int nk = 0;
+};
+
+inline BoxRows box_rows(const grid::Grid& g, const fft::SpectralBox* box) {
+  BoxRows r;
+  r.nk = box ? box->kx_count : g.nkx();
+  for (int a = 0; a < g.s0_count(); ++a)
+    for (int b = 0; b < g.s1_count(); ++b) {
+      const SpectralRow row = spectral_row(g, a, b);
+      if (!box || (std::abs(row.my) <= box->my_max && std::abs(row.mz) <= box->mz_max)) r.rows.push_back({a, b});
+    }
+  return r;
+}
+
+template <class RowFunction>
+void for_each_row(const grid::Grid& g, const BoxRows& rows, RowFunction&& f) {
+  const int n = static_cast<int>(rows.rows.size());
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < n; ++j) f(spectral_row(g, rows.rows[j][0], rows.rows[j][1]));
+}
+
+template <class RowFunction>
+double sum_over_rows(const grid::Grid& g, const BoxRows& rows, RowFunction&& f) {
+  const int n = static_cast<int>(rows.rows.size());
+  double total = 0.0;
+#pragma omp parallel for reduction(+ : total) schedule(static)
+  for (int j = 0; j < n; ++j) total += f(spectral_row(g, rows.rows[j][0], rows.rows[j][1]));
+  return total;
 }
 
 /// Σ over rows of f(row) (local to this rank; the caller reduces over MPI).

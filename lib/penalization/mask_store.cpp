@@ -185,6 +185,12 @@ void MaskStore::fill_solid_velocity(fft::VectorField& us) const {
       for (int c = 0; c < 3; ++c) us[c].real()[r.physical_index(p)] = r.us(c, p);
 }
 
+void MaskStore::fill_solid_velocity(int c, fft::Field& us) const {
+  us.fill_zero();
+  for (const auto& r : regions_)
+    for (std::size_t p = 0; p < r.size(); ++p) us.real()[r.physical_index(p)] = r.us(c, p);
+}
+
 std::size_t MaskStore::bytes() const {
   std::size_t b = 0;
   for (const auto& r : regions_) b += r.size() * (sizeof(std::size_t) + 3 * sizeof(int) + 4 * sizeof(double) + 2);

@@ -133,6 +133,8 @@ class MaskStore {
   /// Full fields for output: χ, u_s (zero outside the regions).
   void fill_mask(fft::Field& chi) const;
   void fill_solid_velocity(fft::VectorField& us) const;
+  /// Component c of u_s alone.
+  void fill_solid_velocity(int c, fft::Field& us) const;
   /// Bytes held by the regions on this rank (for the memory report).
   std::size_t bytes() const;
   const grid::Grid& grid() const { return g_; }

@@ -28,12 +28,18 @@ NavierStokes::NavierStokes(const grid::Grid& g, const fft::Transform& fft, const
       fft_(fft),
       p_(p),
       dealias_(g, p.dealias),
+      box_rows_(ops::box_rows(g, fft.pruned() && fft.pruned()->prunes() ? &fft.pruned()->box() : nullptr)),
       factor_now_(g, dealias_, p.nu),
       factor_prev_(g, dealias_, p.nu),
       uhat_(fft::make_vector_field(g)),
       nhat_prev_(fft::make_vector_field(g)),
       u_(fft::make_vector_field(g)),
-      rhs_(fft::make_vector_field(g)) {}
+      rhs_(fft::make_vector_field(g)) {
+  // The truncated transforms may drop modes only where the 2/3 rule drops them.
+  if (fft.pruned() && (!p.dealias || !(fft.pruned()->box() == *dealias_.box())))
+    throw std::invalid_argument("the FFT's truncation box is not this solver's dealiasing box "
+                                "(wire the transform with ops::dealias_box)");
+}
 
 void NavierStokes::set_velocity(fft::VectorField&& u_physical, double t) {
   for (int c = 0; c < 3; ++c) {
@@ -57,8 +63,13 @@ std::vector<std::string> NavierStokes::term_names() const {
 void NavierStokes::velocity_now(fft::VectorField& out) const {
   for (int c = 0; c < 3; ++c) {
     out[c].copy_from(uhat_[c]);
-    fft_.backward(out[c]);
+    fft_.backward_truncated(out[c]);  // û has no modes beyond the 2/3 rule
   }
+}
+
+void NavierStokes::velocity_now(int c, fft::Field& out) const {
+  out.copy_from(uhat_[c]);
+  fft_.backward_truncated(out);
 }
 
 void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic) {
@@ -69,12 +80,13 @@ void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic)
   // One spectral pass: a copy of û for its backward transform (c2r destroys its input) and
   // ω̂ = i k × û, then the six backward transforms.
   {
+    // With pruned transforms only the box's modes are read by them: the rest is not written.
     const auto& kx = g_.k(2);
-    const int nk = g_.nkx();
+    const int nk = box_rows_.nk;
     const fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
     fft::Complex *cx = u_[0].spectral(), *cy = u_[1].spectral(), *cz = u_[2].spectral();
     fft::Complex *wx = rhs_[0].spectral(), *wy = rhs_[1].spectral(), *wz = rhs_[2].spectral();
-    ops::for_each_row(g_, [&](const ops::SpectralRow& r) {
+    ops::for_each_row(g_, box_rows_, [&](const ops::SpectralRow& r) {
       for (int i = 0; i < nk; ++i) {
         const std::size_t j = r.offset + i;
         cx[j] = ux[j], cy[j] = uy[j], cz[j] = uz[j];
@@ -86,8 +98,8 @@ void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic)
   }
   double t1 = MPI_Wtime();
   timings.nonlinear += t1 - t0;
-  fft_.backward(u_);
-  fft_.backward(rhs_);
+  fft_.backward_truncated(u_);  // û and ω̂ are dealiased: only the kept box is transformed
+  fft_.backward_truncated(rhs_);
   t0 = MPI_Wtime();
   timings.fft += t0 - t1;
   for_each_term([&](Term& term) { term.observe_vorticity(u_, rhs_, t); });
@@ -117,7 +129,9 @@ void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic)
   t1 = MPI_Wtime();
   timings.terms += t1 - t0;
 
-  for (auto& f : rhs_) fft_.forward_unnormalized(f);  // normalized already through `scale`
+  // Normalized already through `scale`; the update discards what the 2/3 rule removes, so
+  // the modes outside the kept box need not be computed.
+  fft_.forward_truncated(rhs_, false);
   t0 = MPI_Wtime();
   timings.fft += t0 - t1;
   for_each_term([&](Term& term) { term.add_spectral(uhat_, rhs_, t); });
@@ -148,7 +162,7 @@ void NavierStokes::pressure(fft::Field& out) {
     }
   });
   dealias_.apply(out);
-  fft_.backward(out);
+  fft_.backward_truncated(out);
   const double *ux = u_[0].real(), *uy = u_[1].real(), *uz = u_[2].real();
   double* pr = out.real();
   ops::for_each_point(g_, [&](std::size_t q, int, int, int) {
@@ -163,7 +177,8 @@ bool NavierStokes::update(const time::Ab2Weights& w) {
   const auto& qx = factor_now_.q_x();
   const auto& ex_now = factor_now_.x_table();
   const auto& ex_prev = factor_prev_.x_table();
-  const int nk = g_.nkx();
+  // Modes outside the box are zero in û and stay zero (the 2/3 rule): pruned runs skip them.
+  const int nk = box_rows_.nk;
   fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
   const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
   const fft::Complex *px = nhat_prev_[0].spectral(), *py = nhat_prev_[1].spectral(),
@@ -171,7 +186,7 @@ bool NavierStokes::update(const time::Ab2Weights& w) {
   const double b10 = w.current;
   // The sum of |û|² of the result costs no memory traffic and turns NaN/Inf anywhere into a
   // non-finite total, so a blow-up is caught in the step it happens.
-  const double local = ops::sum_over_rows(g_, [&](const ops::SpectralRow& r) {
+  const double local = ops::sum_over_rows(g_, box_rows_, [&](const ops::SpectralRow& r) {
     double row_sum = 0.0;
     const double e_row = factor_now_.row(r.a, r.b);
     const double b11_row = w.previous * factor_prev_.row(r.a, r.b);
@@ -220,13 +235,13 @@ bool NavierStokes::update_etd(double dt1, double dt0) {
   const auto& kx2 = g_.k2(2);
   const auto& qx = factor_now_.q_x();
   const auto& ex = factor_now_.x_table();
-  const int nk = g_.nkx();
+  const int nk = box_rows_.nk;  // as in update(): the modes outside the box stay zero
   const double h = dt1, r = dt0 > 0.0 ? dt1 * dt1 / dt0 : 0.0, nu = p_.nu;
   fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
   const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
   const fft::Complex *px = nhat_prev_[0].spectral(), *py = nhat_prev_[1].spectral(),
                      *pz = nhat_prev_[2].spectral();
-  const double local = ops::sum_over_rows(g_, [&](const ops::SpectralRow& row) {
+  const double local = ops::sum_over_rows(g_, box_rows_, [&](const ops::SpectralRow& row) {
     const double e_row = factor_now_.row(row.a, row.b), q_row = factor_now_.row_q(row.a, row.b);
     const double kyz = row.ky * row.ky + row.kz * row.kz, kyz2 = row.ky2 + row.kz2;
     double row_sum = 0.0;
@@ -327,6 +342,7 @@ void NavierStokes::restore_term_states(const std::map<std::string, std::vector<d
 }
 
 void NavierStokes::restore(const time::Ab2Clock& clock) {
+  dealias_.apply(uhat_);  // a checkpoint's û is dealiased already; the pruned passes rely on it
   clock_ = clock;
   rhs_fresh_ = false;
   if (clock.last_dt() > 0.0) factor_prev_.set_dt(clock.last_dt());

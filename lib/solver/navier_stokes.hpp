@@ -16,6 +16,7 @@
 #include "fft/transform.hpp"
 #include "grid/grid.hpp"
 #include "operators/dealias.hpp"
+#include "operators/spectral_loop.hpp"
 #include "solver/term.hpp"
 #include "time/ab2.hpp"
 #include "time/dt_rule.hpp"
@@ -65,6 +66,13 @@ class NavierStokes {
 
   /// Sets û from a physical velocity field (projected, dealiased) and resets the history.
   void set_velocity(fft::VectorField&& u_physical, double t = 0.0);
+  /// A zeroed physical work field of the solver to fill with the initial velocity and pass to
+  /// set_velocity(std::move(...)): no second set of three fields at start-up (24 B per point
+  /// of peak memory).
+  fft::VectorField& initial_velocity_buffer() {
+    for (auto& f : u_) f.fill_zero();
+    return u_;
+  }
   void add_term(std::unique_ptr<Term> term) { terms_.push_back(std::move(term)); }
   std::vector<std::string> term_names() const;
   /// Wall seconds this rank has spent in each added term's right-hand-side hooks so far (in the
@@ -100,6 +108,8 @@ class NavierStokes {
   const fft::VectorField& rhs_history() const { return nhat_prev_; }
   /// Physical velocity at the current time (costs 3 backward FFTs into out).
   void velocity_now(fft::VectorField& out) const;
+  /// Component c of the physical velocity alone.
+  void velocity_now(int c, fft::Field& out) const;
   /// Pressure p = Π − |u|²/2 at the current time, Π̂ = −i k·N̂/|k|² from the right-hand side
   /// before projection (MODEL.md §6.8). Costs one extra right-hand side (terms evaluate in
   /// diagnostic mode: their bookkeeping does not advance) and one backward FFT.
@@ -120,6 +130,7 @@ class NavierStokes {
   const fft::Transform& fft_;
   FluidParameters p_;
   ops::DealiasMask dealias_;
+  ops::BoxRows box_rows_;  // the modes the spectral passes touch: the pruned transforms' box, or all
   time::IntegratingFactor factor_now_, factor_prev_;
   time::Ab2Clock clock_;
   fft::VectorField uhat_;       // û, the state

@@ -2,12 +2,19 @@
 /// \file vorticity_sponge.hpp
 /// FLUSI's vorticity sponge (MODEL.md §6.5): w = −χ_sp ω / C_sp, where χ_sp = 1 in the sponge
 /// layer and where there is no solid (mask < 1e-12: the inlet and the insect are exempt), and
-/// S = ∇ × ψ with ∇²ψ = −w, i.e. Ŝ = i k × ŵ/|k|², so that ∇ × S = w. Costs 3 more FFTs.
+/// S = ∇ × ψ with ∇²ψ = −w, i.e. Ŝ = i k × ŵ/|k|², so that ∇ × S = w.
+/// w is nonzero in the layer's planes only, so ŵ comes from a band transform (y and z stages
+/// on those planes, then direct x sums per mode; fft/band_transform.hpp), and only for the
+/// modes the solver keeps (the transform's truncation box, or all). The sums are fused with the
+/// curl into the pass that adds S to N̂: no full-size field is stored.
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "fft/band_transform.hpp"
 #include "fft/transform.hpp"
+#include "operators/dealias.hpp"
 #include "penalization/mask_store.hpp"
 #include "solver/term.hpp"
 
@@ -27,7 +34,7 @@ class VorticitySponge : public solver::Term {
   void observe_vorticity(const fft::VectorField& u, const fft::VectorField& omega, double t) override;
   void add_spectral(const fft::VectorField& uhat, fft::VectorField& nhat, double t) override;
   void refresh();
-  std::size_t points() const { return points_.size(); }  ///< local sponge points
+  std::size_t points() const { return points_; }  ///< local sponge points
 
  private:
   const grid::Grid& g_;
@@ -36,8 +43,10 @@ class VorticitySponge : public solver::Term {
   SpongeType type_;
   int thickness_;
   double c_sp_;
-  std::vector<std::size_t> points_;  // physical indices with χ_sp = 1
-  fft::VectorField w_;
+  fft::BandTransform band_;          // the layer's planes, 3 components
+  std::vector<unsigned char> chi_;  // χ_sp at the layer's points, [z_local][y][band index]
+  std::size_t points_ = 0;
+  std::unique_ptr<ops::DealiasMask> dealias_;  // with a truncated transform: the modes û keeps
 };
 
 }  // namespace wingbeat::sponge

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A small sphere with a sponge and a fixed mean flow, at RANKS ranks: the outputs of the
 # penalization (forces.t and forces_part1.t with FLUSI's 15 columns, u_residual.t,
-# mask_volume.t, mask / us / p fields) exist and hold what they must.
+# mask_volume.t, mask / us / p fields) exist and hold what they must; and the same run with
+# [FFT] prune = 0 (every line transformed) writes byte-identical forces and fields.
 # Usage: penalization_test.sh WINGBEAT RANKS MPIEXEC PYTHON
 set -euo pipefail
 exe=$1 ranks=$2 mpiexec=$3 python=$4
@@ -12,6 +13,14 @@ cp "$here/sphere_case.ini" "$work/case.ini"
 (cd "$work" && "$mpiexec" -np "$ranks" --oversubscribe "$exe" run case.ini > log)
 grep -q "penalization -chi/C_eta" "$work/log" && grep -q "vorticity sponge outlet_x" "$work/log" &&
   grep -q "mean flow x fixed" "$work/log" || { echo "FAIL: term list"; cat "$work/log"; exit 1; }
+grep -q "FFT: pruned 2/3-rule transforms" "$work/log" || { echo "FAIL: pruned transforms not used"; exit 1; }
+mkdir "$work/unpruned"
+sed 's/^planner=estimate;/planner=estimate;\nprune=0;/' "$here/sphere_case.ini" > "$work/unpruned/case.ini"
+(cd "$work/unpruned" && "$mpiexec" -np "$ranks" --oversubscribe "$exe" run case.ini > log)
+grep -q "FFT: unpruned" "$work/unpruned/log" || { echo "FAIL: prune = 0 not applied"; exit 1; }
+for f in forces.t u_residual.t; do
+  cmp "$work/$f" "$work/unpruned/$f" || { echo "FAIL: $f differs between pruned and unpruned transforms"; exit 1; }
+done
 "$python" - "$work" <<'PY'
 import sys, math
 import h5py
@@ -49,6 +58,11 @@ with h5py.File(f"{run}/usx_000000.h5") as f:
     expect(np.all(f["usx"][...] == 0.0), "sphere at rest: u_s = 0")
 with h5py.File(f"{run}/p_000000.h5") as f:
     expect(np.all(np.isfinite(f["p"][...])) and np.ptp(f["p"][...]) > 0.1, "pressure field")
+import glob, os, re
+for name in sorted(n for n in glob.glob(f"{run}/*.h5") if re.fullmatch(r"[a-z]+_\d{6}\.h5", os.path.basename(n))):
+    key = os.path.basename(name).split("_")[0]
+    with h5py.File(name) as a, h5py.File(f"{run}/unpruned/" + os.path.basename(name)) as b:
+        expect(np.array_equal(a[key][...], b[key][...]), f"{os.path.basename(name)}: pruned = unpruned, bit for bit")
 print(f"penalization outputs: {'0 failed' if not fails else str(fails) + ' failed'}")
 sys.exit(1 if fails else 0)
 PY

@@ -1,6 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "fft/field.hpp"
 #include "fft/transform.hpp"
@@ -69,4 +75,44 @@ TEST(FieldMemory, AllocationsAreCounted) {
     EXPECT_EQ(fft::field_bytes_allocated() - before, g.alloc_complex() * sizeof(fft::Complex));
   }
   EXPECT_EQ(fft::field_bytes_allocated(), before);
+}
+
+TEST(Wisdom, IsWrittenAtomicallyThenReadBackAndAProblemNeverStopsTheRun) {
+  grid::Grid g({{16, 12, 10}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  const auto box = fft::SpectralBox{6, 3, 3};
+  char name[256] = {};
+  std::snprintf(name, sizeof name, "%swingbeat_wisdom_%d", testing::TempDir().c_str(), static_cast<int>(::getpid()));
+  MPI_Bcast(name, sizeof name, MPI_CHAR, 0, MPI_COMM_WORLD);  // rank 0's name on every rank
+  const std::string dir = name;
+  const std::string file = dir + "/plans.txt";
+  {
+    fft::Transform first(g, fft::Planner::measure, file, box);
+    EXPECT_FALSE(first.wisdom_read());
+    EXPECT_EQ(first.wisdom_problem(), "");
+  }
+  int exists = std::ifstream(file).good() ? 1 : 0;
+  MPI_Bcast(&exists, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  EXPECT_EQ(exists, 1);
+  fft::Transform second(g, fft::Planner::measure, file, box);
+  EXPECT_TRUE(second.wisdom_read());
+  // No temporary file is left beside it.
+  int leftovers = 0;
+  if (g.rank() == 0)
+    for (const auto& e : std::filesystem::directory_iterator(dir)) leftovers += e.path().filename() != "plans.txt";
+  EXPECT_EQ(leftovers, 0);
+  // A folder that cannot be created: a warning, and the transforms work.
+  fft::Transform third(g, fft::Planner::measure, "/proc/wingbeat/no/plans.txt", box);
+  if (g.rank() == 0) {
+    EXPECT_NE(third.wisdom_problem(), "");
+  }
+  fft::Field f(g);
+  test_fields::fill(g, f, sample);
+  third.forward(f);
+  third.backward(f);
+  EXPECT_LT(test_fields::max_error(g, f, sample), 1e-13);
+  // The estimate planner uses no wisdom; `auto` names a file per grid and layout.
+  EXPECT_EQ(fft::Transform(g, fft::Planner::estimate, file).wisdom_file(), "");
+  EXPECT_NE(fft::default_wisdom_file(g, fft::Planner::measure).find("16x12x10-"), std::string::npos);
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (g.rank() == 0) std::filesystem::remove_all(dir);
 }

@@ -1,0 +1,325 @@
+#include "fft/pruned_transform.hpp"
+
+#include <fftw3.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <stdexcept>
+
+#include "fft/runtime.hpp"
+
+namespace wingbeat::fft {
+
+namespace {
+
+fftw_complex* fc(Complex* p) { return reinterpret_cast<fftw_complex*>(p); }
+
+/// FFTW's planner is not thread-safe and its plans must not spawn threads of their own here:
+/// the stages run many 1-D plans in parallel from an OpenMP loop.
+struct SingleThreadedPlanning {
+  SingleThreadedPlanning() { fftw_plan_with_nthreads(1); }
+  ~SingleThreadedPlanning() { fftw_plan_with_nthreads(plan_threads()); }
+};
+
+}  // namespace
+
+SpectralBox SpectralBox::everything(const grid::Grid& g) {
+  return {g.nkx(), g.n(grid::Y) / 2, g.n(grid::Z) / 2};
+}
+
+class PrunedTransform::LinePlan {
+ public:
+  using Maker = std::function<fftw_plan(Complex*)>;
+  /// Plans at `scratch` and, where FFTW sees another alignment, at scratch + 1 complex.
+  LinePlan(const Maker& make, Complex* scratch) {
+    plans_[0] = make(scratch);
+    align_[0] = fftw_alignment_of(reinterpret_cast<double*>(scratch));
+    align_[1] = fftw_alignment_of(reinterpret_cast<double*>(scratch + 1));
+    plans_[1] = align_[1] == align_[0] ? nullptr : make(scratch + 1);
+    if (plans_[0] == nullptr || (align_[1] != align_[0] && plans_[1] == nullptr))
+      throw std::runtime_error("FFTW could not plan a 1-D stage of the pruned transform");
+  }
+  ~LinePlan() {
+    for (auto p : plans_)
+      if (p) fftw_destroy_plan(p);
+  }
+  LinePlan(const LinePlan&) = delete;
+  LinePlan& operator=(const LinePlan&) = delete;
+
+  void c2c(Complex* p) const { fftw_execute_dft(pick(p), fc(p), fc(p)); }
+  void r2c(Complex* p) const { fftw_execute_dft_r2c(pick(p), reinterpret_cast<double*>(p), fc(p)); }
+  void c2r(Complex* p) const { fftw_execute_dft_c2r(pick(p), fc(p), reinterpret_cast<double*>(p)); }
+
+ private:
+  fftw_plan pick(Complex* p) const {
+    const int a = fftw_alignment_of(reinterpret_cast<double*>(p));
+    return a == align_[0] ? plans_[0] : plans_[1];
+  }
+  std::array<fftw_plan, 2> plans_{nullptr, nullptr};
+  std::array<int, 2> align_{0, 0};
+};
+
+PrunedTransform::PrunedTransform(const grid::Grid& g, const SpectralBox& box, unsigned fftw_flags, bool prune)
+    : g_(g), box_(box), prune_(prune), natural_(g.order() == grid::SpectralOrder::natural) {
+  const int nx = g.n(grid::X), ny = g.n(grid::Y), nz = g.n(grid::Z), nk = g.nkx();
+  const int ranks = g.ranks();
+  if (natural_ && ranks > 1)
+    throw std::invalid_argument("the pruned transform needs the transposed spectral order on several ranks");
+  if (box.kx_count < 1 || box.kx_count > nk || box.my_max < 0 || box.mz_max < 0)
+    throw std::invalid_argument("spectral box outside the grid's spectrum");
+
+  const int K = box.kx_count;
+  width_ = prune ? K : nk;
+  blocks_.push_back({0, K});
+  if (!prune && K < nk) blocks_.push_back({K, nk - K});
+  keeps_y_.assign(ny, 0);
+  for (int y = 0; y < ny; ++y) {
+    const bool kept = !prune || std::abs(grid::Grid::mode_number(y, ny)) <= box.my_max;
+    keeps_y_[y] = kept ? 1 : 0;
+    if (kept) kept_y_.push_back(y);
+  }
+  for (int z = 0; z < nz && prune; ++z)
+    if (std::abs(grid::Grid::mode_number(z, nz)) > box.mz_max) pruned_z_.push_back(z);
+
+  // Every rank's slabs, for the transpose's counts.
+  z_begin_.resize(ranks), z_count_.resize(ranks);
+  std::vector<int> s0_begin(ranks), s0_count(ranks);
+  const int mine[4] = {g.z_begin(), g.z_count(), g.s0_begin(), g.s0_count()};
+  std::vector<int> all(4 * ranks);
+  MPI_Allgather(mine, 4, MPI_INT, all.data(), 4, MPI_INT, g.comm());
+  kept_per_rank_.assign(ranks, 0), kept_before_rank_.assign(ranks, 0);
+  for (int r = 0; r < ranks; ++r) {
+    z_begin_[r] = all[4 * r], z_count_[r] = all[4 * r + 1];
+    s0_begin[r] = all[4 * r + 2], s0_count[r] = all[4 * r + 3];
+    if (natural_) continue;
+    for (int a = 0; a < s0_count[r]; ++a) kept_per_rank_[r] += keeps_y_[s0_begin[r] + a];
+    if (r > 0) kept_before_rank_[r] = kept_before_rank_[r - 1] + kept_per_rank_[r - 1];
+  }
+  if (!natural_) {
+    for (int a = 0; a < g.s0_count(); ++a)
+      if (keeps_y_[g.s0_begin() + a]) local_kept_rows_.push_back(a);
+    // Backward: rank p sends its kept rows x r's z planes to r; receives s's kept rows x its planes.
+    const int me = g.rank();
+    send_counts_.resize(ranks), send_displs_.resize(ranks), recv_counts_.resize(ranks), recv_displs_.resize(ranks);
+    int s = 0, q = 0;
+    for (int r = 0; r < ranks; ++r) {
+      send_counts_[r] = kept_per_rank_[me] * z_count_[r], send_displs_[r] = s, s += send_counts_[r];
+      recv_counts_[r] = kept_per_rank_[r] * z_count_[me], recv_displs_[r] = q, q += recv_counts_[r];
+    }
+    send_.resize(static_cast<std::size_t>(s) * width_);
+    recv_.resize(ranks > 1 ? static_cast<std::size_t>(q) * width_ : 0);  // one rank: copy through send_
+    MPI_Type_contiguous(2 * width_, MPI_DOUBLE, &line_type_);
+    MPI_Type_commit(&line_type_);
+  }
+
+  // The 1-D plans, made on a scratch array (MEASURE overwrites what it plans on).
+  SingleThreadedPlanning single;
+  const std::size_t scratch_size = std::max<std::size_t>(g.alloc_complex(), static_cast<std::size_t>(nz) * ny * nk) + 2;
+  Complex* scratch = static_cast<Complex*>(fftw_malloc(scratch_size * sizeof(Complex)));
+  if (scratch == nullptr) throw std::bad_alloc();
+  std::memset(static_cast<void*>(scratch), 0, scratch_size * sizeof(Complex));
+  const unsigned flags = fftw_flags;
+  try {
+    const int n_x[1] = {nx}, n_y[1] = {ny}, n_z[1] = {nz};
+    x_forward_ = std::make_unique<LinePlan>([&](Complex* p) {
+      return fftw_plan_many_dft_r2c(1, n_x, ny, reinterpret_cast<double*>(p), nullptr, 1, 2 * nk, fc(p), nullptr, 1, nk, flags);
+    }, scratch);
+    x_backward_ = std::make_unique<LinePlan>([&](Complex* p) {
+      return fftw_plan_many_dft_c2r(1, n_x, ny, fc(p), nullptr, 1, nk, reinterpret_cast<double*>(p), nullptr, 1, 2 * nk, flags);
+    }, scratch);
+    const int z_stride = natural_ ? ny * nk : nk;
+    for (const Block& b : blocks_) {
+      for (int sign : {FFTW_FORWARD, FFTW_BACKWARD}) {
+        auto y_plan = std::make_unique<LinePlan>([&](Complex* p) {
+          return fftw_plan_many_dft(1, n_y, b.count, fc(p), nullptr, nk, 1, fc(p), nullptr, nk, 1, sign, flags);
+        }, scratch);
+        auto z_plan = std::make_unique<LinePlan>([&](Complex* p) {
+          return fftw_plan_many_dft(1, n_z, b.count, fc(p), nullptr, z_stride, 1, fc(p), nullptr, z_stride, 1, sign, flags);
+        }, scratch);
+        (sign == FFTW_FORWARD ? y_forward_ : y_backward_).push_back(std::move(y_plan));
+        (sign == FFTW_FORWARD ? z_forward_ : z_backward_).push_back(std::move(z_plan));
+      }
+    }
+  } catch (...) {
+    fftw_free(scratch);
+    throw;
+  }
+  fftw_free(scratch);
+}
+
+PrunedTransform::~PrunedTransform() {
+  if (line_type_ != MPI_DATATYPE_NULL) MPI_Type_free(&line_type_);
+}
+
+void PrunedTransform::exchange(bool to_physical) const {
+  if (g_.ranks() == 1) return;  // the data stay in send_
+  // Forward is the mirror image of backward: counts swap roles.
+  const auto& sc = to_physical ? send_counts_ : recv_counts_;
+  const auto& sd = to_physical ? send_displs_ : recv_displs_;
+  const auto& rc = to_physical ? recv_counts_ : send_counts_;
+  const auto& rd = to_physical ? recv_displs_ : send_displs_;
+  const std::vector<Complex>& from = to_physical ? send_ : recv_;
+  std::vector<Complex>& to = to_physical ? recv_ : send_;
+  MPI_Alltoallv(from.data(), sc.data(), sd.data(), line_type_, to.data(), rc.data(), rd.data(), line_type_,
+                g_.comm());
+}
+
+void PrunedTransform::zero_outside_physical(Field& f) const {
+  // Complex view of the physical slab, [z][y][kx]: rows the transpose did not fill.
+  if (!prune_) return;
+  const int ny = g_.n(grid::Y), nk = g_.nkx(), nzl = g_.z_count();
+  Complex* c = f.spectral();
+  const int K = width_;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int z = 0; z < nzl; ++z)
+    for (int y = 0; y < ny; ++y) {
+      Complex* row = c + (static_cast<std::size_t>(z) * ny + y) * nk;
+      const int from = keeps_y_[y] ? K : 0;
+      std::fill(row + from, row + nk, Complex{0.0, 0.0});
+    }
+}
+
+void PrunedTransform::zero_outside_spectral(Field& f) const {
+  // Transposed spectral slab [a][z][kx]: rows of pruned y entirely, columns kx >= K elsewhere.
+  if (!prune_) return;
+  const int nz = g_.n(grid::Z), nk = g_.nkx(), n0 = g_.s0_count();
+  Complex* c = f.spectral();
+  const int K = width_;
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int a = 0; a < n0; ++a)
+    for (int z = 0; z < nz; ++z) {
+      Complex* row = c + (static_cast<std::size_t>(a) * nz + z) * nk;
+      const int from = keeps_y_[g_.s0_begin() + a] ? K : 0;
+      std::fill(row + from, row + nk, Complex{0.0, 0.0});
+    }
+}
+
+void PrunedTransform::zero_pruned_z(Field& f) const {
+  // Kept lines along z, entries |m_z| > mz_max: zero after the forward z stage (they are
+  // outside the box) and before the backward one (the input there is to be ignored).
+  if (!prune_ || pruned_z_.empty()) return;
+  const int ny = g_.n(grid::Y), nz = g_.n(grid::Z), nk = g_.nkx(), K = width_;
+  Complex* c = f.spectral();
+  const std::vector<int>& rows = natural_ ? kept_y_ : local_kept_rows_;
+  const int nrows = static_cast<int>(rows.size()), nzp = static_cast<int>(pruned_z_.size());
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int j = 0; j < nrows; ++j)
+    for (int q = 0; q < nzp; ++q) {
+      const int z = pruned_z_[q];
+      Complex* line = natural_ ? c + (static_cast<std::size_t>(z) * ny + rows[j]) * nk
+                               : c + (static_cast<std::size_t>(rows[j]) * nz + z) * nk;
+      std::fill(line, line + K, Complex{0.0, 0.0});
+    }
+}
+
+void PrunedTransform::forward(Field& f) const {
+  const int ny = g_.n(grid::Y), nz = g_.n(grid::Z), nk = g_.nkx(), nzl = g_.z_count();
+  Complex* c = f.spectral();
+  const std::size_t plane = static_cast<std::size_t>(ny) * nk;
+  const int nb = static_cast<int>(blocks_.size());
+  // x: every physical line; y: only the kept kx columns.
+#pragma omp parallel for schedule(static)
+  for (int z = 0; z < nzl; ++z) {
+    x_forward_->r2c(c + z * plane);
+    for (int b = 0; b < nb; ++b) y_forward_[b]->c2c(c + z * plane + blocks_[b].begin);
+  }
+  if (natural_) {
+    const int nkept = static_cast<int>(kept_y_.size());
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int j = 0; j < nkept; ++j)
+      for (int b = 0; b < nb; ++b) z_forward_[b]->c2c(c + static_cast<std::size_t>(kept_y_[j]) * nk + blocks_[b].begin);
+    zero_outside_physical(f);  // same index map as the natural spectral layout
+    zero_pruned_z(f);
+    return;
+  }
+  // Pack for rank r: its kept y rows (in order) x my z planes, `width_` columns each.
+  const int ranks = g_.ranks(), W = width_;
+  const std::vector<int>& displs = recv_displs_;  // forward sends what backward receives
+  std::vector<Complex>& out = ranks > 1 ? recv_ : send_;
+  for (int r = 0; r < ranks; ++r) {
+    const int first = kept_before_rank_[r], nkept = kept_per_rank_[r];
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int j = 0; j < nkept; ++j)
+      for (int z = 0; z < nzl; ++z) {
+        const int y = kept_y_[first + j];
+        const Complex* from = c + (static_cast<std::size_t>(z) * ny + y) * nk;
+        Complex* to = out.data() + (static_cast<std::size_t>(displs[r]) + static_cast<std::size_t>(j) * nzl + z) * W;
+        std::copy(from, from + W, to);
+      }
+  }
+  exchange(false);
+  const std::vector<Complex>& in = send_;  // one rank: packed there, nothing moved
+  const int nrows = static_cast<int>(local_kept_rows_.size());
+  for (int s = 0; s < ranks; ++s) {
+    const int zb = z_begin_[s], zc = z_count_[s];
+    const std::size_t base = static_cast<std::size_t>(send_displs_[s]);
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int j = 0; j < nrows; ++j)
+      for (int z = 0; z < zc; ++z) {
+        const Complex* from = in.data() + (base + static_cast<std::size_t>(j) * zc + z) * W;
+        std::copy(from, from + W, c + (static_cast<std::size_t>(local_kept_rows_[j]) * nz + zb + z) * nk);
+      }
+  }
+  zero_outside_spectral(f);
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int j = 0; j < nrows; ++j)
+    for (int b = 0; b < nb; ++b)
+      z_forward_[b]->c2c(c + static_cast<std::size_t>(local_kept_rows_[j]) * nz * nk + blocks_[b].begin);
+  zero_pruned_z(f);
+}
+
+void PrunedTransform::backward(Field& f) const {
+  const int ny = g_.n(grid::Y), nz = g_.n(grid::Z), nk = g_.nkx(), nzl = g_.z_count();
+  Complex* c = f.spectral();
+  const std::size_t plane = static_cast<std::size_t>(ny) * nk;
+  const int nb = static_cast<int>(blocks_.size());
+  zero_pruned_z(f);
+  if (natural_) {
+    const int nkept = static_cast<int>(kept_y_.size());
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int j = 0; j < nkept; ++j)
+      for (int b = 0; b < nb; ++b) z_backward_[b]->c2c(c + static_cast<std::size_t>(kept_y_[j]) * nk + blocks_[b].begin);
+    zero_outside_physical(f);
+  } else {
+    const int ranks = g_.ranks(), W = width_;
+    const int nrows = static_cast<int>(local_kept_rows_.size());
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int j = 0; j < nrows; ++j)
+      for (int b = 0; b < nb; ++b)
+        z_backward_[b]->c2c(c + static_cast<std::size_t>(local_kept_rows_[j]) * nz * nk + blocks_[b].begin);
+    // Pack for rank r: my kept rows x r's z planes.
+    for (int r = 0; r < ranks; ++r) {
+      const int zb = z_begin_[r], zc = z_count_[r];
+      const std::size_t base = static_cast<std::size_t>(send_displs_[r]);
+#pragma omp parallel for collapse(2) schedule(static)
+      for (int j = 0; j < nrows; ++j)
+        for (int z = 0; z < zc; ++z) {
+          const Complex* from = c + (static_cast<std::size_t>(local_kept_rows_[j]) * nz + zb + z) * nk;
+          std::copy(from, from + W, send_.data() + (base + static_cast<std::size_t>(j) * zc + z) * W);
+        }
+    }
+    exchange(true);
+    const std::vector<Complex>& in = ranks > 1 ? recv_ : send_;
+    for (int s = 0; s < ranks; ++s) {
+      const int first = kept_before_rank_[s], nkept = kept_per_rank_[s];
+      const std::size_t base = static_cast<std::size_t>(recv_displs_[s]);
+#pragma omp parallel for collapse(2) schedule(static)
+      for (int j = 0; j < nkept; ++j)
+        for (int z = 0; z < nzl; ++z) {
+          const Complex* from = in.data() + (base + static_cast<std::size_t>(j) * nzl + z) * W;
+          std::copy(from, from + W, c + (static_cast<std::size_t>(z) * ny + kept_y_[first + j]) * nk);
+        }
+    }
+    zero_outside_physical(f);
+  }
+  // y: only the kept kx columns; x: every physical line.
+#pragma omp parallel for schedule(static)
+  for (int z = 0; z < nzl; ++z) {
+    for (int b = 0; b < nb; ++b) y_backward_[b]->c2c(c + z * plane + blocks_[b].begin);
+    x_backward_->c2r(c + z * plane);
+  }
+}
+
+}  // namespace wingbeat::fft
