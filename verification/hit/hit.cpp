@@ -21,6 +21,7 @@
 #include "../common/summary.hpp"
 #include "fft/runtime.hpp"
 #include "fft/transform.hpp"
+#include "operators/dealias.hpp"
 #include "operators/diagnostics.hpp"
 #include "solver/navier_stokes.hpp"
 #include "turbulence/forcing.hpp"
@@ -43,7 +44,7 @@ struct Window {
 
 Window run(int n, turbulence::ForcingType type, double eps_forcing, double spin_up) {
   grid::Grid g({{n, n, n}, {kTau, kTau, kTau}}, MPI_COMM_WORLD);
-  fft::Transform t(g);
+  fft::Transform t(g, fft::Planner::estimate, "", ops::dealias_box(g));  // the production path: pruned
   solver::NavierStokes ns(g, t, {kNu, true});
   turbulence::ForcingParameters fp;
   fp.type = type, fp.kf = 1.0, fp.upper = 1.5, fp.eps = eps_forcing, fp.nu = kNu;

@@ -22,6 +22,7 @@
 #include "fft/runtime.hpp"
 #include "fft/transform.hpp"
 #include "io/time_series.hpp"
+#include "operators/dealias.hpp"
 #include "operators/diagnostics.hpp"
 #include "solver/initial_conditions.hpp"
 #include "solver/navier_stokes.hpp"
@@ -41,7 +42,7 @@ grid::Box cube(int n) { return {{n, n, n}, {kTau, kTau, kTau}}; }
 double tg2d_error(MPI_Comm comm) {
   const double nu = 0.1;
   grid::Grid g(cube(32), comm);
-  fft::Transform t(g);
+  fft::Transform t(g, fft::Planner::estimate, "", ops::dealias_box(g));  // the production path: pruned
   solver::NavierStokes ns(g, t, {nu, true});
   auto u = fft::make_vector_field(g), exact = fft::make_vector_field(g);
   solver::taylor_green_2d(g, nu, 0.0, u);
@@ -70,7 +71,7 @@ void run_tg2d(Summary& s) {
 
 // ---- AB2 order --------------------------------------------------------------------------------
 void tgv_velocity_at(const grid::Grid& g, double nu, double dt, double tmax, fft::VectorField& out) {
-  fft::Transform t(g);
+  fft::Transform t(g, fft::Planner::estimate, "", ops::dealias_box(g));  // the production path: pruned
   solver::NavierStokes ns(g, t, {nu, true});
   auto u = fft::make_vector_field(g);
   solver::taylor_green_3d(g, u);
@@ -167,7 +168,7 @@ void run_tgv1600(Summary& s, const std::vector<int>& sizes, const std::vector<Re
   std::vector<double> peak_time_errors;
   for (int n : sizes) {
     grid::Grid g(cube(n), MPI_COMM_WORLD);
-    fft::Transform t(g, fft::Planner::measure);
+    fft::Transform t(g, fft::Planner::measure, "", ops::dealias_box(g));
     solver::NavierStokes ns(g, t, {nu, true});
     auto u = fft::make_vector_field(g);
     solver::taylor_green_3d(g, u);
@@ -230,7 +231,7 @@ void run_ranks(Summary& s) {
   const int n = 32, steps = 20;
   const double nu = 1.0 / 1600.0;
   auto advance = [&](const grid::Grid& g, fft::VectorField& out) {
-    fft::Transform t(g);
+    fft::Transform t(g, fft::Planner::estimate, "", ops::dealias_box(g));  // the production path: pruned
     solver::NavierStokes ns(g, t, {nu, true});
     auto u = fft::make_vector_field(g);
     solver::taylor_green_3d(g, u);

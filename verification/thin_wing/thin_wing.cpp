@@ -30,6 +30,7 @@
 #include "insect/insect_term.hpp"
 #include "io/kinematics_file.hpp"
 #include "io/time_series.hpp"
+#include "operators/dealias.hpp"
 #include "penalization/mask_store.hpp"
 #include "penalization/mean_flow.hpp"
 #include "penalization/penalty_term.hpp"
@@ -61,7 +62,7 @@ GridRun run_grid(int n, const insect::FourierKinematics& kinematics, const Optio
   GridRun r;
   r.n = n;
   grid::Grid g({{n, n, n}, {kBox, kBox, kBox}}, MPI_COMM_WORLD);
-  fft::Transform fft(g);
+  fft::Transform fft(g, fft::Planner::estimate, "", ops::dealias_box(g));  // the production path: pruned
   solver::NavierStokes ns(g, fft, {kNu, true, solver::TimeScheme::integrating_factor});
   r.dx = g.spacing(grid::X);
   r.c_eta = std::pow(kKEta * r.dx, 2) / kNu;
