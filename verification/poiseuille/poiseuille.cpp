@@ -19,7 +19,6 @@
 #include "fft/runtime.hpp"
 #include "fft/transform.hpp"
 #include "io/time_series.hpp"
-#include "operators/dealias.hpp"
 #include "penalization/mask_store.hpp"
 #include "penalization/penalty_term.hpp"
 #include "penalization/shapes.hpp"
@@ -60,7 +59,7 @@ struct Errors {
 Errors run_channel(int ny, double c_eta, solver::TimeScheme scheme = solver::TimeScheme::etd) {
   const grid::Box box{{4, ny, 4}, {1.0, 1.0, 1.0}};
   grid::Grid g(box, MPI_COMM_SELF);
-  fft::Transform t(g, fft::Planner::estimate, "", ops::dealias_box(g));  // the production path: pruned
+  fft::Transform t(g);
   solver::NavierStokes ns(g, t, {kNu, true, scheme});
   const double dy = g.spacing(grid::Y), yc = 0.5 * dy;  // interfaces yc ± a are midway between points
   penal::MaskStore store(g);
