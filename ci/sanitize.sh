@@ -13,8 +13,8 @@
 # the campaign tests app_campaign and app_campaign_slurm (22 runs of the solver, 157 s under the
 # sanitizers; by hand, 2026-12-15, app_campaign passed here with zero reports; the campaign's
 # file reading, planning and statistics run here in test_campaign and app_campaign_stats). The
-# coverage build runs them all. Measured in a fresh clone, 2026-12-15: ci/test.sh 1123 s, this step
-# 615 s (build 346, tests 265, threaded unit tests 4), ci/fuzz.sh 190 s.
+# coverage build runs them all. Measured in a fresh clone, 2026-12-17: ci/test.sh 1191 s, this step
+# 636 s (build 387, tests 244, threaded unit tests 5); ci/fuzz.sh 190 s (2026-12-15).
 # Leak checking is off: every MPI program reports ~117 kB "leaked" at exit by Open MPI's plugins,
 # FFTW's planner and the sanitizer runtimes themselves, mostly without usable stacks (unloaded
 # modules), so they cannot be told apart from ours by suppressions. Out-of-bounds accesses,
