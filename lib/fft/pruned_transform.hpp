@@ -55,8 +55,6 @@ class PrunedTransform {
 
   const SpectralBox& box() const { return box_; }
   bool prunes() const { return prune_; }
-  /// Complex numbers of the transpose buffers (for memory reports).
-  std::size_t buffer_complex() const { return send_.size() + recv_.size(); }
 
   /// One FFTW plan per alignment class of the arrays it runs on (plans may assume the
   /// planning array's SIMD alignment; rows at odd complex offsets can differ from it).

@@ -40,7 +40,7 @@ int checked_thickness(const grid::Grid& g, int thickness, double c_sp) {
 
 VorticitySponge::VorticitySponge(const grid::Grid& g, const fft::Transform& fft, const penal::MaskStore* store,
                                  SpongeType type, int thickness, double c_sp)
-    : g_(g), fft_(fft), store_(store), type_(type), thickness_(checked_thickness(g, thickness, c_sp)), c_sp_(c_sp),
+    : g_(g), store_(store), type_(type), thickness_(checked_thickness(g, thickness, c_sp)), c_sp_(c_sp),
       band_(g, layer_planes(g.n(grid::X), type, thickness), kept_modes(g, fft), 3) {
   if (fft.pruned()) dealias_ = std::make_unique<ops::DealiasMask>(g);  // the solver checked it is its own
   refresh();

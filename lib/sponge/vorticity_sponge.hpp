@@ -38,7 +38,6 @@ class VorticitySponge : public solver::Term {
 
  private:
   const grid::Grid& g_;
-  const fft::Transform& fft_;
   const penal::MaskStore* store_;
   SpongeType type_;
   int thickness_;
