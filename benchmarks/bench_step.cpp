@@ -61,7 +61,7 @@ void BM_Step(benchmark::State& state) {
     solver::taylor_green_3d(g, u);
     ns.set_velocity(std::move(u));
   }
-  double solver_bytes = static_cast<double>(fft::field_bytes_allocated() - bytes_before);
+  double solver_bytes = static_cast<double>(fft::field_bytes_allocated() - bytes_before + ns.history_bytes());
   MPI_Allreduce(MPI_IN_PLACE, &solver_bytes, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
 
   // Nine distinct arrays of the step's shape for the FFT bound, and one hot array.

@@ -81,7 +81,8 @@ void set_checkpoint_kill_from_environment() {
   if (const char* v = std::getenv("WINGBEAT_TEST_FULL_DISK_AFTER_CHECKPOINT")) g_full_after = std::atol(v);
 }
 
-void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, const CheckpointContent& c) {
+void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, const CheckpointContent& c,
+                      fft::Field& work) {
   const grid::Grid& g = ns.grid();
   const std::string tmp = path + ".tmp";
   ++g_writes;
@@ -92,7 +93,10 @@ void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, c
       H5Fflush(file, H5F_SCOPE_GLOBAL);
       std::raise(SIGKILL);  // test hook: die with a half-written temporary file
     }
-    for (int i = 0; i < 3; ++i) write_spectral(file, kHistory[i], g, ns.rhs_history()[i]);
+    for (int i = 0; i < 3; ++i) {
+      ns.rhs_history(i, work);  // the solver keeps its history on the kept rows only
+      write_spectral(file, kHistory[i], g, work);
+    }
     h5::Handle root(h5::check_id(H5Gopen2(file, "/", H5P_DEFAULT), "root group"), H5Gclose);
     const auto& clock = ns.clock();
     h5::write_attribute(root, "time", std::vector<double>{clock.time()});
@@ -166,7 +170,13 @@ CheckpointContent read_checkpoint_checked(const std::string& path, solver::Navie
     throw InputError(path + ": checkpoint written in " + order + " spectral order, this run uses " + mine +
                      " (restart on " + (order == "natural" ? "1 rank" : "several ranks") + ")");
   for (int i = 0; i < 3; ++i) read_spectral(file, kVelocity[i], g, ns.velocity_hat()[i], path);
-  for (int i = 0; i < 3; ++i) read_spectral(file, kHistory[i], g, ns.rhs_history_for_restart()[i], path);
+  {
+    fft::Field work(g);  // one component at a time: the solver stores its history compactly
+    for (int i = 0; i < 3; ++i) {
+      read_spectral(file, kHistory[i], g, work, path);
+      ns.set_rhs_history(i, work);
+    }
+  }
   const double t = h5::read_double_attribute(root, "time")[0];
   const long step = static_cast<long>(h5::read_double_attribute(root, "step")[0]);
   ns.restore(time::Ab2Clock(t, step, h5::read_double_attribute(root, "last_dt")[0]));

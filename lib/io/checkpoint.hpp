@@ -30,8 +30,10 @@ struct CheckpointContent {
   std::map<std::string, std::vector<double>> layers;  ///< state of later layers, by name
 };
 
-/// Writes `path` (collective): first `path`.tmp, then an atomic rename.
-void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, const CheckpointContent& c);
+/// Writes `path` (collective): first `path`.tmp, then an atomic rename. `work` is a field of
+/// the grid the solver's compactly stored history is expanded in, one component at a time.
+void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, const CheckpointContent& c,
+                      fft::Field& work);
 
 /// Reads a checkpoint into ns (whose grid must match) and returns the rest (collective).
 /// Throws InputError naming the file when it is unreadable, incomplete or of another grid.

@@ -76,7 +76,7 @@ RunOutputs::RunOutputs(const RunConfig& c, const std::string& effective_params, 
 }
 
 double RunOutputs::max_divergence(const solver::NavierStokes& ns) {
-  return ops::max_divergence(g_, fft_, ns.velocity_hat(), work_);
+  return ops::max_divergence(g_, fft_, ns.velocity_hat(), work_, true);  // û is dealiased
 }
 
 void RunOutputs::write_series(const solver::NavierStokes& ns, const solver::StepInfo& last,
@@ -205,27 +205,23 @@ void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
     write_field(g_, f, file, name, attributes, c_.saving.precision);
     snapshot.fields.push_back({name, file, name});
   };
-  // One component at a time in one field (and work_): a snapshot adds one field to the peak
-  // memory instead of three.
-  fft::Field one(g_);
+  // One component at a time in work_, and |ω| computed in the solver's own buffers: a
+  // snapshot adds no field to the peak memory.
   if (c_.saving.velocity) {
     const char* names[3] = {"ux", "uy", "uz"};
-    for (int c = 0; c < 3; ++c) ns.velocity_now(c, one), save(one, names[c]);
+    for (int c = 0; c < 3; ++c) ns.velocity_now(c, work_), save(work_, names[c]);
   }
-  if (c_.saving.vorticity || c_.saving.vorticity_magnitude) {
+  if (c_.saving.vorticity) {
     const char* names[3] = {"vorx", "vory", "vorz"};
-    if (c_.saving.vorticity_magnitude) work_.fill_zero();
     for (int c = 0; c < 3; ++c) {
-      ops::curl_component(g_, ns.velocity_hat(), c, one);
-      fft_.backward(one);
-      if (c_.saving.vorticity) save(one, names[c]);
-      if (c_.saving.vorticity_magnitude)
-        for (std::size_t p = 0; p < 2 * work_.capacity(); ++p) work_.real()[p] += one.real()[p] * one.real()[p];
+      ops::curl_component(g_, ns.velocity_hat(), c, work_);
+      fft_.backward(work_);
+      save(work_, names[c]);
     }
-    if (c_.saving.vorticity_magnitude) {
-      for (std::size_t p = 0; p < 2 * work_.capacity(); ++p) work_.real()[p] = std::sqrt(work_.real()[p]);
-      save(work_, "vorabs");
-    }
+  }
+  if (c_.saving.vorticity_magnitude) {
+    ns.vorticity_magnitude(work_);
+    save(work_, "vorabs");
   }
   if (c_.saving.pressure) {
     ns.pressure(work_);
@@ -237,7 +233,7 @@ void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
   }
   if (mask_ && c_.saving.solid_velocity) {
     const char* names[3] = {"usx", "usy", "usz"};
-    for (int c = 0; c < 3; ++c) mask_->fill_solid_velocity(c, one), save(one, names[c]);
+    for (int c = 0; c < 3; ++c) mask_->fill_solid_velocity(c, work_), save(work_, names[c]);
   }
   if (c_.turbulence.statistics) write_spectrum(ns, number);
   record_snapshot(snapshot, number);
@@ -298,7 +294,7 @@ std::string RunOutputs::write_checkpoint(const solver::NavierStokes& ns) {
   const std::string path = checkpoint_names()[next_checkpoint_];
   next_checkpoint_ = 1 - next_checkpoint_;
   CheckpointContent content{schedule_, params_, ns.term_states()};
-  io::write_checkpoint(path, ns, content);
+  io::write_checkpoint(path, ns, content, work_);
   return path;
 }
 

@@ -119,9 +119,13 @@ double max_magnitude(const grid::Grid& g, const fft::VectorField& u) {
 }
 
 double max_divergence(const grid::Grid& g, const fft::Transform& t, const fft::VectorField& uhat,
-                      fft::Field& work) {
+                      fft::Field& work, bool inside_box) {
   divergence(g, uhat, work);
-  t.backward(work);
+  if (inside_box) {
+    t.backward_truncated(work);
+  } else {
+    t.backward(work);
+  }
   const double* d = work.real();
   return global_max(reduce_points<Reduce::max>(g, [&](std::size_t p) { return std::abs(d[p]); }),
                     g.comm());

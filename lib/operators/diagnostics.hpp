@@ -26,9 +26,11 @@ std::array<double, 3> mean_velocity(const grid::Grid& g, const fft::VectorField&
 double enstrophy(const grid::Grid& g, const fft::VectorField& uhat);
 /// max over the box of |u| for a physical vector field.
 double max_magnitude(const grid::Grid& g, const fft::VectorField& u);
-/// max |∇·u| in physical space; work is a scratch field (overwritten).
+/// max |∇·u| in physical space; work is a scratch field (overwritten). inside_box: û lies in
+/// the transform's truncation box (a solver's dealiased û does), so the pruned backward
+/// transform serves: the full FFTW-MPI plans are then never executed in a run's step loop.
 double max_divergence(const grid::Grid& g, const fft::Transform& t, const fft::VectorField& uhat,
-                      fft::Field& work);
+                      fft::Field& work, bool inside_box = false);
 /// Mean ½⟨f²⟩ of a physical scalar field (for Parseval checks).
 double physical_half_mean_square(const grid::Grid& g, const fft::Field& f);
 

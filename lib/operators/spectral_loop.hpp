@@ -22,11 +22,14 @@ struct SpectralRow {
   double ky, kz;       ///< derivative wavenumbers (Nyquist -> 0)
   double ky2, kz2;     ///< squared wavenumbers (Nyquist kept)
   int my, mz;          ///< integer mode numbers
+  /// Its place in the BoxRows list a loop over box rows walks (0 in loops over all rows):
+  /// storage that keeps the box's rows only (the solver's history) puts it at box × nk.
+  std::size_t box = 0;
 };
 
 /// The row (a, b) of the local spectral slab.
 inline SpectralRow spectral_row(const grid::Grid& g, int a, int b) {
-  SpectralRow r{g.spectral_index(a, b, 0), a, b, 0, 0, 0, 0, 0, 0};
+  SpectralRow r{g.spectral_index(a, b, 0), a, b, 0, 0, 0, 0, 0, 0, 0};
   const int ya = g.order() == grid::SpectralOrder::transposed ? 0 : 1;  // spectral dim of y
   const int yi = ya == 0 ? a : b, zi = ya == 0 ? b : a;
   r.ky = g.k(ya)[yi], r.ky2 = g.k2(ya)[yi], r.my = g.m(ya)[yi];
@@ -48,6 +51,8 @@ void for_each_row(const grid::Grid& g, RowFunction&& f) {
 struct BoxRows {
   std::vector<std::array<int, 2>> rows;
   int nk = 0;
+  /// Modes of a store that holds these rows only (row.box × nk + i).
+  std::size_t modes() const { return rows.size() * static_cast<std::size_t>(nk); }
 };
 
 inline BoxRows box_rows(const grid::Grid& g, const fft::SpectralBox* box) {
@@ -65,7 +70,11 @@ template <class RowFunction>
 void for_each_row(const grid::Grid& g, const BoxRows& rows, RowFunction&& f) {
   const int n = static_cast<int>(rows.rows.size());
 #pragma omp parallel for schedule(static)
-  for (int j = 0; j < n; ++j) f(spectral_row(g, rows.rows[j][0], rows.rows[j][1]));
+  for (int j = 0; j < n; ++j) {
+    SpectralRow r = spectral_row(g, rows.rows[j][0], rows.rows[j][1]);
+    r.box = static_cast<std::size_t>(j);
+    f(r);
+  }
 }
 
 template <class RowFunction>
@@ -73,7 +82,11 @@ double sum_over_rows(const grid::Grid& g, const BoxRows& rows, RowFunction&& f) 
   const int n = static_cast<int>(rows.rows.size());
   double total = 0.0;
 #pragma omp parallel for reduction(+ : total) schedule(static)
-  for (int j = 0; j < n; ++j) total += f(spectral_row(g, rows.rows[j][0], rows.rows[j][1]));
+  for (int j = 0; j < n; ++j) {
+    SpectralRow r = spectral_row(g, rows.rows[j][0], rows.rows[j][1]);
+    r.box = static_cast<std::size_t>(j);
+    total += f(r);
+  }
   return total;
 }
 

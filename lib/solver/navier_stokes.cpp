@@ -32,20 +32,22 @@ NavierStokes::NavierStokes(const grid::Grid& g, const fft::Transform& fft, const
       factor_now_(g, dealias_, p.nu),
       factor_prev_(g, dealias_, p.nu),
       uhat_(fft::make_vector_field(g)),
-      nhat_prev_(fft::make_vector_field(g)),
       u_(fft::make_vector_field(g)),
       rhs_(fft::make_vector_field(g)) {
   // The truncated transforms may drop modes only where the 2/3 rule drops them.
   if (fft.pruned() && (!p.dealias || !(fft.pruned()->box() == *dealias_.box())))
     throw std::invalid_argument("the FFT's truncation box is not this solver's dealiasing box "
                                 "(wire the transform with ops::dealias_box)");
+  for (auto& h : history_) h.assign(box_rows_.modes(), fft::Complex{0.0, 0.0});
 }
 
 void NavierStokes::set_velocity(fft::VectorField&& u_physical, double t) {
   for (int c = 0; c < 3; ++c) {
     uhat_[c].swap(u_physical[c]);
-    fft_.forward(uhat_[c]);
-    nhat_prev_[c].fill_zero();
+    // Dealiased below: the box's modes are all that is kept, so the pruned transform serves
+    // (a run then never executes the full FFTW-MPI plans, whose buffers stay unused: 6 MB).
+    fft_.forward_truncated(uhat_[c]);
+    std::fill(history_[c].begin(), history_[c].end(), fft::Complex{0.0, 0.0});
   }
   ops::project_divergence_free(g_, uhat_);
   dealias_.apply(uhat_);
@@ -70,6 +72,61 @@ void NavierStokes::velocity_now(fft::VectorField& out) const {
 void NavierStokes::velocity_now(int c, fft::Field& out) const {
   out.copy_from(uhat_[c]);
   fft_.backward_truncated(out);
+}
+
+void NavierStokes::vorticity_magnitude(fft::Field& out) {
+  {
+    const auto& kx = g_.k(2);
+    const int nk = box_rows_.nk;
+    const fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
+    fft::Complex *wx = u_[0].spectral(), *wy = u_[1].spectral(), *wz = u_[2].spectral();
+    ops::for_each_row(g_, box_rows_, [&](const ops::SpectralRow& r) {
+      for (int i = 0; i < nk; ++i) {
+        const std::size_t j = r.offset + i;
+        wx[j] = I * (r.ky * uz[j] - r.kz * uy[j]);
+        wy[j] = I * (r.kz * ux[j] - kx[i] * uz[j]);
+        wz[j] = I * (kx[i] * uy[j] - r.ky * ux[j]);
+      }
+    });
+  }
+  fft_.backward_truncated(u_);
+  const double *wx = u_[0].real(), *wy = u_[1].real(), *wz = u_[2].real();
+  double* o = out.real();
+  ops::for_each_point(g_, [&](std::size_t p, int, int, int) { o[p] = std::sqrt(wx[p] * wx[p] + wy[p] * wy[p] + wz[p] * wz[p]); });
+  // The buffer holds u(t) again, bit for bit as evaluate_rhs leaves it (the same copy of the
+  // box's rows and the same transforms), so a prepared right-hand side stays consistent.
+  for (int c = 0; c < 3; ++c) velocity_now(c, u_[c]);
+}
+
+void NavierStokes::rhs_history(int c, fft::Field& out) const {
+  out.fill_zero();
+  const fft::Complex* h = history_[c].data();
+  fft::Complex* o = out.spectral();
+  const int nk = box_rows_.nk;
+  ops::for_each_row(g_, box_rows_, [&](const ops::SpectralRow& r) {
+    std::copy(h + r.box * nk, h + (r.box + 1) * nk, o + r.offset);
+  });
+}
+
+void NavierStokes::set_rhs_history(int c, const fft::Field& in) {
+  const fft::Complex* f = in.spectral();
+  fft::Complex* h = history_[c].data();
+  const int nk = box_rows_.nk;
+  ops::for_each_row(g_, box_rows_, [&](const ops::SpectralRow& r) {
+    std::copy(f + r.offset, f + r.offset + nk, h + r.box * nk);
+  });
+}
+
+void NavierStokes::keep_rhs_as_history() {
+  const int nk = box_rows_.nk;
+  const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
+  fft::Complex *hx = history_[0].data(), *hy = history_[1].data(), *hz = history_[2].data();
+  ops::for_each_row(g_, box_rows_, [&](const ops::SpectralRow& r) {
+    const std::size_t h = r.box * nk;
+    std::copy(nx + r.offset, nx + r.offset + nk, hx + h);
+    std::copy(ny + r.offset, ny + r.offset + nk, hy + h);
+    std::copy(nz + r.offset, nz + r.offset + nk, hz + h);
+  });
 }
 
 void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic) {
@@ -181,8 +238,7 @@ bool NavierStokes::update(const time::Ab2Weights& w) {
   const int nk = box_rows_.nk;
   fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
   const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
-  const fft::Complex *px = nhat_prev_[0].spectral(), *py = nhat_prev_[1].spectral(),
-                     *pz = nhat_prev_[2].spectral();
+  const fft::Complex *px = history_[0].data(), *py = history_[1].data(), *pz = history_[2].data();
   const double b10 = w.current;
   // The sum of |û|² of the result costs no memory traffic and turns NaN/Inf anywhere into a
   // non-finite total, so a blow-up is caught in the step it happens.
@@ -192,13 +248,14 @@ bool NavierStokes::update(const time::Ab2Weights& w) {
     const double b11_row = w.previous * factor_prev_.row(r.a, r.b);
     const double q_row = factor_now_.row_q(r.a, r.b);
     const double kyz = r.ky * r.ky + r.kz * r.kz;
+    const std::size_t h0 = r.box * nk;
     for (int i = 0; i < nk; ++i) {
-      const std::size_t j = r.offset + i;
+      const std::size_t j = r.offset + i, h = h0 + i;
       const double e = ops::DealiasMask::keeps(q_row + qx[i]) ? e_row * ex_now[i] : 0.0;
       const double b11 = b11_row * ex_prev[i];
-      fft::Complex sx = b10 * nx[j] + b11 * px[j];
-      fft::Complex sy = b10 * ny[j] + b11 * py[j];
-      fft::Complex sz = b10 * nz[j] + b11 * pz[j];
+      fft::Complex sx = b10 * nx[j] + b11 * px[h];
+      fft::Complex sy = b10 * ny[j] + b11 * py[h];
+      fft::Complex sz = b10 * nz[j] + b11 * pz[h];
       project_mode(kx[i], r.ky, r.kz, kx[i] * kx[i] + kyz, sx, sy, sz);
       ux[j] = (ux[j] + sx) * e;
       uy[j] = (uy[j] + sy) * e;
@@ -239,14 +296,13 @@ bool NavierStokes::update_etd(double dt1, double dt0) {
   const double h = dt1, r = dt0 > 0.0 ? dt1 * dt1 / dt0 : 0.0, nu = p_.nu;
   fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
   const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
-  const fft::Complex *px = nhat_prev_[0].spectral(), *py = nhat_prev_[1].spectral(),
-                     *pz = nhat_prev_[2].spectral();
+  const fft::Complex *px = history_[0].data(), *py = history_[1].data(), *pz = history_[2].data();
   const double local = ops::sum_over_rows(g_, box_rows_, [&](const ops::SpectralRow& row) {
     const double e_row = factor_now_.row(row.a, row.b), q_row = factor_now_.row_q(row.a, row.b);
     const double kyz = row.ky * row.ky + row.kz * row.kz, kyz2 = row.ky2 + row.kz2;
     double row_sum = 0.0;
     for (int i = 0; i < nk; ++i) {
-      const std::size_t j = row.offset + i;
+      const std::size_t j = row.offset + i, hi = row.box * nk + i;
       if (!ops::DealiasMask::keeps(q_row + qx[i])) {
         ux[j] = uy[j] = uz[j] = 0.0;
         continue;
@@ -255,9 +311,9 @@ bool NavierStokes::update_etd(double dt1, double dt0) {
       double phi1, phi2;
       phi_functions(z, e, phi1, phi2);
       const double a_now = h * phi1 + r * phi2, a_prev = -r * phi2;
-      fft::Complex sx = a_now * nx[j] + a_prev * px[j];
-      fft::Complex sy = a_now * ny[j] + a_prev * py[j];
-      fft::Complex sz = a_now * nz[j] + a_prev * pz[j];
+      fft::Complex sx = a_now * nx[j] + a_prev * px[hi];
+      fft::Complex sy = a_now * ny[j] + a_prev * py[hi];
+      fft::Complex sz = a_now * nz[j] + a_prev * pz[hi];
       project_mode(kx[i], row.ky, row.kz, kx[i] * kx[i] + kyz, sx, sy, sz);
       ux[j] = e * ux[j] + sx;
       uy[j] = e * uy[j] + sy;
@@ -298,20 +354,21 @@ StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
   const double t0 = MPI_Wtime();
   factor_now_.set_dt(dt);
   const bool finite = p_.scheme == TimeScheme::etd ? update_etd(dt, clock_.last_dt()) : update(clock_.weights(dt));
-  info.timings.update += MPI_Wtime() - t0;
   if (!finite) {
     // u_ still holds u(t) of this step's start: rebuild û from it; the history is untouched.
     for (int c = 0; c < 3; ++c) {
       uhat_[c].copy_from(u_[c]);
-      fft_.forward(uhat_[c]);
+      fft_.forward_truncated(uhat_[c]);  // dealiased below, as in set_velocity
     }
     dealias_.apply(uhat_);
     info.status = StepStatus::non_finite;
+    info.timings.update += MPI_Wtime() - t0;
     return info;
   }
 
   // The new right-hand side becomes the history; its factor is this step's factor.
-  for (int c = 0; c < 3; ++c) nhat_prev_[c].swap(rhs_[c]);
+  keep_rhs_as_history();
+  info.timings.update += MPI_Wtime() - t0;
   std::swap(factor_now_, factor_prev_);
   clock_.advance(dt);
   for (auto& term : terms_) term->after_step(uhat_, clock_.time());

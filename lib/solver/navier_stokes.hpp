@@ -7,6 +7,7 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -90,10 +91,13 @@ class NavierStokes {
   /// instead of evaluating it again, so preparing costs nothing extra.
   void prepare_rhs();
 
-  /// For restart: the caller has filled velocity_hat() and rhs_history_for_restart() from a
-  /// checkpoint; this restores the clock and the integrating factor of the last step.
+  /// For restart: the caller has filled velocity_hat() and, with set_rhs_history(), the
+  /// history from a checkpoint; this restores the clock and the integrating factor of the last
+  /// step.
   void restore(const time::Ab2Clock& clock);
-  fft::VectorField& rhs_history_for_restart() { return nhat_prev_; }
+  /// Sets component c of the history N̂^{n−1} from a full spectral field (its modes outside
+  /// the stored rows are not needed: the update never reads them).
+  void set_rhs_history(int c, const fft::Field& in);
   /// The state of every term that has one (Term::state_name), by name, for the checkpoint.
   std::map<std::string, std::vector<double>> term_states() const;
   /// Gives each term with state its entry of `states`; throws std::invalid_argument naming the
@@ -104,17 +108,26 @@ class NavierStokes {
   fft::VectorField& velocity_hat() { return uhat_; }
   /// Physical velocity at the time level of the last right-hand side (start of the last step).
   const fft::VectorField& velocity_physical() const { return u_; }
-  /// The stored right-hand side N̂^{n−1} (normalized, not yet projected, not yet damped).
-  const fft::VectorField& rhs_history() const { return nhat_prev_; }
+  /// Component c of the stored right-hand side N̂^{n−1} (normalized, not yet projected, not
+  /// yet damped) as a full spectral field: zero outside the rows the solver keeps.
+  void rhs_history(int c, fft::Field& out) const;
   /// Physical velocity at the current time (costs 3 backward FFTs into out).
   void velocity_now(fft::VectorField& out) const;
   /// Component c of the physical velocity alone.
   void velocity_now(int c, fft::Field& out) const;
+  /// |ω| at the current time, dealiased as the right-hand side sees it. The three components
+  /// are transformed in the solver's physical-velocity buffer, which is then refilled with u
+  /// at the current time (6 pruned backward transforms, no extra field: a snapshot of |ω| adds
+  /// nothing to the peak memory).
+  void vorticity_magnitude(fft::Field& out);
   /// Pressure p = Π − |u|²/2 at the current time, Π̂ = −i k·N̂/|k|² from the right-hand side
   /// before projection (MODEL.md §6.8). Costs one extra right-hand side (terms evaluate in
   /// diagnostic mode: their bookkeeping does not advance) and one backward FFT.
   void pressure(fft::Field& out);
 
+  /// Bytes of the history stored on the box rows (the solver's fields are fft::Field
+  /// allocations and counted by fft::field_bytes_allocated(); this is not).
+  std::size_t history_bytes() const { return 3 * history_[0].size() * sizeof(fft::Complex); }
   const time::Ab2Clock& clock() const { return clock_; }
   double time() const { return clock_.time(); }
   long step_count() const { return clock_.step(); }
@@ -125,6 +138,7 @@ class NavierStokes {
   void evaluate_rhs(double t, StepTimings& timings, bool diagnostic = false);  // rhs_ = N̂(û, t), u_, umax_
   bool update(const time::Ab2Weights& w);             // the fused AB2 update; false if not finite
   bool update_etd(double dt1, double dt0);            // the same for the ETD2 scheme
+  void keep_rhs_as_history();                         // history_ <- rhs_ on the box rows
 
   const grid::Grid& g_;
   const fft::Transform& fft_;
@@ -134,7 +148,9 @@ class NavierStokes {
   time::IntegratingFactor factor_now_, factor_prev_;
   time::Ab2Clock clock_;
   fft::VectorField uhat_;       // û, the state
-  fft::VectorField nhat_prev_;  // N̂^{n−1}
+  // N̂^{n−1} on box_rows_ only ([row.box][i < nk]): the update reads nothing else, so a pruned
+  // run keeps 0.3 of a spectrum per component (a history in full fields cost 17 B per point).
+  std::array<std::vector<fft::Complex>, 3> history_;
   fft::VectorField u_;          // physical u (after the backward transforms)
   fft::VectorField rhs_;        // ω̂ -> ω -> N (physical) -> N̂
   double umax_ = 0.0;

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 
 #include "fft/pruned_transform.hpp"
 #include "fft/transform.hpp"
 #include "operators/dealias.hpp"
+#include "operators/differential.hpp"
+#include "operators/spectral_loop.hpp"
 #include "solver/initial_conditions.hpp"
 #include "solver/navier_stokes.hpp"
 #include "test_fields.hpp"
@@ -253,4 +256,85 @@ TEST(PrunedTransform, SolverRejectsATruncationThatIsNotItsDealiasing) {
   EXPECT_THROW(solver::NavierStokes(g, t, {0.1, true}), std::invalid_argument);
   const fft::Transform t2(g, fft::Planner::estimate, "", ops::dealias_box(g));
   EXPECT_THROW(solver::NavierStokes(g, t2, {0.1, false}), std::invalid_argument);
+}
+
+namespace {
+/// A Taylor–Green solver on g after `steps` steps (dt 0.02, Re 1600).
+std::unique_ptr<solver::NavierStokes> evolved_solver(const grid::Grid& g, const fft::Transform& t, int steps) {
+  auto ns = std::make_unique<solver::NavierStokes>(g, t, solver::FluidParameters{1.0 / 1600, true});
+  auto u0 = fft::make_vector_field(g);
+  solver::taylor_green_3d(g, u0);
+  ns->set_velocity(std::move(u0));
+  for (int s = 0; s < steps; ++s) ns->step(time::DtRule::fixed(0.02));
+  return ns;
+}
+int modes_differing(const grid::Grid& g, const fft::VectorField& a, const fft::VectorField& b) {
+  int differ = 0;
+  for (int c = 0; c < 3; ++c)
+    for_each_mode(g, [&](std::size_t j, const Mode&) { differ += !same_bits(a[c].spectral()[j], b[c].spectral()[j]); });
+  return all_ranks_sum(differ);
+}
+}  // namespace
+
+TEST(PrunedTransform, SolverHistoryIsStoredOnTheBoxRowsAndRestartsBitForBit) {
+  grid::Grid g({{32, 32, 32}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  const auto dealias = ops::dealias_box(g);
+  const fft::Transform t(g, fft::Planner::estimate, "", dealias);
+  auto a = evolved_solver(g, t, 5);
+  // A second solver continued from what a checkpoint holds: û, the history as full fields, the clock.
+  solver::NavierStokes b(g, t, {1.0 / 1600, true});
+  fft::Field h(g);
+  int inside = 0, outside = 0;
+  for (int c = 0; c < 3; ++c) {
+    b.velocity_hat()[c].copy_from(a->velocity_hat()[c]);
+    a->rhs_history(c, h);
+    for_each_mode(g, [&](std::size_t j, const Mode& m) {
+      if (h.spectral()[j] == fft::Complex{0.0, 0.0}) return;
+      ++(in_box(g, *dealias, m) ? inside : outside);
+    });
+    b.set_rhs_history(c, h);
+  }
+  b.restore(a->clock());
+  EXPECT_GT(all_ranks_sum(inside), 1000);
+  EXPECT_EQ(all_ranks_sum(outside), 0);  // nothing is kept beyond the box
+  for (int s = 0; s < 4; ++s) a->step(time::DtRule::fixed(0.02)), b.step(time::DtRule::fixed(0.02));
+  EXPECT_EQ(modes_differing(g, a->velocity_hat(), b.velocity_hat()), 0);
+}
+
+TEST(PrunedTransform, VorticityMagnitudeIsTheNormOfTheCurlAndLeavesTheStepsAlone) {
+  grid::Grid g({{32, 32, 32}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  const fft::Transform t(g, fft::Planner::estimate, "", ops::dealias_box(g));
+  auto a = evolved_solver(g, t, 6), b = evolved_solver(g, t, 6);
+  a->prepare_rhs(), b->prepare_rhs();
+  fft::Field magnitude(g), w(g), sum(g);
+  a->vorticity_magnitude(magnitude);
+  sum.fill_zero();
+  for (int c = 0; c < 3; ++c) {  // the plain way: each component by the full FFTW-MPI transform
+    ops::curl_component(g, a->velocity_hat(), c, w);
+    t.backward(w);
+    for (std::size_t p = 0; p < 2 * w.capacity(); ++p) sum.real()[p] += w.real()[p] * w.real()[p];
+  }
+  double worst = 0.0, largest = 0.0;
+  ops::for_each_point(g, [&](std::size_t p, int, int, int) {
+#pragma omp critical
+    worst = std::max(worst, std::abs(magnitude.real()[p] - std::sqrt(sum.real()[p]))),
+    largest = std::max(largest, magnitude.real()[p]);
+  });
+  MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  EXPECT_GT(largest, 0.5);
+  EXPECT_LT(worst, 1e-13 * largest);
+  // The buffer it borrowed holds u(t) again, bit for bit, and the prepared right-hand side is
+  // untouched: the next steps are those of the solver that wrote no snapshot.
+  int differ = 0;
+  for (int c = 0; c < 3; ++c)
+    ops::for_each_point(g, [&](std::size_t p, int, int, int) {
+      if (!same_bits(a->velocity_physical()[c].real()[p], b->velocity_physical()[c].real()[p])) {
+#pragma omp atomic
+        ++differ;
+      }
+    });
+  EXPECT_EQ(all_ranks_sum(differ), 0);
+  for (int s = 0; s < 3; ++s) a->step(time::DtRule::fixed(0.02)), b->step(time::DtRule::fixed(0.02));
+  EXPECT_EQ(modes_differing(g, a->velocity_hat(), b->velocity_hat()), 0);
 }
