@@ -1,7 +1,7 @@
 // Poiseuille flow between penalized walls (REFERENCES.md §A2.3): the convergence of volume
 // penalization. Plane channel in y, driven by a uniform body force G along x, sharp walls
 // (h = 0) with both interfaces midway between grid points, mean flow free (not pinned), run
-// from rest to a steady state. Errors against the exact solution of the penalized problem and
+// from the exact penalized profile to the discrete steady state. Errors against the exact solution of the penalized problem and
 // against the no-slip profile u = G (a² − y²)/(2ν).
 //   --study penalized   fixed C_eta, ny = 32 … 512: error vs exact penalized solution
 //   --study dx          C_eta = (K_eta dy)²/nu, K_eta = 1 and 0.074: error vs no-slip, in dy
@@ -66,7 +66,17 @@ Errors run_channel(int ny, double c_eta, solver::TimeScheme scheme = solver::Tim
   penal::add_channel_wall(store, grid::Y, yc + 0.5, 2 * kB, 0.0);
   ns.add_term(std::make_unique<penal::Penalization>(store, c_eta, 0.99, penal::Vec{0, 0, 0}, false));
   ns.add_term(std::make_unique<solver::UniformForce>(g, std::array<double, 3>{kG, 0.0, 0.0}));
-  ns.set_velocity(fft::make_vector_field(g));
+  // Started from the exact penalized profile, not from rest: the steady state is unique (the
+  // run stops at the same residual), and the discrete one lies within the discretization
+  // error of it, so the transient to decay is ~1e-3 instead of 1 (a third fewer steps).
+  {
+    fft::VectorField& u0 = ns.initial_velocity_buffer();
+    for (int z = 0; z < g.z_count(); ++z)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < g.n(grid::X); ++i)
+          u0[0].real()[g.physical_index(z, j, i)] = exact_penalized(penal::periodic_offset(j * dy, yc, 1.0), c_eta);
+    ns.set_velocity(std::move(u0));
+  }
 
   const double dt = 0.5 * c_eta;  // explicit penalization: stable for dt < C_eta
   const auto rule = time::DtRule::fixed(dt);
