@@ -159,10 +159,9 @@ void RunOutputs::write_solid_snapshot(double t, long number) {
   };
   mask_->fill_mask(work_);
   save(work_, "mask");
-  // One component at a time in one field: a snapshot adds one field, not three, to the peak memory.
+  // One component at a time in work_, as in write_snapshot: no field of its own.
   const char* names[3] = {"usx", "usy", "usz"};
-  fft::Field us(g_);
-  for (int c = 0; c < 3; ++c) mask_->fill_solid_velocity(c, us), save(us, names[c]);
+  for (int c = 0; c < 3; ++c) mask_->fill_solid_velocity(c, work_), save(work_, names[c]);
   for (auto& f : insects_)
     if (f.kinematics) f.kinematics->append(f.term->kinematics_row(t));
   record_snapshot(snapshot, number);
