@@ -106,7 +106,8 @@ class NavierStokes {
 
   const fft::VectorField& velocity_hat() const { return uhat_; }
   fft::VectorField& velocity_hat() { return uhat_; }
-  /// Physical velocity at the time level of the last right-hand side (start of the last step).
+  /// Physical velocity at the time level of the last right-hand side (start of the last step),
+  /// or at the current time after vorticity_magnitude(), which refills it.
   const fft::VectorField& velocity_physical() const { return u_; }
   /// Component c of the stored right-hand side N̂^{n−1} (normalized, not yet projected, not
   /// yet damped) as a full spectral field: zero outside the rows the solver keeps.
