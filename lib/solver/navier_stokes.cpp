@@ -75,24 +75,13 @@ void NavierStokes::velocity_now(int c, fft::Field& out) const {
 }
 
 void NavierStokes::vorticity_magnitude(fft::Field& out) {
-  {
-    const auto& kx = g_.k(2);
-    const int nk = box_rows_.nk;
-    const fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
-    fft::Complex *wx = u_[0].spectral(), *wy = u_[1].spectral(), *wz = u_[2].spectral();
-    ops::for_each_row(g_, box_rows_, [&](const ops::SpectralRow& r) {
-      for (int i = 0; i < nk; ++i) {
-        const std::size_t j = r.offset + i;
-        wx[j] = I * (r.ky * uz[j] - r.kz * uy[j]);
-        wy[j] = I * (r.kz * ux[j] - kx[i] * uz[j]);
-        wz[j] = I * (kx[i] * uy[j] - r.ky * ux[j]);
-      }
-    });
-  }
+  ops::curl(g_, uhat_, u_);  // a snapshot's pass, not the step's: all rows, no box loop needed
   fft_.backward_truncated(u_);
   const double *wx = u_[0].real(), *wy = u_[1].real(), *wz = u_[2].real();
   double* o = out.real();
-  ops::for_each_point(g_, [&](std::size_t p, int, int, int) { o[p] = std::sqrt(wx[p] * wx[p] + wy[p] * wy[p] + wz[p] * wz[p]); });
+  ops::for_each_point(g_, [&](std::size_t p, int, int, int) {
+    o[p] = std::sqrt(wx[p] * wx[p] + wy[p] * wy[p] + wz[p] * wz[p]);
+  });
   // The buffer holds u(t) again, bit for bit as evaluate_rhs leaves it (the same copy of the
   // box's rows and the same transforms), so a prepared right-hand side stays consistent.
   for (int c = 0; c < 3; ++c) velocity_now(c, u_[c]);
@@ -114,18 +103,6 @@ void NavierStokes::set_rhs_history(int c, const fft::Field& in) {
   const int nk = box_rows_.nk;
   ops::for_each_row(g_, box_rows_, [&](const ops::SpectralRow& r) {
     std::copy(f + r.offset, f + r.offset + nk, h + r.box * nk);
-  });
-}
-
-void NavierStokes::keep_rhs_as_history() {
-  const int nk = box_rows_.nk;
-  const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
-  fft::Complex *hx = history_[0].data(), *hy = history_[1].data(), *hz = history_[2].data();
-  ops::for_each_row(g_, box_rows_, [&](const ops::SpectralRow& r) {
-    const std::size_t h = r.box * nk;
-    std::copy(nx + r.offset, nx + r.offset + nk, hx + h);
-    std::copy(ny + r.offset, ny + r.offset + nk, hy + h);
-    std::copy(nz + r.offset, nz + r.offset + nk, hz + h);
   });
 }
 
@@ -367,7 +344,7 @@ StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
   }
 
   // The new right-hand side becomes the history; its factor is this step's factor.
-  keep_rhs_as_history();
+  for (int c = 0; c < 3; ++c) set_rhs_history(c, rhs_[c]);
   info.timings.update += MPI_Wtime() - t0;
   std::swap(factor_now_, factor_prev_);
   clock_.advance(dt);

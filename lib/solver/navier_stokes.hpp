@@ -139,7 +139,6 @@ class NavierStokes {
   void evaluate_rhs(double t, StepTimings& timings, bool diagnostic = false);  // rhs_ = N̂(û, t), u_, umax_
   bool update(const time::Ab2Weights& w);             // the fused AB2 update; false if not finite
   bool update_etd(double dt1, double dt0);            // the same for the ETD2 scheme
-  void keep_rhs_as_history();                         // history_ <- rhs_ on the box rows
 
   const grid::Grid& g_;
   const fft::Transform& fft_;

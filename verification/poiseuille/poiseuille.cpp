@@ -1,8 +1,8 @@
 // Poiseuille flow between penalized walls (REFERENCES.md §A2.3): the convergence of volume
 // penalization. Plane channel in y, driven by a uniform body force G along x, sharp walls
 // (h = 0) with both interfaces midway between grid points, mean flow free (not pinned), run
-// from the exact penalized profile to the discrete steady state. Errors against the exact solution of the penalized problem and
-// against the no-slip profile u = G (a² − y²)/(2ν).
+// from the exact penalized profile to the discrete steady state. Errors against the exact
+// solution of the penalized problem and against the no-slip profile u = G (a² − y²)/(2ν).
 //   --study penalized   fixed C_eta, ny = 32 … 512: error vs exact penalized solution
 //   --study dx          C_eta = (K_eta dy)²/nu, K_eta = 1 and 0.074: error vs no-slip, in dy
 //   --study ceta        ny = 512, C_eta over two decades: error vs no-slip, in C_eta
