@@ -20,7 +20,8 @@ wingbeat_add_gtest(NAME test_insect SOURCES unit/test_insect.cpp LIBS wingbeat::
 wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp unit/test_run_folder.cpp LIBS wingbeat::io)
 wingbeat_add_gtest(NAME test_campaign SOURCES unit/test_campaign.cpp LIBS wingbeat::campaign)
 wingbeat_add_gtest(NAME test_post SOURCES unit/test_post.cpp LIBS wingbeat::post)
-wingbeat_add_gtest(NAME test_post_fields MPI SOURCES unit/test_post_fields.cpp unit/test_frame_resample.cpp LIBS wingbeat::post)
+wingbeat_add_gtest(NAME test_post_fields MPI SOURCES unit/test_post_fields.cpp unit/test_frame_resample.cpp unit/test_field_file.cpp
+                   LIBS wingbeat::post wingbeat::io)
 wingbeat_add_gtest(NAME test_parameters SOURCES unit/test_parameters.cpp LIBS wingbeat::io
                    SHARED_FILTER "FlusiFiles.*")
 

@@ -26,15 +26,14 @@ void TurbulentInlet::before_rhs(double t) {
   columns_.resize(static_cast<std::size_t>(region_.extent()[0]));
   for (std::size_t c = 0; c < columns_.size(); ++c)
     columns_[c] = field_.columns_at((first + static_cast<int>(c)) * dx - s);
-  for (std::size_t k = 0; k < region_.size(); ++k) {
-    const auto ijk = region_.grid_index(k);
-    const FrozenField::Columns& at = columns_[static_cast<std::size_t>(ijk[0] - first)];
-    const int y = ijk[1], z = ijk[2] - z0;
+  region_.for_each_point([&](std::size_t k, std::size_t, int i, int y, int kz) {
+    const FrozenField::Columns& at = columns_[static_cast<std::size_t>(i - first)];
+    const int z = kz - z0;
     region_.set_point(k, 1.0,
                       {mean_flow_[0] + field_.value(0, at, y, z), mean_flow_[1] + field_.value(1, at, y, z),
                        mean_flow_[2] + field_.value(2, at, y, z)},
                       0);
-  }
+  });
 }
 
 void TurbulentInlet::after_step(fft::VectorField&, double t) {

@@ -25,9 +25,9 @@ InsectTerm::InsectTerm(Insect& insect, penal::MaskRegion& region, penal::Penaliz
     // The tethered body does not move: draw it once and keep it.
     region_.clear();
     insect_.draw_body(region_);
-    body_chi_.resize(region_.size());
-    body_colour_.resize(region_.size());
-    for (std::size_t k = 0; k < region_.size(); ++k) body_chi_[k] = region_.chi(k), body_colour_[k] = region_.colour(k);
+    for (std::size_t k = 0; k < region_.size(); ++k)
+      if (region_.chi(k) != 0.0 || region_.colour(k) != 0) body_points_.push_back({k, region_.chi(k), region_.colour(k)});
+    body_points_.shrink_to_fit();
   }
   before_rhs(0.0);
 }
@@ -76,7 +76,8 @@ void InsectTerm::before_rhs(double t) {
   if (body_) {
     draw_free(t);
   } else if (redraw_ == BodyRedraw::keep) {
-    for (std::size_t k = 0; k < region_.size(); ++k) region_.set_point(k, body_chi_[k], body_colour_[k]);
+    region_.clear();  // what set_point leaves at a point the body does not reach
+    for (const BodyPoint& b : body_points_) region_.set_point(b.k, b.chi, b.colour);
     insect_.draw_wings(region_, t);
   } else {
     insect_.redraw_like_flusi(region_, t, false);

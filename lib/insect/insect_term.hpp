@@ -89,8 +89,15 @@ class InsectTerm : public solver::Term {
   std::optional<rigidbody::RigidBody> body_;
   bool fluid_loads_ = true;
   std::array<double, 3> spacing_;
-  std::vector<double> body_chi_;
-  std::vector<int> body_colour_;
+  /// A point of the tethered body's mask, kept to be written back before the wings each step.
+  struct BodyPoint {
+    std::size_t k;  // the region's local point
+    double chi;
+    int colour;
+  };
+  // Only the points the body reaches (χ > 0): the rest of the region is cleared (a full copy
+  // of the region cost 12 B per point of the insect's box).
+  std::vector<BodyPoint> body_points_;
   double drawn_at_ = -1e300;
 };
 

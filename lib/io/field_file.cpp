@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -101,26 +102,12 @@ h5::Handle open_input(const std::string& path, MPI_Comm comm) {
   }
 }
 
-}  // namespace
-
-void write_field(const grid::Grid& g, const fft::Field& f, const std::string& path,
-                 const std::string& name, const FieldAttributes& a, Precision precision) {
-  const int nx = g.n(grid::X), ny = g.n(grid::Y), nz = g.z_count();
-  const std::size_t local = static_cast<std::size_t>(nz) * ny * nx;
-  // Packed without the r2c padding, already in the file precision (no HDF5 type conversion,
-  // which would turn the collective write into an independent one).
-  std::vector<double> packed_d;
-  std::vector<float> packed_f;
-  if (precision == Precision::single) packed_f.resize(local); else packed_d.resize(local);
-  for (int z = 0; z < nz; ++z)
-    for (int y = 0; y < ny; ++y)
-      for (int x = 0; x < nx; ++x) {
-        const std::size_t p = (static_cast<std::size_t>(z) * ny + y) * nx + x;
-        const double v = f.real()[g.physical_index(z, y, x)];
-        if (precision == Precision::single) packed_f[p] = static_cast<float>(v); else packed_d[p] = v;
-      }
+/// Writes the local slab `data`, packed (nz_local, ny, nx) in the file precision, as dataset
+/// `name` of a new file `path` (collective), with the attributes.
+void write_packed(const grid::Grid& g, const void* data, const std::string& path, const std::string& name,
+                  const FieldAttributes& a, Precision precision) {
+  const int nz = g.z_count();
   const hid_t type = precision == Precision::single ? H5T_NATIVE_FLOAT : H5T_NATIVE_DOUBLE;
-
   h5::Handle file = h5::create_file(path, g.comm());
   const auto dims = file_dims(g);
   h5::Handle space(h5::check_id(H5Screate_simple(3, dims.data(), nullptr), "file space"), H5Sclose);
@@ -130,8 +117,6 @@ void write_field(const grid::Grid& g, const fft::Field& f, const std::string& pa
   const hsize_t mem_dims[3] = {static_cast<hsize_t>(nz), dims[1], dims[2]};
   h5::Handle memory(h5::check_id(H5Screate_simple(3, mem_dims, nullptr), "memory space"), H5Sclose);
   h5::Handle xfer = h5::collective_transfer();
-  const void* data = precision == Precision::single ? static_cast<const void*>(packed_f.data())
-                                                    : static_cast<const void*>(packed_d.data());
   h5::check(H5Dwrite(dataset, type, memory, selection, xfer, data), "write " + path);
 
   h5::write_attribute(dataset, "time", std::vector<double>{a.time});
@@ -142,6 +127,46 @@ void write_field(const grid::Grid& g, const fft::Field& f, const std::string& pa
   h5::write_attribute(dataset, "origin", std::vector<double>{0.0, 0.0, 0.0});
   h5::write_attribute(dataset, "nxyz", std::vector<int>{g.n(grid::X), g.n(grid::Y), g.n(grid::Z)});
   h5::write_attribute(dataset, "params", a.params);
+}
+
+/// Packs the physical field at `from` without the r2c padding into `to`, in the file precision
+/// (no HDF5 type conversion, which would turn the collective write into an independent one).
+/// `to` may be `from` itself: point p moves from index physical_index(p) >= p to p, forward,
+/// so no value is overwritten before it is read. Bytes are moved with memcpy (the buffer holds
+/// doubles and then floats).
+void pack(const grid::Grid& g, const double* from, unsigned char* to, Precision precision) {
+  const int nx = g.n(grid::X), ny = g.n(grid::Y), nz = g.z_count();
+  const auto* source = reinterpret_cast<const unsigned char*>(from);
+  std::size_t p = 0;
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x, ++p) {
+        double v;
+        std::memcpy(&v, source + sizeof(double) * g.physical_index(z, y, x), sizeof v);
+        if (precision == Precision::single) {
+          const float s = static_cast<float>(v);
+          std::memcpy(to + sizeof(float) * p, &s, sizeof s);
+        } else {
+          std::memcpy(to + sizeof(double) * p, &v, sizeof v);
+        }
+      }
+}
+
+}  // namespace
+
+void write_field(const grid::Grid& g, const fft::Field& f, const std::string& path,
+                 const std::string& name, const FieldAttributes& a, Precision precision) {
+  const std::size_t local = static_cast<std::size_t>(g.z_count()) * g.n(grid::Y) * g.n(grid::X);
+  std::vector<unsigned char> packed(local * (precision == Precision::single ? sizeof(float) : sizeof(double)));
+  pack(g, f.real(), packed.data(), precision);
+  write_packed(g, packed.data(), path, name, a, precision);
+}
+
+void write_field_in_place(const grid::Grid& g, fft::Field& f, const std::string& path, const std::string& name,
+                          const FieldAttributes& a, Precision precision) {
+  unsigned char* buffer = reinterpret_cast<unsigned char*>(f.real());
+  pack(g, f.real(), buffer, precision);
+  write_packed(g, buffer, path, name, a, precision);
 }
 
 void check_field_file(const grid::Grid& g, const std::string& path, const std::string& name) {

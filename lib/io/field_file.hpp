@@ -29,6 +29,10 @@ std::string field_file_name(const std::string& prefix, long number, const std::s
 /// Writes the physical field f as dataset `name` of a new file `path` (collective).
 void write_field(const grid::Grid& g, const fft::Field& f, const std::string& path,
                  const std::string& name, const FieldAttributes& a, Precision precision);
+/// The same, packing the values in f's own storage instead of a buffer of 4 or 8 B per point
+/// (a snapshot's peak memory): f's values are lost (a work field, filled for this write only).
+void write_field_in_place(const grid::Grid& g, fft::Field& f, const std::string& path, const std::string& name,
+                          const FieldAttributes& a, Precision precision);
 
 /// Reads a field file into the physical field f (collective). The dataset is `name` if given,
 /// else the file's only dataset. Throws InputError naming the file when it is not HDF5, has no

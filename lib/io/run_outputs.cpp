@@ -152,9 +152,9 @@ void RunOutputs::set_insects(const std::vector<const insect::InsectTerm*>& insec
 void RunOutputs::write_solid_snapshot(double t, long number) {
   XdmfSnapshot snapshot{t, {}};
   const FieldAttributes attributes{t, c_.fluid.nu, c_.physics.c_eta, params_};
-  auto save = [&](const fft::Field& f, const std::string& name) {
+  auto save = [&](fft::Field& f, const std::string& name) {  // f: work_, packed in place
     const std::string file = field_file_name(name, number);
-    write_field(g_, f, file, name, attributes, c_.saving.precision);
+    write_field_in_place(g_, f, file, name, attributes, c_.saving.precision);
     snapshot.fields.push_back({name, file, name});
   };
   mask_->fill_mask(work_);
@@ -199,9 +199,9 @@ void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
   const long number = c_.saving.naming_by_time ? std::lround(1000.0 * t) : ns.step_count();
   const FieldAttributes attributes{t, ns.parameters().nu, penalization_ ? penalization_->c_eta() : 0.0, params_};
   XdmfSnapshot snapshot{t, {}};
-  auto save = [&](const fft::Field& f, const std::string& name) {
+  auto save = [&](fft::Field& f, const std::string& name) {  // f: work_, packed in place
     const std::string file = field_file_name(name, number);
-    write_field(g_, f, file, name, attributes, c_.saving.precision);
+    write_field_in_place(g_, f, file, name, attributes, c_.saving.precision);
     snapshot.fields.push_back({name, file, name});
   };
   // One component at a time in work_, and |ω| computed in the solver's own buffers: a

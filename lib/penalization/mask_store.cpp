@@ -26,30 +26,33 @@ void MaskRegion::move_to(std::array<int, 3> start) {
 
 void MaskRegion::locate(std::array<int, 3> start) {
   for (int a = 0; a < 3; ++a) start_[a] = wrap(start[a], g_.n(grid::Axis(a)));
-  const int nx = g_.n(grid::X), ny = g_.n(grid::Y), nz = g_.n(grid::Z);
+  const int nz = g_.n(grid::Z);
   plane_of_z_.assign(g_.z_count(), -1);
-  index_.clear(), ijk_.clear();
-  int planes = 0;
+  z_of_plane_.clear();
   for (int zl = 0; zl < g_.z_count(); ++zl) {
-    const int k = g_.z_begin() + zl;
-    if (offset(k, start_[2], nz) >= extent_[2]) continue;
-    plane_of_z_[zl] = planes++;
-    for (int dy = 0; dy < extent_[1]; ++dy) {
-      const int j = wrap(start_[1] + dy, ny);
-      for (int dx = 0; dx < extent_[0]; ++dx) {
-        const int i = wrap(start_[0] + dx, nx);
-        index_.push_back(g_.physical_index(zl, j, i));
-        ijk_.push_back({i, j, k});
-      }
-    }
+    if (offset(g_.z_begin() + zl, start_[2], nz) >= extent_[2]) continue;
+    plane_of_z_[zl] = static_cast<int>(z_of_plane_.size());
+    z_of_plane_.push_back(zl);
   }
-  chi_.assign(index_.size(), 0.0);
-  for (auto& u : us_) u.assign(index_.size(), 0.0);
-  colour_.assign(index_.size(), 0);
-  partner_.assign(index_.size(), 0);
+  const std::size_t points = z_of_plane_.size() * static_cast<std::size_t>(extent_[1]) * extent_[0];
+  chi_.assign(points, 0.0);
+  for (auto& u : us_) u.assign(points, 0.0);
+  colour_.assign(points, 0);
+  partner_.assign(points, 0);
 }
 
-std::array<int, 3> MaskRegion::grid_index(std::size_t k) const { return ijk_[k]; }
+std::array<int, 3> MaskRegion::grid_index(std::size_t k) const {
+  const std::size_t row = k / static_cast<std::size_t>(extent_[0]);
+  const int dx = static_cast<int>(k % static_cast<std::size_t>(extent_[0]));
+  const int dy = static_cast<int>(row % static_cast<std::size_t>(extent_[1]));
+  const int plane = static_cast<int>(row / static_cast<std::size_t>(extent_[1]));
+  return {wrap(start_[0] + dx, g_.n(grid::X)), wrap(start_[1] + dy, g_.n(grid::Y)), g_.z_begin() + z_of_plane_[plane]};
+}
+
+std::size_t MaskRegion::physical_index(std::size_t k) const {
+  const auto [i, j, kz] = grid_index(k);
+  return g_.physical_index(kz - g_.z_begin(), j, i);
+}
 
 bool MaskRegion::covers(int i, int j, int k) const {
   return offset(i, start_[0], g_.n(grid::X)) < extent_[0] && offset(j, start_[1], g_.n(grid::Y)) < extent_[1] &&
@@ -78,8 +81,7 @@ void MaskRegion::erase_colours_from(int first_colour) {
     }
 }
 
-void MaskRegion::draw_point(std::size_t p, const Drawer& drawer, bool ties_win) {
-  const auto& [i, j, k] = ijk_[p];
+void MaskRegion::draw_point(std::size_t p, int i, int j, int k, const Drawer& drawer, bool ties_win) {
   const SolidPoint s = drawer(i * g_.spacing(grid::X), j * g_.spacing(grid::Y), k * g_.spacing(grid::Z));
   const bool tie = ties_win && s.chi > 0.0 && s.chi == chi_[p];
   // Two wings tie (their smoothing layers meet, e.g. on the mirror plane of a symmetric insect;
@@ -103,31 +105,34 @@ void MaskRegion::draw_point(std::size_t p, const Drawer& drawer, bool ties_win) 
 }
 
 void MaskRegion::draw(const Drawer& drawer, bool ties_win) {
-  for (std::size_t p = 0; p < index_.size(); ++p) draw_point(p, drawer, ties_win);
+  for_each_point([&](std::size_t p, std::size_t, int i, int j, int k) { draw_point(p, i, j, k, drawer, ties_win); });
 }
 
 void MaskRegion::draw(const Drawer& drawer, bool ties_win, std::array<double, 3> lo, std::array<double, 3> hi) {
   // Per axis, the region's offsets whose grid coordinate (or a periodic image of it) is in [lo, hi].
-  std::array<std::vector<char>, 3> inside;
+  // Also the grid index of each offset (-1 where it is outside), so the loop below does no modulo.
+  std::array<std::vector<int>, 3> index;
   for (int a = 0; a < 3; ++a) {
     const int n = g_.n(grid::Axis(a));
     const double d = g_.spacing(grid::Axis(a)), L = g_.length(grid::Axis(a));
-    inside[a].assign(extent_[a], 0);
+    index[a].assign(extent_[a], -1);
     for (int o = 0; o < extent_[a]; ++o) {
-      const double x = wrap(start_[a] + o, n) * d;
+      const int i = wrap(start_[a] + o, n);
+      const double x = i * d;
       for (double image : {x - L, x, x + L})
-        if (image >= lo[a] && image <= hi[a]) inside[a][o] = 1;
+        if (image >= lo[a] && image <= hi[a]) index[a][o] = i;
     }
   }
   const int nz = g_.n(grid::Z);
-  for (int zl = 0; zl < g_.z_count(); ++zl) {
-    const int plane = plane_of_z_[zl];
-    if (plane < 0 || !inside[2][offset(g_.z_begin() + zl, start_[2], nz)]) continue;
+  for (std::size_t plane = 0; plane < z_of_plane_.size(); ++plane) {
+    const int k = g_.z_begin() + z_of_plane_[plane];
+    if (index[2][offset(k, start_[2], nz)] < 0) continue;
     for (int dy = 0; dy < extent_[1]; ++dy) {
-      if (!inside[1][dy]) continue;
-      const std::size_t row = (static_cast<std::size_t>(plane) * extent_[1] + dy) * extent_[0];
+      const int j = index[1][dy];
+      if (j < 0) continue;
+      const std::size_t row = (plane * extent_[1] + dy) * extent_[0];
       for (int dx = 0; dx < extent_[0]; ++dx)
-        if (inside[0][dx]) draw_point(row + dx, drawer, ties_win);
+        if (index[0][dx] >= 0) draw_point(row + dx, index[0][dx], j, k, drawer, ties_win);
     }
   }
 }
@@ -175,25 +180,22 @@ double MaskStore::chi_at(int i, int j, int k) const {
 void MaskStore::fill_mask(fft::Field& chi) const {
   chi.fill_zero();
   for (const auto& r : regions_)
-    for (std::size_t p = 0; p < r.size(); ++p) chi.real()[r.physical_index(p)] = r.chi(p);
+    r.for_each_point([&](std::size_t k, std::size_t p, int, int, int) { chi.real()[p] = r.chi(k); });
 }
 
 void MaskStore::fill_solid_velocity(fft::VectorField& us) const {
-  for (auto& f : us) f.fill_zero();
-  for (const auto& r : regions_)
-    for (std::size_t p = 0; p < r.size(); ++p)
-      for (int c = 0; c < 3; ++c) us[c].real()[r.physical_index(p)] = r.us(c, p);
+  for (int c = 0; c < 3; ++c) fill_solid_velocity(c, us[c]);
 }
 
 void MaskStore::fill_solid_velocity(int c, fft::Field& us) const {
   us.fill_zero();
   for (const auto& r : regions_)
-    for (std::size_t p = 0; p < r.size(); ++p) us.real()[r.physical_index(p)] = r.us(c, p);
+    r.for_each_point([&](std::size_t k, std::size_t p, int, int, int) { us.real()[p] = r.us(c, k); });
 }
 
 std::size_t MaskStore::bytes() const {
   std::size_t b = 0;
-  for (const auto& r : regions_) b += r.size() * (sizeof(std::size_t) + 3 * sizeof(int) + 4 * sizeof(double) + 2);
+  for (const auto& r : regions_) b += r.size() * (4 * sizeof(double) + 2);
   return b;
 }
 

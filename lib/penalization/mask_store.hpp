@@ -82,10 +82,51 @@ class MaskRegion {
 
   const std::string& name() const { return name_; }
   std::size_t size() const { return chi_.size(); }
-  /// Physical-array index of the region's local point k.
-  std::size_t physical_index(std::size_t k) const { return index_[k]; }
-  /// Global grid indices of local point k.
+  /// Physical-array index of the region's local point k (computed from the box: a loop over
+  /// the points takes for_each_point instead).
+  std::size_t physical_index(std::size_t k) const;
+  /// Global grid indices of local point k (computed from the box, as physical_index).
   std::array<int, 3> grid_index(std::size_t k) const;
+  /// Calls f(k, p, i, j, kz) for every local point k in order, with its physical-array index p
+  /// and global grid indices (i, j, kz). The indices follow from the box row by row (no index
+  /// is stored per point: 20 B per point of an insect's region).
+  template <class F>
+  void for_each_point(F&& f) const {
+    const int nx = g_.n(grid::X), ny = g_.n(grid::Y), ex = extent_[0], ey = extent_[1];
+    std::size_t k = 0;
+    for (int zl : z_of_plane_) {
+      const int kz = g_.z_begin() + zl;
+      for (int dy = 0; dy < ey; ++dy) {
+        const int j = (start_[1] + dy) % ny;
+        const std::size_t row = g_.physical_index(zl, j, 0);
+        for (int dx = 0, i = start_[0]; dx < ex; ++dx, ++k, ++i) {
+          if (i == nx) i = 0;  // the box wraps around the periodic boundary
+          f(k, row + static_cast<std::size_t>(i), i, j, kz);
+        }
+      }
+    }
+  }
+  /// The same for the points with χ > 0 only (the penalization's loops): a row's χ is scanned
+  /// in a tight loop and f is called for the solid points alone.
+  template <class F>
+  void for_each_solid_point(F&& f) const {
+    const int nx = g_.n(grid::X), ny = g_.n(grid::Y), ex = extent_[0], ey = extent_[1];
+    const double* chi = chi_.data();
+    std::size_t k0 = 0;
+    for (int zl : z_of_plane_) {
+      const int kz = g_.z_begin() + zl;
+      for (int dy = 0; dy < ey; ++dy, k0 += static_cast<std::size_t>(ex)) {
+        const int j = (start_[1] + dy) % ny;
+        const std::size_t row = g_.physical_index(zl, j, 0);
+        for (int dx = 0; dx < ex; ++dx) {
+          if (chi[k0 + dx] <= 0.0) continue;
+          int i = start_[0] + dx;
+          if (i >= nx) i -= nx;
+          f(k0 + dx, row + static_cast<std::size_t>(i), i, j, kz);
+        }
+      }
+    }
+  }
   double chi(std::size_t k) const { return chi_[k]; }
   double us(int c, std::size_t k) const { return us_[c][k]; }
   int colour(std::size_t k) const { return colour_[k]; }
@@ -102,14 +143,15 @@ class MaskRegion {
   const grid::Grid& g_;
   std::string name_;
   std::array<int, 3> start_, extent_;
-  std::vector<std::size_t> index_;        // physical index of each local point
-  std::vector<std::array<int, 3>> ijk_;   // its global indices
+  // The local points are the box's planes on this rank, each extent[1] rows of extent[0]
+  // points: indices follow from these two tables and the box.
   std::vector<int> plane_of_z_;           // local z plane -> plane number in the region, or -1
+  std::vector<int> z_of_plane_;           // plane number in the region -> local z plane
   std::vector<double> chi_;
   std::array<std::vector<double>, 3> us_;
   std::vector<std::int8_t> colour_, partner_;
 
-  void draw_point(std::size_t p, const Drawer& drawer, bool ties_win);
+  void draw_point(std::size_t p, int i, int j, int k, const Drawer& drawer, bool ties_win);
   void locate(std::array<int, 3> start);  // lists the local points of the box at start
 };
 

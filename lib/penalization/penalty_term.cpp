@@ -31,13 +31,11 @@ void Penalization::observe_vorticity(const fft::VectorField&, const fft::VectorF
   omega2_local_ = {};
   const double dv = store_.grid().cell_volume();
   for (const auto& region : store_.regions())
-    for (std::size_t k = 0; k < region.size(); ++k) {
+    region.for_each_solid_point([&](std::size_t k, std::size_t p, int, int, int) {
       const double chi = region.chi(k);
-      if (chi <= 0.0) continue;
-      const std::size_t p = region.physical_index(k);
       const double w = (2.0 - chi) * chi * dv;
       for (int c = 0; c < 3; ++c) omega2_local_[c] += w * omega[c].real()[p] * omega[c].real()[p];
-    }
+    });
 }
 
 void Penalization::add_physical(solver::PhysicalRhs& rhs) {
@@ -58,10 +56,8 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
   double* n[3] = {rhs.n[0].real(), rhs.n[1].real(), rhs.n[2].real()};
   const double* u[3] = {rhs.u[0].real(), rhs.u[1].real(), rhs.u[2].real()};
   for (const auto& region : store_.regions()) {
-    for (std::size_t k = 0; k < region.size(); ++k) {
+    region.for_each_solid_point([&](std::size_t k, std::size_t p, int i, int j, int kz) {
       const double chi = region.chi(k);
-      if (chi <= 0.0) continue;
-      const std::size_t p = region.physical_index(k);
       Vec f{}, us{};
       double diff2 = 0.0;
       for (int c = 0; c < 3; ++c) {
@@ -71,13 +67,13 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
         n[c][p] -= rhs.scale * f[c];
         diff2 += du * du;
       }
-      if (rhs.diagnostic) continue;
+      if (rhs.diagnostic) return;
       const double hidden = 0.5 * (2.0 - chi) * chi * dv;
       for (int c = 0; c < 3; ++c) {
         masked[c] += hidden * u[c][p] * u[c][p];
         masked[6 + c] -= us[c] * f[c] * dv;
       }
-      const auto ijk = region.grid_index(k);
+      const int ijk[3] = {i, j, kz};
       // A point two wings share (MaskRegion::draw) gives each half of its loads.
       const int colour = region.colour(k), partner = region.partner(k);
       const int owners[2] = {colour, partner};
@@ -108,7 +104,7 @@ void Penalization::add_physical(solver::PhysicalRhs& rhs) {
         s[13] += w * chi * dv;
         residual[static_cast<std::size_t>(col)] = std::min(residual[static_cast<std::size_t>(col)], std::sqrt(diff2));
       }
-    }
+    });
   }
   if (rhs.diagnostic) return;
   MPI_Allreduce(MPI_IN_PLACE, sums.data(), static_cast<int>(sums.size()), MPI_DOUBLE, MPI_SUM, g.comm());

@@ -72,6 +72,44 @@ TEST(MaskRegion, WingsThatTieShareThePointAndAWingTakesOverTheBody) {
   }
 }
 
+TEST(MaskRegion, IndicesFollowFromTheBoxAlsoWhereItWrapsAround) {
+  // A box that wraps in x, y and z (start negative in x and y, beyond the end in z): every local
+  // point the box covers appears once, in order, with the indices the random-access getters
+  // give, and the points with χ > 0 are exactly those the solid loop visits.
+  grid::Grid g({{12, 10, 8}, {3, 2.5, 2}}, MPI_COMM_WORLD);
+  penal::MaskStore store(g);
+  auto& r = store.add_region("wrapping", {-3, -2, 6}, {7, 5, 4});
+  std::size_t expected = 0;
+  for (int z = g.z_begin(); z < g.z_begin() + g.z_count(); ++z)
+    if (r.covers(0, 8, z)) expected += 7 * 5;
+  ASSERT_EQ(r.size(), expected);
+  std::size_t next = 0;
+  r.for_each_point([&](std::size_t k, std::size_t p, int i, int j, int kz) {
+    ASSERT_EQ(k, next++);
+    EXPECT_TRUE(r.covers(i, j, kz));
+    EXPECT_EQ(p, g.physical_index(kz - g.z_begin(), j, i));
+    EXPECT_EQ(r.physical_index(k), p);
+    EXPECT_EQ(r.grid_index(k), (std::array<int, 3>{i, j, kz}));
+    EXPECT_EQ(r.local_point(i, j, kz), static_cast<long>(k));
+  });
+  EXPECT_EQ(next, r.size());
+  // A solid where x < 0.3 (χ = 0.5): of the box's columns i = 9, 10, 11, 0, 1, 2, 3 (dx = 0.25)
+  // only i = 0 and 1 are solid.
+  r.draw([](double x, double, double) { return penal::SolidPoint{x < 0.3 ? 0.5 : 0.0, {x, 0.0, 0.0}, 1}; });
+  std::size_t solid = 0, visited = 0;
+  for (std::size_t k = 0; k < r.size(); ++k) solid += r.chi(k) > 0.0;
+  r.for_each_solid_point([&](std::size_t k, std::size_t p, int i, int j, int kz) {
+    ++visited;
+    EXPECT_GT(r.chi(k), 0.0);
+    EXPECT_TRUE(i == 0 || i == 1) << i;
+    EXPECT_EQ(p, r.physical_index(k));
+    EXPECT_EQ(r.grid_index(k), (std::array<int, 3>{i, j, kz}));
+    EXPECT_EQ(r.us(0, k), i * g.spacing(grid::X));  // the drawer got the point's own coordinates
+  });
+  EXPECT_EQ(visited, solid);
+  EXPECT_EQ(solid, expected / 7 * 2);
+}
+
 TEST(PenaltyTerm, ASharedPointGivesHalfItsLoadToEachWing) {
   grid::Grid g({{8, 8, 8}, {1, 1, 1}}, MPI_COMM_WORLD);
   penal::MaskStore store(g);

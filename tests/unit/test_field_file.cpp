@@ -1,0 +1,58 @@
+// Field files: the in-place writer (packing in the work field's own storage) writes what the
+// buffered writer writes, in both precisions, at any number of ranks.
+#include <gtest/gtest.h>
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "fft/field.hpp"
+#include "io/field_file.hpp"
+#include "test_fields.hpp"
+
+using namespace wingbeat;
+
+namespace {
+
+// Not a multiple of any power of two in its digits: every point's value is its own.
+double pattern(double x, double y, double z) { return 1.0 / 3.0 + x + 10.0 * y + 100.0 * std::sin(z); }
+
+}  // namespace
+
+TEST(FieldFile, WritingInPlaceGivesTheBufferedWritersValuesInBothPrecisions) {
+  // nx = 10: 2 padding values after each row of 10, which the packing removes.
+  grid::Grid g({{10, 6, 4}, {10.0, 6.0, 4.0}}, MPI_COMM_WORLD);
+  const std::string tag = std::to_string(g.ranks());
+  for (const io::Precision precision : {io::Precision::single, io::Precision::double_}) {
+    const bool single = precision == io::Precision::single;
+    fft::Field f(g);
+    test_fields::fill(g, f, pattern);
+    const io::FieldAttributes a{0.5, 1e-3, 1e-2, "[Time]\nTmax=1;\n"};
+    const std::string buffered = "field_buffered_np" + tag + ".h5", in_place = "field_in_place_np" + tag + ".h5";
+    io::write_field(g, f, buffered, "ux", a, precision);
+    fft::Field work(g);
+    work.copy_from(f);
+    io::write_field_in_place(g, work, in_place, "ux", a, precision);
+    fft::Field back_buffered(g), back_in_place(g);
+    io::read_field(g, buffered, "ux", back_buffered);
+    io::read_field(g, in_place, "ux", back_in_place);
+    long differ = 0, wrong = 0;
+    for (int z = 0; z < g.z_count(); ++z)
+      for (int y = 0; y < g.n(grid::Y); ++y)
+        for (int x = 0; x < g.n(grid::X); ++x) {
+          const std::size_t p = g.physical_index(z, y, x);
+          const double v = f.real()[p];
+          const double expected = single ? static_cast<double>(static_cast<float>(v)) : v;
+          differ += back_in_place.real()[p] != back_buffered.real()[p];
+          wrong += back_in_place.real()[p] != expected;
+        }
+    long counts[2] = {differ, wrong};
+    MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_LONG, MPI_SUM, g.comm());
+    EXPECT_EQ(counts[0], 0) << (single ? "single" : "double");
+    EXPECT_EQ(counts[1], 0) << (single ? "single" : "double");
+    MPI_Barrier(g.comm());
+    if (g.rank() == 0) std::remove(buffered.c_str()), std::remove(in_place.c_str());
+  }
+}
