@@ -13,9 +13,10 @@
 # the campaign tests app_campaign and app_campaign_slurm (22 runs of the solver, 157 s under the
 # sanitizers; by hand, 2026-12-15, app_campaign passed here with zero reports; the campaign's
 # file reading, planning and statistics run here in test_campaign and app_campaign_stats). The
-# coverage build runs them all. Measured in a fresh clone, 2026-12-17: ci/test.sh 1091 s, this step
-# 705 s (build 475, tests 225, threaded unit tests 5; the build was 387 s in the run before);
-# ci/fuzz.sh 190 s (2026-12-15).
+# coverage build runs them all. Measured in a fresh clone, 2026-12-17: ci/test.sh 1040 s, this step
+# 524 s (build 324, tests 195, threaded unit tests 5), ci/fuzz.sh 213 s: .ci/run 1778 s. The build
+# is at -O1 (the asan preset): at -O2 it took 475 s and the tests 225 s, the step 705 s, and
+# .ci/run 2085 s in CI, 35 s short of its limit.
 # Leak checking is off: every MPI program reports ~117 kB "leaked" at exit by Open MPI's plugins,
 # FFTW's planner and the sanitizer runtimes themselves, mostly without usable stacks (unloaded
 # modules), so they cannot be told apart from ours by suppressions. Out-of-bounds accesses,
