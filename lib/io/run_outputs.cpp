@@ -36,7 +36,7 @@ std::vector<double> load_row(double t, const penal::PartLoads& l) {
 RunOutputs::RunOutputs(const RunConfig& c, const std::string& effective_params, const grid::Grid& g,
                        const fft::Transform& fft, bool restarted, double t_restart,
                        const penal::MaskStore* mask, const penal::Penalization* penalization)
-    : c_(c), params_(effective_params), g_(g), fft_(fft), mask_(mask), penalization_(penalization), work_(g) {
+    : c_(c), params_(effective_params), g_(g), fft_(fft), mask_(mask), penalization_(penalization) {
   const int r = g.rank();
   ekin_ = open_series("ekin.t", {"time", "E_kin"}, restarted, t_restart, r);
   energy_ = open_series("energy.t",
@@ -75,11 +75,12 @@ RunOutputs::RunOutputs(const RunConfig& c, const std::string& effective_params, 
   schedule_.next_series = 0.0;
 }
 
-double RunOutputs::max_divergence(const solver::NavierStokes& ns) {
-  return ops::max_divergence(g_, fft_, ns.velocity_hat(), work_, true);  // û is dealiased
+double RunOutputs::max_divergence(solver::NavierStokes& ns) {
+  solver::NavierStokes::WorkLoan work(ns);
+  return ops::max_divergence(g_, fft_, ns.velocity_hat(), work.field(), true);  // û is dealiased
 }
 
-void RunOutputs::write_series(const solver::NavierStokes& ns, const solver::StepInfo& last,
+void RunOutputs::write_series(solver::NavierStokes& ns, const solver::StepInfo& last,
                               double seconds_per_step) {
   // FLUSI's energy.t and ekin.t hold integrals over the box, not means: ½∫|u|² dV, ν∫|ω|² dV.
   const auto& uhat = ns.velocity_hat();
@@ -152,16 +153,16 @@ void RunOutputs::set_insects(const std::vector<const insect::InsectTerm*>& insec
 void RunOutputs::write_solid_snapshot(double t, long number) {
   XdmfSnapshot snapshot{t, {}};
   const FieldAttributes attributes{t, c_.fluid.nu, c_.physics.c_eta, params_};
-  auto save = [&](fft::Field& f, const std::string& name) {  // f: work_, packed in place
+  auto save = [&](fft::Field& f, const std::string& name) {  // f: the work field, packed in place
     const std::string file = field_file_name(name, number);
     write_field_in_place(g_, f, file, name, attributes, c_.saving.precision);
     snapshot.fields.push_back({name, file, name});
   };
-  mask_->fill_mask(work_);
-  save(work_, "mask");
-  // One component at a time in work_, as in write_snapshot: no field of its own.
+  fft::Field work(g_);  // a dry run has no solver to borrow from, and takes no step
+  mask_->fill_mask(work);
+  save(work, "mask");
   const char* names[3] = {"usx", "usy", "usz"};
-  for (int c = 0; c < 3; ++c) mask_->fill_solid_velocity(c, work_), save(work_, names[c]);
+  for (int c = 0; c < 3; ++c) mask_->fill_solid_velocity(c, work), save(work, names[c]);
   for (auto& f : insects_)
     if (f.kinematics) f.kinematics->append(f.term->kinematics_row(t));
   record_snapshot(snapshot, number);
@@ -199,40 +200,42 @@ void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
   const long number = c_.saving.naming_by_time ? std::lround(1000.0 * t) : ns.step_count();
   const FieldAttributes attributes{t, ns.parameters().nu, penalization_ ? penalization_->c_eta() : 0.0, params_};
   XdmfSnapshot snapshot{t, {}};
-  auto save = [&](fft::Field& f, const std::string& name) {  // f: work_, packed in place
+  auto save = [&](fft::Field& f, const std::string& name) {  // f: the work field, packed in place
     const std::string file = field_file_name(name, number);
     write_field_in_place(g_, f, file, name, attributes, c_.saving.precision);
     snapshot.fields.push_back({name, file, name});
   };
-  // One component at a time in work_, and |ω| computed in the solver's own buffers: a
-  // snapshot adds no field to the peak memory.
+  // One component at a time in the solver's buffer lent as the work field, and |ω| computed in
+  // the solver's own buffers: a snapshot adds no field to the peak memory.
+  solver::NavierStokes::WorkLoan loan(ns);
+  fft::Field& work = loan.field();
   if (c_.saving.velocity) {
     const char* names[3] = {"ux", "uy", "uz"};
-    for (int c = 0; c < 3; ++c) ns.velocity_now(c, work_), save(work_, names[c]);
+    for (int c = 0; c < 3; ++c) ns.velocity_now(c, work), save(work, names[c]);
   }
   if (c_.saving.vorticity) {
     const char* names[3] = {"vorx", "vory", "vorz"};
     for (int c = 0; c < 3; ++c) {
-      ops::curl_component(g_, ns.velocity_hat(), c, work_);
-      fft_.backward(work_);
-      save(work_, names[c]);
+      ops::curl_component(g_, ns.velocity_hat(), c, work);
+      fft_.backward(work);
+      save(work, names[c]);
     }
   }
   if (c_.saving.vorticity_magnitude) {
-    ns.vorticity_magnitude(work_);
-    save(work_, "vorabs");
+    ns.vorticity_magnitude(work);
+    save(work, "vorabs");
   }
   if (c_.saving.pressure) {
-    ns.pressure(work_);
-    save(work_, "p");
+    ns.pressure(work);
+    save(work, "p");
   }
   if (mask_ && c_.saving.mask) {
-    mask_->fill_mask(work_);
-    save(work_, "mask");
+    mask_->fill_mask(work);
+    save(work, "mask");
   }
   if (mask_ && c_.saving.solid_velocity) {
     const char* names[3] = {"usx", "usy", "usz"};
-    for (int c = 0; c < 3; ++c) mask_->fill_solid_velocity(c, work_), save(work_, names[c]);
+    for (int c = 0; c < 3; ++c) mask_->fill_solid_velocity(c, work), save(work, names[c]);
   }
   if (c_.turbulence.statistics) write_spectrum(ns, number);
   record_snapshot(snapshot, number);
@@ -288,12 +291,13 @@ void RunOutputs::continue_after_checkpoint(const std::string& file) {
   next_checkpoint_ = base == names[0] ? 1 : 0;
 }
 
-std::string RunOutputs::write_checkpoint(const solver::NavierStokes& ns) {
+std::string RunOutputs::write_checkpoint(solver::NavierStokes& ns) {
   flush();
   const std::string path = checkpoint_names()[next_checkpoint_];
   next_checkpoint_ = 1 - next_checkpoint_;
   CheckpointContent content{schedule_, params_, ns.term_states()};
-  io::write_checkpoint(path, ns, content, work_);
+  solver::NavierStokes::WorkLoan work(ns);
+  io::write_checkpoint(path, ns, content, work.field());
   return path;
 }
 

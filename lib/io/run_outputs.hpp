@@ -31,7 +31,7 @@ class RunOutputs {
   RunSchedule& schedule() { return schedule_; }
 
   /// One row of every .t file for the current state; dt/cfl from the last step (0 at start).
-  void write_series(const solver::NavierStokes& ns, const solver::StepInfo& last, double seconds_per_step);
+  void write_series(solver::NavierStokes& ns, const solver::StepInfo& last, double seconds_per_step);
   /// Fields of the current state as selected by iSave*, plus the XDMF. Collective (the
   /// pressure needs an extra right-hand side, hence the non-const solver).
   void write_snapshot(solver::NavierStokes& ns);
@@ -50,11 +50,12 @@ class RunOutputs {
   /// snapshots', with their XDMF, and a kinematics.t row.
   void write_solid_snapshot(double t, long number);
   /// Writes the next of the two checkpoint files (and flushes the .t files first).
-  std::string write_checkpoint(const solver::NavierStokes& ns);
+  std::string write_checkpoint(solver::NavierStokes& ns);
   void flush();
 
-  /// max|∇·u| of the current state (one backward FFT), also used by the progress line.
-  double max_divergence(const solver::NavierStokes& ns);
+  /// max|∇·u| of the current state (one backward FFT, and one more to refill the solver's
+  /// buffer it borrows), also used by the progress line.
+  double max_divergence(solver::NavierStokes& ns);
 
   static std::vector<std::string> checkpoint_names() { return {"checkpoint_0.h5", "checkpoint_1.h5"}; }
   /// After a restart from `file`: the next checkpoint goes to the other name, so the state the
@@ -88,7 +89,8 @@ class RunOutputs {
   };
   std::vector<InsectFiles> insects_;
   double u_inf_ = 0.0;  // |mean flow|, for body.t's |u_b|/u_inf
-  fft::Field work_;
+  // No work field of its own: snapshots, checkpoints and the divergence check borrow the
+  // solver's (NavierStokes::WorkLoan), 8 B per point of peak memory.
   int next_checkpoint_ = 0;
 };
 

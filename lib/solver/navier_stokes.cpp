@@ -78,13 +78,29 @@ void NavierStokes::vorticity_magnitude(fft::Field& out) {
   ops::curl(g_, uhat_, u_);  // a snapshot's pass, not the step's: all rows, no box loop needed
   fft_.backward_truncated(u_);
   const double *wx = u_[0].real(), *wy = u_[1].real(), *wz = u_[2].real();
-  double* o = out.real();
+  double* o = out.real();  // may be wx itself (a loan): each point is read before it is written
   ops::for_each_point(g_, [&](std::size_t p, int, int, int) {
     o[p] = std::sqrt(wx[p] * wx[p] + wy[p] * wy[p] + wz[p] * wz[p]);
   });
   // The buffer holds u(t) again, bit for bit as evaluate_rhs leaves it (the same copy of the
-  // box's rows and the same transforms), so a prepared right-hand side stays consistent.
-  for (int c = 0; c < 3; ++c) velocity_now(c, u_[c]);
+  // box's rows and the same transforms), so a prepared right-hand side stays consistent. A lent
+  // component is refilled when the loan ends.
+  for (int c = 0; c < 3; ++c)
+    if (&u_[c] != &out) velocity_now(c, u_[c]);
+}
+
+NavierStokes::WorkLoan::WorkLoan(NavierStokes& ns) : ns_(ns) {
+  if (ns_.lent_) throw std::logic_error("NavierStokes::WorkLoan: the work buffer is lent already");
+  ns_.lent_ = true;
+}
+
+NavierStokes::WorkLoan::~WorkLoan() {
+  ns_.lent_ = false;
+  if (std::uncaught_exceptions() > exceptions_) {
+    ns_.rhs_fresh_ = false;  // the next step evaluates the right-hand side anew, u_ with it
+    return;
+  }
+  ns_.velocity_now(0, ns_.u_[0]);
 }
 
 void NavierStokes::rhs_history(int c, fft::Field& out) const {
@@ -183,7 +199,20 @@ void NavierStokes::pressure(fft::Field& out) {
   // A right-hand side prepared for this time is the one needed; otherwise evaluate one in
   // diagnostic mode (the terms' bookkeeping stays at the last step's).
   StepTimings ignored;
-  if (!rhs_fresh_) evaluate_rhs(clock_.time(), ignored, true);
+  if (!rhs_fresh_) {
+    evaluate_rhs(clock_.time(), ignored, true);
+  } else if (lent_) {
+    velocity_now(0, u_[0]);  // the lent buffer holds whatever the loan left in it
+  }
+  // |u|²/2 first, into u_[2], so that `out` may be the lent u_[0] (each point is read before
+  // it is written); the buffer is refilled at the end.
+  {
+    const double *ux = u_[0].real(), *uy = u_[1].real();
+    double* uz = u_[2].real();
+    ops::for_each_point(g_, [&](std::size_t q, int, int, int) {
+      uz[q] = 0.5 * (ux[q] * ux[q] + uy[q] * uy[q] + uz[q] * uz[q]);
+    });
+  }
   const auto& kx = g_.k(2);
   const int nk = g_.nkx();
   const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
@@ -197,11 +226,11 @@ void NavierStokes::pressure(fft::Field& out) {
   });
   dealias_.apply(out);
   fft_.backward_truncated(out);
-  const double *ux = u_[0].real(), *uy = u_[1].real(), *uz = u_[2].real();
+  const double* half_u2 = u_[2].real();
   double* pr = out.real();
-  ops::for_each_point(g_, [&](std::size_t q, int, int, int) {
-    pr[q] -= 0.5 * (ux[q] * ux[q] + uy[q] * uy[q] + uz[q] * uz[q]);
-  });
+  ops::for_each_point(g_, [&](std::size_t q, int, int, int) { pr[q] -= half_u2[q]; });
+  for (int c = 0; c < 3; ++c)
+    if (&u_[c] != &out) velocity_now(c, u_[c]);  // u(t) again, as after vorticity_magnitude
 }
 
 bool NavierStokes::update(const time::Ab2Weights& w) {
@@ -305,6 +334,7 @@ bool NavierStokes::update_etd(double dt1, double dt0) {
 }
 
 StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
+  if (lent_) throw std::logic_error("NavierStokes::step while its work buffer is lent (WorkLoan)");
   StepInfo info;
   const double t = clock_.time();
   if (rhs_fresh_) {

@@ -8,6 +8,7 @@
 #include <mpi.h>
 
 #include <array>
+#include <exception>
 #include <map>
 #include <memory>
 #include <string>
@@ -119,12 +120,36 @@ class NavierStokes {
   /// |ω| at the current time, dealiased as the right-hand side sees it. The three components
   /// are transformed in the solver's physical-velocity buffer, which is then refilled with u
   /// at the current time (6 pruned backward transforms, no extra field: a snapshot of |ω| adds
-  /// nothing to the peak memory).
+  /// nothing to the peak memory). `out` may be a WorkLoan's field.
   void vorticity_magnitude(fft::Field& out);
   /// Pressure p = Π − |u|²/2 at the current time, Π̂ = −i k·N̂/|k|² from the right-hand side
-  /// before projection (MODEL.md §6.8). Costs one extra right-hand side (terms evaluate in
-  /// diagnostic mode: their bookkeeping does not advance) and one backward FFT.
+  /// before projection (MODEL.md §6.8). Without a prepared right-hand side, costs one extra
+  /// (terms evaluate in diagnostic mode: their bookkeeping does not advance); then one backward
+  /// FFT, and the physical-velocity buffer is refilled after holding |u|²/2 (2 more). `out`
+  /// may be a WorkLoan's field.
   void pressure(fft::Field& out);
+
+  /// Component x of the physical-velocity buffer lent as a work field for the outputs
+  /// (snapshots, checkpoints, the divergence check), which then need no field of their own
+  /// (8 B per point of peak memory). Between steps that buffer is needed only when a
+  /// right-hand side is prepared, and then it can be recomputed: the loan's end refills it with
+  /// u at the current time, bit for bit as evaluate_rhs leaves it (one pruned backward
+  /// transform). One loan at a time; no step while it lasts.
+  class WorkLoan {
+   public:
+    /// Throws std::logic_error if the buffer is lent already.
+    explicit WorkLoan(NavierStokes& ns);
+    /// Not while an exception unwinds: the refill is collective, and a rank that throws must
+    /// not wait in it for ranks that do not.
+    ~WorkLoan();
+    WorkLoan(const WorkLoan&) = delete;
+    WorkLoan& operator=(const WorkLoan&) = delete;
+    fft::Field& field() { return ns_.u_[0]; }
+
+   private:
+    NavierStokes& ns_;
+    int exceptions_ = std::uncaught_exceptions();
+  };
 
   /// Bytes of the history stored on the box rows (the solver's fields are fft::Field
   /// allocations and counted by fft::field_bytes_allocated(); this is not).
@@ -155,6 +180,7 @@ class NavierStokes {
   fft::VectorField rhs_;        // ω̂ -> ω -> N (physical) -> N̂
   double umax_ = 0.0;
   bool rhs_fresh_ = false;       // rhs_, u_, umax_ are those of û at the current time
+  bool lent_ = false;            // u_[0] is a WorkLoan's field (it does not hold u_x)
   StepTimings fresh_timings_;    // what prepare_rhs() spent, reported by the step using it
   std::vector<std::unique_ptr<Term>> terms_;
   std::vector<double> term_seconds_;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 
 #include "fft/pruned_transform.hpp"
 #include "fft/transform.hpp"
@@ -335,6 +336,51 @@ TEST(PrunedTransform, VorticityMagnitudeIsTheNormOfTheCurlAndLeavesTheStepsAlone
       }
     });
   EXPECT_EQ(all_ranks_sum(differ), 0);
+  for (int s = 0; s < 3; ++s) a->step(time::DtRule::fixed(0.02)), b->step(time::DtRule::fixed(0.02));
+  EXPECT_EQ(modes_differing(g, a->velocity_hat(), b->velocity_hat()), 0);
+}
+
+TEST(PrunedTransform, TheLentWorkBufferGivesTheSameFieldsAndIsRefilledBitForBit) {
+  // The outputs borrow the solver's physical-velocity buffer: |ω| and the pressure computed in
+  // it are those computed in a field of their own, and the loan's end leaves the solver as one
+  // that lent nothing (its prepared right-hand side included: the next steps match).
+  grid::Grid g({{32, 32, 32}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  const fft::Transform t(g, fft::Planner::estimate, "", ops::dealias_box(g));
+  auto a = evolved_solver(g, t, 6), b = evolved_solver(g, t, 6);
+  a->prepare_rhs(), b->prepare_rhs();
+  fft::Field own_magnitude(g), own_pressure(g), lent_magnitude(g), lent_pressure(g);
+  b->vorticity_magnitude(own_magnitude);
+  b->pressure(own_pressure);
+  auto differing = [&](const fft::Field& x, const fft::Field& y) {
+    int differ = 0;
+    ops::for_each_point(g, [&](std::size_t p, int, int, int) {
+      if (!same_bits(x.real()[p], y.real()[p])) {
+#pragma omp atomic
+        ++differ;
+      }
+    });
+    return all_ranks_sum(differ);
+  };
+  {
+    solver::NavierStokes::WorkLoan loan(*a);
+    EXPECT_THROW({ solver::NavierStokes::WorkLoan second(*a); }, std::logic_error);  // one at a time
+    EXPECT_THROW(a->step(time::DtRule::fixed(0.02)), std::logic_error);
+    loan.field().fill_zero();  // what an output leaves there: not u_x
+    a->vorticity_magnitude(loan.field());
+    lent_magnitude.copy_from(loan.field());
+    a->pressure(loan.field());
+    lent_pressure.copy_from(loan.field());
+  }
+  double largest = 0.0;
+  ops::for_each_point(g, [&](std::size_t p, int, int, int) {
+#pragma omp critical
+    largest = std::max(largest, std::abs(own_pressure.real()[p]));
+  });
+  MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  EXPECT_GT(largest, 0.01);  // a pressure field, not zeros
+  EXPECT_EQ(differing(lent_magnitude, own_magnitude), 0);
+  EXPECT_EQ(differing(lent_pressure, own_pressure), 0);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(differing(a->velocity_physical()[c], b->velocity_physical()[c]), 0) << c;
   for (int s = 0; s < 3; ++s) a->step(time::DtRule::fixed(0.02)), b->step(time::DtRule::fixed(0.02));
   EXPECT_EQ(modes_differing(g, a->velocity_hat(), b->velocity_hat()), 0);
 }
