@@ -16,7 +16,7 @@
 # coverage build runs them all. Measured in a fresh clone, 2026-12-17: ci/test.sh 1040 s, this step
 # 524 s (build 324, tests 195, threaded unit tests 5), ci/fuzz.sh 213 s: .ci/run 1778 s. The build
 # is at -O1 (the asan preset): at -O2 it took 475 s and the tests 225 s, the step 705 s, and
-# .ci/run 2085 s in CI, 35 s short of its limit.
+# .ci/run 2085 s in CI, 15 s short of its 35 min.
 # Leak checking is off: every MPI program reports ~117 kB "leaked" at exit by Open MPI's plugins,
 # FFTW's planner and the sanitizer runtimes themselves, mostly without usable stacks (unloaded
 # modules), so they cannot be told apart from ours by suppressions. Out-of-bounds accesses,
