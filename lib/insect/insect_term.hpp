@@ -95,8 +95,8 @@ class InsectTerm : public solver::Term {
     double chi;
     int colour;
   };
-  // Only the points the body reaches (χ > 0): the rest of the region is cleared (a full copy
-  // of the region cost 12 B per point of the insect's box).
+  // Only the points the body reaches (χ > 0, or a colour): the rest of the region is cleared
+  // (a full copy of the region cost 12 B per point of the insect's box).
   std::vector<BodyPoint> body_points_;
   double drawn_at_ = -1e300;
 };

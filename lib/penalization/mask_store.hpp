@@ -92,40 +92,28 @@ class MaskRegion {
   /// is stored per point: 20 B per point of an insect's region).
   template <class F>
   void for_each_point(F&& f) const {
-    const int nx = g_.n(grid::X), ny = g_.n(grid::Y), ex = extent_[0], ey = extent_[1];
-    std::size_t k = 0;
-    for (int zl : z_of_plane_) {
-      const int kz = g_.z_begin() + zl;
-      for (int dy = 0; dy < ey; ++dy) {
-        const int j = (start_[1] + dy) % ny;
-        const std::size_t row = g_.physical_index(zl, j, 0);
-        for (int dx = 0, i = start_[0]; dx < ex; ++dx, ++k, ++i) {
-          if (i == nx) i = 0;  // the box wraps around the periodic boundary
-          f(k, row + static_cast<std::size_t>(i), i, j, kz);
-        }
+    const int nx = g_.n(grid::X);
+    for_each_row([&](std::size_t k0, std::size_t row, int j, int kz) {
+      for (int dx = 0, i = start_[0]; dx < extent_[0]; ++dx, ++i) {
+        if (i == nx) i = 0;  // the box wraps around the periodic boundary
+        f(k0 + dx, row + static_cast<std::size_t>(i), i, j, kz);
       }
-    }
+    });
   }
   /// The same for the points with χ > 0 only (the penalization's loops): a row's χ is scanned
   /// in a tight loop and f is called for the solid points alone.
   template <class F>
   void for_each_solid_point(F&& f) const {
-    const int nx = g_.n(grid::X), ny = g_.n(grid::Y), ex = extent_[0], ey = extent_[1];
+    const int nx = g_.n(grid::X);
     const double* chi = chi_.data();
-    std::size_t k0 = 0;
-    for (int zl : z_of_plane_) {
-      const int kz = g_.z_begin() + zl;
-      for (int dy = 0; dy < ey; ++dy, k0 += static_cast<std::size_t>(ex)) {
-        const int j = (start_[1] + dy) % ny;
-        const std::size_t row = g_.physical_index(zl, j, 0);
-        for (int dx = 0; dx < ex; ++dx) {
-          if (chi[k0 + dx] <= 0.0) continue;
-          int i = start_[0] + dx;
-          if (i >= nx) i -= nx;
-          f(k0 + dx, row + static_cast<std::size_t>(i), i, j, kz);
-        }
+    for_each_row([&](std::size_t k0, std::size_t row, int j, int kz) {
+      for (int dx = 0; dx < extent_[0]; ++dx) {
+        if (chi[k0 + dx] <= 0.0) continue;
+        int i = start_[0] + dx;
+        if (i >= nx) i -= nx;
+        f(k0 + dx, row + static_cast<std::size_t>(i), i, j, kz);
       }
-    }
+    });
   }
   double chi(std::size_t k) const { return chi_[k]; }
   double us(int c, std::size_t k) const { return us_[c][k]; }
@@ -152,6 +140,18 @@ class MaskRegion {
   std::vector<std::int8_t> colour_, partner_;
 
   void draw_point(std::size_t p, int i, int j, int k, const Drawer& drawer, bool ties_win);
+  /// Calls f(k0, row, j, kz) for every x row of the local box: k0 its first local point, row
+  /// the physical index of (x = 0, j, kz).
+  template <class F>
+  void for_each_row(F&& f) const {
+    const int ny = g_.n(grid::Y);
+    std::size_t k0 = 0;
+    for (int zl : z_of_plane_)
+      for (int dy = 0; dy < extent_[1]; ++dy, k0 += static_cast<std::size_t>(extent_[0])) {
+        const int j = (start_[1] + dy) % ny;
+        f(k0, g_.physical_index(zl, j, 0), j, g_.z_begin() + zl);
+      }
+  }
   void locate(std::array<int, 3> start);  // lists the local points of the box at start
 };
 

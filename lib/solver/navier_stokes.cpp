@@ -205,7 +205,7 @@ void NavierStokes::pressure(fft::Field& out) {
     velocity_now(0, u_[0]);  // the lent buffer holds whatever the loan left in it
   }
   // |u|²/2 first, into u_[2], so that `out` may be the lent u_[0] (each point is read before
-  // it is written); the buffer is refilled at the end.
+  // it is written); u_[2] is refilled at the end.
   {
     const double *ux = u_[0].real(), *uy = u_[1].real();
     double* uz = u_[2].real();
@@ -229,8 +229,7 @@ void NavierStokes::pressure(fft::Field& out) {
   const double* half_u2 = u_[2].real();
   double* pr = out.real();
   ops::for_each_point(g_, [&](std::size_t q, int, int, int) { pr[q] -= half_u2[q]; });
-  for (int c = 0; c < 3; ++c)
-    if (&u_[c] != &out) velocity_now(c, u_[c]);  // u(t) again, as after vorticity_magnitude
+  velocity_now(2, u_[2]);  // u_z(t) again, as after vorticity_magnitude (x and y were only read)
 }
 
 bool NavierStokes::update(const time::Ab2Weights& w) {
