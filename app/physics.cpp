@@ -84,7 +84,8 @@ Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Tran
       const std::string name = insects == 1 ? "insect" : "insect" + std::to_string(k + 1);
       penal::MaskRegion* region = nullptr;
       try {
-        region = &physics.mask->add_region(name, index_box[0], index_box[1]);
+        const penal::RegionBall ball = insect.region_ball(spacing_of(g));
+        region = &physics.mask->add_region(name, index_box[0], index_box[1], &ball);
       } catch (const std::invalid_argument& e) {  // another solid (the inlet layer, a wall) is in the way
         throw io::InputError(c.source + ": [" + ic.section + "] x0: " + e.what());
       }

@@ -10,6 +10,9 @@
 # excluded) gives ms/step and the per-term times: the insect term is the mask drawing (wings
 # redrawn into the insect's region each right-hand side), the penalization term is the
 # penalty and its force/moment/power integration in the same pass, the sponge its 3 FFTs.
+# A term's time is that of the rank that spends longest on it (max total / count): the table's
+# mean is rank 0's, and the wings are drawn on the ranks whose slabs they cross (the other
+# ranks wait for them in the next transpose).
 # Usage: bash benchmarks/bench_bee.sh [NT] [SHARED_DIR]   (builds the release preset first)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,7 +31,7 @@ bench() {  # name, folder with case.ini
     { tail -20 "$2/log"; exit 1; }
   awk -v name="$1" '
     $1 == "step" && NF == 5 { step = $3 }
-    $1 ~ /^step\/terms\// { t[substr($1, 12)] = $3 }
+    $1 ~ /^step\/terms\// { t[substr($1, 12)] = 1e3 * $5 / $2 }
     $1 == "step/fft" { fft = $3 }
     END {
       shared = t["insect"] + t["penalization"]

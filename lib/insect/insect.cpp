@@ -49,6 +49,13 @@ std::array<std::array<int, 3>, 2> Insect::index_box(const std::array<double, 3>&
   return box;
 }
 
+penal::RegionBall Insect::region_ball(const std::array<double, 3>& spacing) const {
+  // index_box starts at floor((c − r)/h), so the centre c/h lies in the box's cells [r/h, r/h + 1).
+  penal::RegionBall ball;
+  for (int a = 0; a < 3; ++a) ball.radius[a] = ball.centre_lo[a] = reach() / spacing[a];
+  return ball;
+}
+
 InsectState Insect::state(double t) const {
   InsectState s;
   s.body = pose_.body;
@@ -94,17 +101,20 @@ void Insect::draw_body(penal::MaskRegion& region) const {
 
 void Insect::draw_wings(penal::MaskRegion& region, double t) const {
   const InsectState s = state(t);
-  const double h = p_.smooth, safety = this->safety(), half = 0.5 * p_.wing_thickness;
+  const double h = p_.smooth, half = 0.5 * p_.wing_thickness;
   const WingOutline& outline = bumblebee_wing();
   const Mat3 body_to_global = s.body.transpose();
   const Vec3 pivots[2] = {p_.pivot_left, p_.pivot_right};
   const bool present[2] = {p_.left_wing, p_.right_wing};
   for (int w : {1, 0}) {  // right wing first, then left (FLUSI's order)
     if (!present[w]) continue;
-    // The wing's bounding box in global coordinates: its outline's extent in the wing frame,
-    // the thickness and the smoothing margin, through the wing's rotation (drawing only there).
-    const Vec3 lo_w{wing_extent().x_min - safety, wing_extent().y_min - safety, -half - safety};
-    const Vec3 hi_w{wing_extent().x_max + safety, wing_extent().y_max + safety, half + safety};
+    // Where χ > 0 in the wing frame: within h of the outline's extent in x and y (a point R
+    // from the outline's centre with R < radius(θ) + h lies within h of the segment from the
+    // centre to the outline, inside the extent), and |x_w,z| < half + h (the thickness step
+    // is 0 beyond). The radius' 25 harmonics are only evaluated there; the global bounding box
+    // of that plate, through the wing's rotation, is all the region draws.
+    const Vec3 lo_w{wing_extent().x_min - h, wing_extent().y_min - h, -half - h};
+    const Vec3 hi_w{wing_extent().x_max + h, wing_extent().y_max + h, half + h};
     const Mat3 wing_to_global = body_to_global * s.wing[w].transpose();
     const Vec3 hinge = this->hinge(w == 0 ? Side::left : Side::right);
     std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
@@ -113,12 +123,12 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
       const Vec3 x = hinge + wing_to_global * xw;
       for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], x[a]), hi[a] = std::max(hi[a], x[a]);
     }
+    for (int a = 0; a < 3; ++a) lo[a] -= 1e-9, hi[a] += 1e-9;  // the rotation's round-off
     region.draw([&](double x, double y, double z) {
       penal::SolidPoint out{0.0, {0, 0, 0}, wing_colour(w == 0 ? Side::left : Side::right)};
       const Vec3 xb = s.body * relative(x, y, z);
       const Vec3 xw = s.wing[w] * (xb - pivots[w]);
-      if (xw[1] < -safety || xw[1] > 1.0 + safety || std::abs(xw[0]) > 1.0 + safety ||
-          std::abs(xw[2]) > half + safety)
+      if (xw[0] < lo_w[0] || xw[0] > hi_w[0] || xw[1] < lo_w[1] || xw[1] > hi_w[1] || std::abs(xw[2]) > hi_w[2])
         return out;
       const double theta = (std::atan2(xw[1] - outline.yc, xw[0] - outline.xc) + std::numbers::pi) /
                            (2.0 * std::numbers::pi);

@@ -83,6 +83,9 @@ class Insect {
   double body_reach() const;
   /// The grid-index box of that ball about the current centre: {start, extent} per axis.
   std::array<std::array<int, 3>, 2> index_box(const std::array<double, 3>& spacing) const;
+  /// The ball itself, relative to index_box (the same wherever the centre is): the region
+  /// keeps only its points, about half of the box's.
+  penal::RegionBall region_ball(const std::array<double, 3>& spacing) const;
 
  private:
   Vec3 relative(double x, double y, double z) const;  // x − x_c, periodized if asked

@@ -12,9 +12,41 @@ int wrap(int i, int n) { return ((i % n) + n) % n; }
 int offset(int i, int s, int n) { return wrap(i - s, n); }
 }  // namespace
 
-MaskRegion::MaskRegion(const grid::Grid& g, std::string name, std::array<int, 3> start, std::array<int, 3> extent)
+MaskRegion::MaskRegion(const grid::Grid& g, std::string name, std::array<int, 3> start, std::array<int, 3> extent,
+                       const RegionBall* ball)
     : g_(g), name_(std::move(name)), start_(start), extent_(extent) {
-  for (int a = 0; a < 3; ++a) extent_[a] = std::clamp(extent_[a], 0, g.n(grid::Axis(a)));
+  bool clamped = false;
+  for (int a = 0; a < 3; ++a) {
+    extent_[a] = std::clamp(extent_[a], 0, g.n(grid::Axis(a)));
+    clamped = clamped || extent_[a] != extent[a];
+  }
+  // The row spans, box-relative and so the same wherever the box moves. With a ball: per axis
+  // e, the distance in cells from an offset to the nearest allowed centre (0 inside the centre
+  // cell); a row keeps the x offsets whose e_x / r_x fits in what e_y / r_y and e_z / r_z leave.
+  ball_ = ball != nullptr && !clamped;
+  spans_.assign(static_cast<std::size_t>(extent_[2]) * extent_[1], Span{0, extent_[0]});
+  if (ball_) {
+    for (int a = 0; a < 3; ++a)
+      if (!(ball->radius[a] > 0.0))
+        throw std::invalid_argument("mask region '" + name_ + "': a ball needs positive radii");
+    constexpr double kSlack = 1e-9;  // round-off in where the caller put the centre's cell
+    auto gap = [&](int a, int d) {
+      const double lo = ball->centre_lo[a] - kSlack, hi = ball->centre_lo[a] + 1.0 + kSlack;
+      return std::max({0.0, lo - d, d - hi}) / ball->radius[a];
+    };
+    for (int dz = 0; dz < extent_[2]; ++dz)
+      for (int dy = 0; dy < extent_[1]; ++dy) {
+        const double left = 1.0 - gap(1, dy) * gap(1, dy) - gap(2, dz) * gap(2, dz);
+        Span s{0, 0};
+        if (left >= 0.0) {
+          const double half = std::sqrt(left) * ball->radius[0];
+          const int first = std::max(0, static_cast<int>(std::ceil(ball->centre_lo[0] - kSlack - half)));
+          const int last = std::min(extent_[0] - 1, static_cast<int>(std::floor(ball->centre_lo[0] + 1.0 + kSlack + half)));
+          if (last >= first) s = {first, last - first + 1};
+        }
+        spans_[static_cast<std::size_t>(dz) * extent_[1] + dy] = s;
+      }
+  }
   locate(start);
 }
 
@@ -34,7 +66,12 @@ void MaskRegion::locate(std::array<int, 3> start) {
     plane_of_z_[zl] = static_cast<int>(z_of_plane_.size());
     z_of_plane_.push_back(zl);
   }
-  const std::size_t points = z_of_plane_.size() * static_cast<std::size_t>(extent_[1]) * extent_[0];
+  row_k0_.assign(1, 0);
+  for (std::size_t plane = 0; plane < z_of_plane_.size(); ++plane) {
+    const Span* spans = &spans_[static_cast<std::size_t>(plane_dz(plane)) * extent_[1]];
+    for (int dy = 0; dy < extent_[1]; ++dy) row_k0_.push_back(row_k0_.back() + static_cast<std::size_t>(spans[dy].count));
+  }
+  const std::size_t points = row_k0_.back();
   chi_.assign(points, 0.0);
   for (auto& u : us_) u.assign(points, 0.0);
   colour_.assign(points, 0);
@@ -42,10 +79,13 @@ void MaskRegion::locate(std::array<int, 3> start) {
 }
 
 std::array<int, 3> MaskRegion::grid_index(std::size_t k) const {
-  const std::size_t row = k / static_cast<std::size_t>(extent_[0]);
-  const int dx = static_cast<int>(k % static_cast<std::size_t>(extent_[0]));
+  // The last row that starts at or before k (empty rows before it start there too).
+  const std::size_t row =
+      static_cast<std::size_t>(std::upper_bound(row_k0_.begin(), row_k0_.end(), k) - row_k0_.begin()) - 1;
   const int dy = static_cast<int>(row % static_cast<std::size_t>(extent_[1]));
-  const int plane = static_cast<int>(row / static_cast<std::size_t>(extent_[1]));
+  const std::size_t plane = row / static_cast<std::size_t>(extent_[1]);
+  const Span s = spans_[static_cast<std::size_t>(plane_dz(plane)) * extent_[1] + dy];
+  const int dx = s.begin + static_cast<int>(k - row_k0_[row]);
   return {wrap(start_[0] + dx, g_.n(grid::X)), wrap(start_[1] + dy, g_.n(grid::Y)), g_.z_begin() + z_of_plane_[plane]};
 }
 
@@ -55,15 +95,20 @@ std::size_t MaskRegion::physical_index(std::size_t k) const {
 }
 
 bool MaskRegion::covers(int i, int j, int k) const {
-  return offset(i, start_[0], g_.n(grid::X)) < extent_[0] && offset(j, start_[1], g_.n(grid::Y)) < extent_[1] &&
-         offset(k, start_[2], g_.n(grid::Z)) < extent_[2];
+  const int dx = offset(i, start_[0], g_.n(grid::X)), dy = offset(j, start_[1], g_.n(grid::Y)),
+            dz = offset(k, start_[2], g_.n(grid::Z));
+  if (dx >= extent_[0] || dy >= extent_[1] || dz >= extent_[2]) return false;
+  const Span s = spans_[static_cast<std::size_t>(dz) * extent_[1] + dy];
+  return dx >= s.begin && dx < s.begin + s.count;
 }
 
 long MaskRegion::local_point(int i, int j, int k) const {
   const int zl = k - g_.z_begin();
   if (zl < 0 || zl >= g_.z_count() || plane_of_z_[zl] < 0 || !covers(i, j, k)) return -1;
-  const long dy = offset(j, start_[1], g_.n(grid::Y)), dx = offset(i, start_[0], g_.n(grid::X));
-  return (static_cast<long>(plane_of_z_[zl]) * extent_[1] + dy) * extent_[0] + dx;
+  const int dy = offset(j, start_[1], g_.n(grid::Y)), dx = offset(i, start_[0], g_.n(grid::X));
+  const std::size_t plane = static_cast<std::size_t>(plane_of_z_[zl]);
+  const Span s = spans_[static_cast<std::size_t>(plane_dz(plane)) * extent_[1] + dy];
+  return static_cast<long>(row_k0_[plane * extent_[1] + dy]) + dx - s.begin;
 }
 
 void MaskRegion::clear() {
@@ -127,12 +172,15 @@ void MaskRegion::draw(const Drawer& drawer, bool ties_win, std::array<double, 3>
   for (std::size_t plane = 0; plane < z_of_plane_.size(); ++plane) {
     const int k = g_.z_begin() + z_of_plane_[plane];
     if (index[2][offset(k, start_[2], nz)] < 0) continue;
+    const Span* spans = &spans_[static_cast<std::size_t>(plane_dz(plane)) * extent_[1]];
     for (int dy = 0; dy < extent_[1]; ++dy) {
       const int j = index[1][dy];
       if (j < 0) continue;
-      const std::size_t row = (plane * extent_[1] + dy) * extent_[0];
-      for (int dx = 0; dx < extent_[0]; ++dx)
-        if (index[0][dx] >= 0) draw_point(row + dx, index[0][dx], j, k, drawer, ties_win);
+      const std::size_t k0 = row_k0_[plane * extent_[1] + dy];
+      for (int n = 0; n < spans[dy].count; ++n) {
+        const int dx = spans[dy].begin + n;
+        if (index[0][dx] >= 0) draw_point(k0 + n, index[0][dx], j, k, drawer, ties_win);
+      }
     }
   }
 }
@@ -153,8 +201,9 @@ bool boxes_overlap(const MaskRegion& a, const MaskRegion& b, const grid::Grid& g
 }
 }  // namespace
 
-MaskRegion& MaskStore::add_region(const std::string& name, std::array<int, 3> start, std::array<int, 3> extent) {
-  MaskRegion r(g_, name, start, extent);
+MaskRegion& MaskStore::add_region(const std::string& name, std::array<int, 3> start, std::array<int, 3> extent,
+                                  const RegionBall* ball) {
+  MaskRegion r(g_, name, start, extent, ball);
   for (const auto& other : regions_)
     if (boxes_overlap(r, other, g_))
       throw std::invalid_argument("mask region '" + name + "' overlaps region '" + other.name() +

@@ -44,9 +44,22 @@ struct SolidPoint {
 /// A drawer gets the point's coordinates (x_i = i dx, not wrapped) and returns its solid data.
 using Drawer = std::function<SolidPoint(double x, double y, double z)>;
 
+/// A ball that holds everything a region's object can draw: radius[a] cells along axis a, its
+/// centre anywhere in the box-relative cells [centre_lo[a], centre_lo[a] + 1) (the object may
+/// sit anywhere in a cell; Insect::index_box puts its centre in the cell [ρ, ρ + 1)). A region
+/// given one keeps only the box's points the ball can reach from some such centre: an
+/// insect's reach ball fills about half of its bounding box.
+struct RegionBall {
+  std::array<double, 3> radius{0, 0, 0};
+  std::array<double, 3> centre_lo{0, 0, 0};
+};
+
 class MaskRegion {
  public:
-  MaskRegion(const grid::Grid& g, std::string name, std::array<int, 3> start, std::array<int, 3> extent);
+  /// With a ball, only the box's points it can reach are kept (the box's rows are cut to the
+  /// ball's chord); a box clamped to the grid along some axis keeps all its points.
+  MaskRegion(const grid::Grid& g, std::string name, std::array<int, 3> start, std::array<int, 3> extent,
+             const RegionBall* ball = nullptr);
 
   /// Draws every local point of the region with `drawer`, keeping the larger χ where a point is
   /// drawn twice (FLUSI's max rule; the colour and u_s follow the larger χ). With ties_win, an
@@ -62,7 +75,7 @@ class MaskRegion {
   void draw(const Drawer& drawer, bool ties_win, std::array<double, 3> lo, std::array<double, 3> hi);
   void clear();
   /// Moves the box to a new start (a free-flying insect's region follows its centre); the
-  /// extent stays. If the start changes, the points are located anew and cleared (the caller
+  /// extent and the ball's cut stay. If the start changes, the points are located anew and cleared (the caller
   /// redraws). The store's no-overlap check is not repeated: a moving solid must keep clear of
   /// the other regions itself.
   void move_to(std::array<int, 3> start);
@@ -93,10 +106,12 @@ class MaskRegion {
   template <class F>
   void for_each_point(F&& f) const {
     const int nx = g_.n(grid::X);
-    for_each_row([&](std::size_t k0, std::size_t row, int j, int kz) {
-      for (int dx = 0, i = start_[0]; dx < extent_[0]; ++dx, ++i) {
+    for_each_row([&](std::size_t k0, std::size_t row, int j, int kz, Span s) {
+      int i = start_[0] + s.begin;
+      if (i >= nx) i -= nx;
+      for (int n = 0; n < s.count; ++n, ++i) {
         if (i == nx) i = 0;  // the box wraps around the periodic boundary
-        f(k0 + dx, row + static_cast<std::size_t>(i), i, j, kz);
+        f(k0 + n, row + static_cast<std::size_t>(i), i, j, kz);
       }
     });
   }
@@ -106,12 +121,12 @@ class MaskRegion {
   void for_each_solid_point(F&& f) const {
     const int nx = g_.n(grid::X);
     const double* chi = chi_.data();
-    for_each_row([&](std::size_t k0, std::size_t row, int j, int kz) {
-      for (int dx = 0; dx < extent_[0]; ++dx) {
-        if (chi[k0 + dx] <= 0.0) continue;
-        int i = start_[0] + dx;
+    for_each_row([&](std::size_t k0, std::size_t row, int j, int kz, Span s) {
+      for (int n = 0; n < s.count; ++n) {
+        if (chi[k0 + n] <= 0.0) continue;
+        int i = start_[0] + s.begin + n;
         if (i >= nx) i -= nx;
-        f(k0 + dx, row + static_cast<std::size_t>(i), i, j, kz);
+        f(k0 + n, row + static_cast<std::size_t>(i), i, j, kz);
       }
     });
   }
@@ -122,8 +137,11 @@ class MaskRegion {
   int partner(std::size_t k) const { return partner_[k]; }
   const std::array<int, 3>& start() const { return start_; }
   const std::array<int, 3>& extent() const { return extent_; }
-  /// True if the global point (i, j, k) lies in the region's box (periodically).
+  /// True if the global point (i, j, k) is one of the region's points, on any rank: in its box
+  /// (periodically) and, with a ball, within the ball's reach.
   bool covers(int i, int j, int k) const;
+  /// Whether the region keeps only its ball's points (false: the whole box).
+  bool cut_to_ball() const { return ball_; }
   /// The local point of global indices (i, j, k), or -1 if it is not a local point of the region.
   long local_point(int i, int j, int k) const;
 
@@ -131,26 +149,43 @@ class MaskRegion {
   const grid::Grid& g_;
   std::string name_;
   std::array<int, 3> start_, extent_;
-  // The local points are the box's planes on this rank, each extent[1] rows of extent[0]
-  // points: indices follow from these two tables and the box.
+  /// The offsets [begin, begin + count) in x a row of the box keeps.
+  struct Span {
+    int begin = 0, count = 0;
+  };
+  // The local points are the box's planes on this rank, each extent[1] rows, a row the span of
+  // its (dy, dz) offsets: indices follow from these tables and the box.
+  bool ball_ = false;
+  std::vector<Span> spans_;               // (dz extent[1] + dy) -> the row's span (box-relative, fixed)
   std::vector<int> plane_of_z_;           // local z plane -> plane number in the region, or -1
   std::vector<int> z_of_plane_;           // plane number in the region -> local z plane
+  std::vector<std::size_t> row_k0_;       // (plane extent[1] + dy) -> the row's first point; + the total
   std::vector<double> chi_;
   std::array<std::vector<double>, 3> us_;
   std::vector<std::int8_t> colour_, partner_;
 
   void draw_point(std::size_t p, int i, int j, int k, const Drawer& drawer, bool ties_win);
-  /// Calls f(k0, row, j, kz) for every x row of the local box: k0 its first local point, row
-  /// the physical index of (x = 0, j, kz).
+  /// The box-relative z offset of a region plane.
+  int plane_dz(std::size_t plane) const {
+    const int nz = g_.n(grid::Z), d = g_.z_begin() + z_of_plane_[plane] - start_[2];
+    return d < 0 ? d + nz : d;
+  }
+  /// Calls f(k0, row, j, kz, span) for every non-empty x row of the local box: k0 its first
+  /// local point, row the physical index of (x = 0, j, kz), span its x offsets.
   template <class F>
   void for_each_row(F&& f) const {
     const int ny = g_.n(grid::Y);
     std::size_t k0 = 0;
-    for (int zl : z_of_plane_)
-      for (int dy = 0; dy < extent_[1]; ++dy, k0 += static_cast<std::size_t>(extent_[0])) {
+    for (std::size_t plane = 0; plane < z_of_plane_.size(); ++plane) {
+      const int zl = z_of_plane_[plane];
+      const Span* spans = &spans_[static_cast<std::size_t>(plane_dz(plane)) * extent_[1]];
+      for (int dy = 0; dy < extent_[1]; ++dy) {
+        if (spans[dy].count == 0) continue;
         const int j = (start_[1] + dy) % ny;
-        f(k0, g_.physical_index(zl, j, 0), j, g_.z_begin() + zl);
+        f(k0, g_.physical_index(zl, j, 0), j, g_.z_begin() + zl, spans[dy]);
+        k0 += static_cast<std::size_t>(spans[dy].count);
       }
+    }
   }
   void locate(std::array<int, 3> start);  // lists the local points of the box at start
 };
@@ -159,11 +194,13 @@ class MaskStore {
  public:
   explicit MaskStore(const grid::Grid& g) : g_(g) {}
 
-  /// A new region; start may be negative or beyond n (it wraps), extent is clamped to n.
-  /// Throws std::invalid_argument if it overlaps an existing region's box: objects that touch
-  /// must be drawn into one region, so that the max rule applies.
+  /// A new region; start may be negative or beyond n (it wraps), extent is clamped to n; with a
+  /// ball, only the points it reaches (MaskRegion's constructor).
+  /// Throws std::invalid_argument if it overlaps an existing region's box (the whole box, ball
+  /// or not): objects that touch must be drawn into one region, so that the max rule applies.
   /// The reference stays valid while the store lives (later regions do not move it).
-  MaskRegion& add_region(const std::string& name, std::array<int, 3> start, std::array<int, 3> extent);
+  MaskRegion& add_region(const std::string& name, std::array<int, 3> start, std::array<int, 3> extent,
+                         const RegionBall* ball = nullptr);
   std::deque<MaskRegion>& regions() { return regions_; }
   const std::deque<MaskRegion>& regions() const { return regions_; }
   /// The name of another region whose box overlaps r's ("" if none): a region that moved (a

@@ -14,6 +14,7 @@
 #include "insect/insect.hpp"
 #include "insect/kinematics.hpp"
 #include "penalization/mask_store.hpp"
+#include "penalization/smooth_step.hpp"
 
 using namespace wingbeat::insect;
 constexpr double deg = std::numbers::pi / 180.0;
@@ -28,6 +29,19 @@ FourierKinematics bumblebee_kinematics() {
               -0.1670080326, 0, -0.0355547689, 0, 0.0368365656, 0, 0.0196780663, 0, -0.0091297885, 0}};
   k.theta = {-12.5540784374, {}, {}};
   return k;
+}
+
+// The bee of app/cases/bumblebee_tethered_coarse.ini (yaw 180°, pitch −24.5°, stroke plane
+// −37.5°, its hinges), wings 4 dx thick, smoothed over dx.
+InsectParameters coarse_case_bee(double dx) {
+  InsectParameters p;
+  p.centre = {2.0, 2.0, 2.0};
+  p.attitude = wingbeat::rigidbody::YawPitchRoll{180.0 * deg, -24.5 * deg, 0.0};
+  p.eta = -37.5 * deg;
+  p.pivot_left = {0.3, 0.23, 0.23}, p.pivot_right = {0.3, -0.23, 0.23};
+  p.wing_thickness = 4.0 * dx, p.smooth = dx;
+  p.left = p.right = bumblebee_kinematics();
+  return p;
 }
 }  // namespace
 
@@ -156,4 +170,96 @@ TEST(MovingBody, SolidVelocityIsTranslationPlusRotationAndTheRegionFollows) {
   EXPECT_LT((centroid - pose.centre).norm(), 0.5 * spacing[0]);  // the disc is drawn about the new centre
   const double disc = std::numbers::pi * 0.25 * 0.25 / (spacing[0] * spacing[1] * spacing[2]);
   EXPECT_NEAR(volume / disc, 1.0, 0.05);  // χ sums to the disc's volume in grid cells
+}
+
+TEST(MaskRegion, TheBeesReachBallLosesNoPointOfItsBoxOverABeat) {
+  // The tethered bee of the coarse case (yaw 180°, pitch −24.5°, stroke plane −37.5°) at
+  // 96 × 64 × 64 in 6 × 4 × 4, and a free-flying one rolled and moving: drawn into its whole
+  // index box and into the box cut to its reach ball, every point of the box that is drawn
+  // (χ > 0) is a point of the ball region, with the same χ, u_s and colour.
+  using namespace wingbeat;
+  const grid::Grid g(grid::Box{{96, 64, 64}, {6.0, 4.0, 4.0}}, MPI_COMM_SELF);
+  const std::array<double, 3> spacing{g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)};
+  InsectParameters p = coarse_case_bee(spacing[0]);
+  for (bool moving : {false, true}) {
+    Insect bee(p, {6.0, 4.0, 4.0});
+    if (moving) {
+      BodyPose pose;
+      pose.centre = {3.07, 1.93, 2.11};
+      pose.body = rigidbody::global_to_body(rigidbody::YawPitchRoll{2.0, 0.7, -0.9});
+      pose.velocity = {0.4, -0.1, 0.2}, pose.omega = {3.0, 1.0, -2.0}, pose.moving = true;
+      bee.set_pose(pose);
+    }
+    const auto box = bee.index_box(spacing);
+    const penal::RegionBall ball = bee.region_ball(spacing);
+    penal::MaskStore whole_store(g), cut_store(g);
+    auto& whole = whole_store.add_region("box", box[0], box[1]);
+    auto& cut = cut_store.add_region("ball", box[0], box[1], &ball);
+    ASSERT_TRUE(cut.cut_to_ball());
+    EXPECT_LT(cut.size(), 0.6 * whole.size());
+    for (int step = 0; step < 10; ++step) {
+      const double t = 0.1 * step + 0.013;
+      bee.draw(whole, t);
+      bee.draw(cut, t);
+      std::size_t drawn = 0, lost = 0, differ = 0;
+      whole.for_each_point([&](std::size_t k, std::size_t, int i, int j, int kz) {
+        if (whole.chi(k) <= 0.0) return;
+        ++drawn;
+        const long c = cut.local_point(i, j, kz);
+        if (c < 0) return void(++lost);
+        const auto q = static_cast<std::size_t>(c);
+        bool same = whole.chi(k) == cut.chi(q) && whole.colour(k) == cut.colour(q) && whole.partner(k) == cut.partner(q);
+        for (int a = 0; a < 3; ++a) same = same && whole.us(a, k) == cut.us(a, q);
+        differ += !same;
+      });
+      EXPECT_GT(drawn, 1000u);
+      EXPECT_EQ(lost, 0u) << "moving " << moving << ", t = " << t;
+      EXPECT_EQ(differ, 0u) << "moving " << moving << ", t = " << t;
+    }
+  }
+}
+
+TEST(WingDrawing, SkipsOnlyPointsWhereChiIsZero) {
+  // One wing (no body) of the coarse case's bee at h = R/32, drawn at five times of a beat:
+  // every point of its region has the χ and u_s of the wing's formula evaluated there without
+  // any pre-test (the outline's 25 harmonics everywhere). The drawing evaluates them only
+  // within h of the outline's extent and the thickness.
+  using namespace wingbeat;
+  const grid::Grid g(grid::Box{{192, 128, 128}, {6.0, 4.0, 4.0}}, MPI_COMM_SELF);
+  const std::array<double, 3> spacing{g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)};
+  InsectParameters p = coarse_case_bee(spacing[0]);
+  p.shape = BodyShape::none, p.right_wing = false;
+  Insect bee(p, {6.0, 4.0, 4.0});
+  const auto box = bee.index_box(spacing);
+  const penal::RegionBall ball = bee.region_ball(spacing);
+  penal::MaskStore store(g);
+  auto& region = store.add_region("wing", box[0], box[1], &ball);
+  const WingOutline& outline = bumblebee_wing();
+  const double h = p.smooth, half = 0.5 * p.wing_thickness;
+  for (double t : {0.0, 0.21, 0.43, 0.65, 0.87}) {
+    bee.draw(region, t);
+    const InsectState s = bee.state(t);
+    std::size_t solid = 0, lost = 0;
+    double worst = 0.0;
+    region.for_each_point([&](std::size_t k, std::size_t, int i, int j, int kz) {
+      const Vec3 x{i * spacing[0], j * spacing[1], kz * spacing[2]};
+      const Vec3 xw = s.wing[0] * (s.body * (x - p.centre) - p.pivot_left);
+      const double theta = (std::atan2(xw[1] - outline.yc, xw[0] - outline.xc) + std::numbers::pi) /
+                           (2.0 * std::numbers::pi);
+      const double R = std::hypot(xw[0] - outline.xc, xw[1] - outline.yc);
+      const double chi = penal::smooth_step(R, outline.radius(theta), h) * penal::smooth_step(std::abs(xw[2]), half, h);
+      const Vec3 us = s.body.transpose() * (s.wing[0].transpose() * s.omega_wing[0].cross(xw));
+      // The same arithmetic, compiled elsewhere, may round differently: equal to 1e-12, and no
+      // point where the formula gives χ > 1e-14 is left out.
+      double err = std::abs(region.chi(k) - chi);
+      if (chi > 0.0)
+        for (int a = 0; a < 3; ++a) err = std::max(err, std::abs(region.us(a, k) - us[a]));
+      worst = std::max(worst, err);
+      lost += chi > 1e-14 && region.chi(k) == 0.0;
+      solid += chi > 0.0;
+    });
+    EXPECT_GT(solid, 2000u) << "t = " << t;
+    EXPECT_EQ(lost, 0u) << "t = " << t;
+    EXPECT_LT(worst, 1e-12) << "t = " << t;
+  }
 }

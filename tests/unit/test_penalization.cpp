@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
+#include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -72,6 +74,23 @@ TEST(MaskRegion, WingsThatTieShareThePointAndAWingTakesOverTheBody) {
   }
 }
 
+namespace {
+// The point loop gives every local point of the region once, in order, with the indices the
+// random-access getters give.
+void expect_loop_matches_getters(const grid::Grid& g, const penal::MaskRegion& r) {
+  std::size_t next = 0;
+  r.for_each_point([&](std::size_t k, std::size_t p, int i, int j, int kz) {
+    ASSERT_EQ(k, next++);
+    EXPECT_TRUE(r.covers(i, j, kz));
+    EXPECT_EQ(p, g.physical_index(kz - g.z_begin(), j, i));
+    EXPECT_EQ(r.physical_index(k), p);
+    EXPECT_EQ(r.grid_index(k), (std::array<int, 3>{i, j, kz}));
+    EXPECT_EQ(r.local_point(i, j, kz), static_cast<long>(k));
+  });
+  EXPECT_EQ(next, r.size());
+}
+}  // namespace
+
 TEST(MaskRegion, IndicesFollowFromTheBoxAlsoWhereItWrapsAround) {
   // A box that wraps in x, y and z (start negative in x and y, beyond the end in z): every local
   // point the box covers appears once, in order, with the indices the random-access getters
@@ -83,16 +102,7 @@ TEST(MaskRegion, IndicesFollowFromTheBoxAlsoWhereItWrapsAround) {
   for (int z = g.z_begin(); z < g.z_begin() + g.z_count(); ++z)
     if (r.covers(0, 8, z)) expected += 7 * 5;
   ASSERT_EQ(r.size(), expected);
-  std::size_t next = 0;
-  r.for_each_point([&](std::size_t k, std::size_t p, int i, int j, int kz) {
-    ASSERT_EQ(k, next++);
-    EXPECT_TRUE(r.covers(i, j, kz));
-    EXPECT_EQ(p, g.physical_index(kz - g.z_begin(), j, i));
-    EXPECT_EQ(r.physical_index(k), p);
-    EXPECT_EQ(r.grid_index(k), (std::array<int, 3>{i, j, kz}));
-    EXPECT_EQ(r.local_point(i, j, kz), static_cast<long>(k));
-  });
-  EXPECT_EQ(next, r.size());
+  expect_loop_matches_getters(g, r);
   // A solid where x < 0.3 (χ = 0.5): of the box's columns i = 9, 10, 11, 0, 1, 2, 3 (dx = 0.25)
   // only i = 0 and 1 are solid.
   r.draw([](double x, double, double) { return penal::SolidPoint{x < 0.3 ? 0.5 : 0.0, {x, 0.0, 0.0}, 1}; });
@@ -108,6 +118,98 @@ TEST(MaskRegion, IndicesFollowFromTheBoxAlsoWhereItWrapsAround) {
   });
   EXPECT_EQ(visited, solid);
   EXPECT_EQ(solid, expected / 7 * 2);
+}
+
+TEST(MaskRegion, ABallRegionKeepsExactlyThePointsItsBallCanReachAndIndexesThemLikeABox) {
+  // A ball of radius 1 about a centre near a corner (the box wraps in x and y), spacing 0.25 in
+  // x and y and 0.2 in z, placed like Insect::index_box: the region keeps every point within the
+  // radius of any centre in the box's cell [ρ, ρ + 1), and no point farther than the radius
+  // plus the cell's half diagonal from the cell's middle.
+  grid::Grid g({{20, 16, 12}, {5, 4, 2.4}}, MPI_COMM_WORLD);
+  const std::array<double, 3> h{g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)};
+  const std::array<double, 3> c{0.1, 3.9, 1.3};
+  const double radius = 1.0;
+  std::array<int, 3> start{}, extent{};
+  penal::RegionBall ball;
+  for (int a = 0; a < 3; ++a) {
+    start[a] = static_cast<int>(std::floor((c[a] - radius) / h[a]));
+    extent[a] = static_cast<int>(std::ceil(2.0 * radius / h[a])) + 2;
+    ball.radius[a] = ball.centre_lo[a] = radius / h[a];
+  }
+  penal::MaskStore cut_store(g), box_store(g);
+  auto& r = cut_store.add_region("ball", start, extent, &ball);
+  auto& box = box_store.add_region("box", start, extent);
+  ASSERT_TRUE(r.cut_to_ball());
+  ASSERT_FALSE(box.cut_to_ball());
+  // Box-relative offset -> distance (in units of the radius) to the nearest centre of the cell
+  // and to the cell's middle, both computed without the region's spans.
+  const double half_diagonal = 0.5 * std::hypot(h[0], h[1], h[2]);
+  std::size_t inside = 0;
+  box.for_each_point([&](std::size_t, std::size_t, int i, int j, int kz) {
+    const int ijk[3] = {i, j, kz};
+    double near2 = 0.0, middle2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const int n = g.n(grid::Axis(a));
+      const int d = ((ijk[a] - start[a]) % n + n) % n;
+      const double lo = (start[a] + ball.centre_lo[a]) * h[a], x = (start[a] + d) * h[a];
+      const double nearest = std::clamp(x, lo, lo + h[a]);
+      near2 += (x - nearest) * (x - nearest);
+      middle2 += (x - lo - 0.5 * h[a]) * (x - lo - 0.5 * h[a]);
+    }
+    const bool covered = r.covers(i, j, kz);
+    if (std::sqrt(near2) <= radius) {
+      EXPECT_TRUE(covered) << i << " " << j << " " << kz;  // a point the ball reaches is kept
+      ++inside;
+    }
+    if (covered) {
+      EXPECT_LE(std::sqrt(middle2), radius + half_diagonal + 1e-12) << i << " " << j << " " << kz;
+    }
+    EXPECT_EQ(r.local_point(i, j, kz) >= 0, covered);
+  });
+  EXPECT_GE(r.size(), inside);
+  // The ball keeps about half of the box (π/6 of the cube, a little more for the centre cell).
+  unsigned long sizes[2] = {r.size(), box.size()};
+  MPI_Allreduce(MPI_IN_PLACE, sizes, 2, MPI_UNSIGNED_LONG, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_GT(sizes[0], 0.45 * sizes[1]);
+  EXPECT_LT(sizes[0], 0.75 * sizes[1]);
+  // The loops give every kept point once, in order, with the indices the getters give.
+  expect_loop_matches_getters(g, r);
+  // Drawn whole and within a sub-box, the kept points get what the full box's points get.
+  auto drawer = [](double x, double y, double z) {
+    const double chi = x < 0.5 || x > 4.8 ? 0.25 + 0.1 * y + z : 0.0;
+    return penal::SolidPoint{chi, {x, y, z}, 1};
+  };
+  auto same_as_box = [&] {
+    std::size_t solid = 0, visited = 0;
+    r.for_each_point([&](std::size_t k, std::size_t, int i, int j, int kz) {
+      const long b = box.local_point(i, j, kz);
+      ASSERT_GE(b, 0);
+      EXPECT_EQ(r.chi(k), box.chi(static_cast<std::size_t>(b)));
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(r.us(c, k), box.us(c, static_cast<std::size_t>(b)));
+      solid += r.chi(k) > 0.0;
+    });
+    r.for_each_solid_point([&](std::size_t k, std::size_t p, int, int, int) {
+      ++visited;
+      EXPECT_GT(r.chi(k), 0.0);
+      EXPECT_EQ(p, r.physical_index(k));
+    });
+    EXPECT_EQ(visited, solid);
+    return solid;
+  };
+  r.draw(drawer);
+  box.draw(drawer);
+  EXPECT_GT(same_as_box(), 0u);
+  r.clear(), box.clear();
+  const std::array<double, 3> lo{-0.3, 3.2, 0.9}, hi{0.4, 4.3, 1.7};  // wraps in y
+  r.draw(drawer, false, lo, hi);
+  box.draw(drawer, false, lo, hi);
+  EXPECT_GT(same_as_box(), 0u);
+  // Moved, the region keeps its cut (the same number of points overall) and its indices.
+  r.move_to({start[0] + 7, start[1] - 5, start[2] + 3});
+  unsigned long moved = r.size();
+  MPI_Allreduce(MPI_IN_PLACE, &moved, 1, MPI_UNSIGNED_LONG, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(moved, sizes[0]);
+  expect_loop_matches_getters(g, r);
 }
 
 TEST(PenaltyTerm, ASharedPointGivesHalfItsLoadToEachWing) {
