@@ -34,6 +34,28 @@ const double kAntennaR = f(0.015f * 1.3f);
 const std::array<double, 2> kProboscisX{f(0.43f), f(0.6f)}, kProboscisZ{f(-0.28f), f(-0.23f)};
 const double kProboscisR = f(0.017f * 1.3f);
 
+/// The box of a leg's points (its side y > 0) and its largest radius.
+struct LegBox {
+  Vec3 lo, hi;
+  double r;
+};
+const LegBox& leg_box(const Leg& leg) {
+  static const std::array<LegBox, 3> boxes = [] {
+    std::array<LegBox, 3> out{};
+    for (std::size_t k = 0; k < kLegs.size(); ++k) {
+      const Leg& l = kLegs[k];
+      const std::array<double, 5>* axes[3] = {&l.x, &l.y, &l.z};
+      for (int a = 0; a < 3; ++a) {
+        out[k].lo[a] = *std::min_element(axes[a]->begin(), axes[a]->end());
+        out[k].hi[a] = *std::max_element(axes[a]->begin(), axes[a]->end());
+      }
+      out[k].r = *std::max_element(l.r.begin(), l.r.end());
+    }
+    return out;
+  }();
+  return boxes[static_cast<std::size_t>(&leg - kLegs.data())];
+}
+
 /// FLUSI draw_cylinder: the segment's cylinder, tested inside the sphere over the segment,
 /// and spheres of the same radius at both end points.
 double cylinder(const Vec3& p, const Vec3& a, const Vec3& b, double r0, double h, double safety) {
@@ -58,9 +80,15 @@ double trunk(const Vec3& p, double h, double safety) {
   const double x = p[0], y = p[1], z = p[2];
   const double rbc = 1.3, th1 = 112.0 * std::numbers::pi / 180.0, th2 = 53.0 * std::numbers::pi / 180.0;
   const double x0 = 0.0782301255230126, z0 = -1.26512552301255;
+  // Cheap tests first, each 0 only where the full test at the end is: the tube's radius R0 is
+  // below 1.2 (1 + 0.6 (1 + safety)²) 0.2005 (its profile polynomials peak at 0.2000, and s >=
+  // −safety), R >= |y|, and R >= 0.97 |d − rbc| (the flattening a >= 0.97 wherever R0 > 0).
+  const double reach = 1.2 * (1.0 + 0.6 * (1.0 + safety) * (1.0 + safety)) * 0.2005 + safety;
+  if (std::abs(y) >= reach) return 0.0;
+  const double d = std::sqrt((x - x0) * (x - x0) + (z - z0) * (z - z0));
+  if (0.9 * std::abs(d - rbc) >= reach) return 0.0;
   const double s = (std::atan2(z - z0, -(x - x0)) - th1) / (th2 - th1);
   if (s < -safety || s > 1.075 + safety) return 0.0;
-  const double d = std::sqrt((x - x0) * (x - x0) + (z - z0) * (z - z0));
   const double xcs = x0 + (x - x0) * rbc / d, zcs = z0 + (z - z0) * rbc / d;
   double s1 = 1.0 - (s + 0.08 * std::tanh(30.0 * s)) / (1.0 + 0.08 * std::tanh(30.0));
   s1 = (s1 + 0.04 * std::tanh(60.0 * s1)) / (1.0 + 0.04 * std::tanh(60.0));
@@ -98,10 +126,19 @@ double details(const Vec3& p, double h, double safety, BodyDetails what) {
   const bool antennae = what == BodyDetails::all || what == BodyDetails::antennae_proboscis;
   double chi = 0.0;
   if (legs)
-    for (const Leg& leg : kLegs)
+    for (const Leg& leg : kLegs) {
+      // A segment's cylinder and end spheres lie within r + safety of the segment, so within
+      // the box of the leg's points widened by its largest r + safety.
+      const LegBox& box = leg_box(leg);
+      const double margin = box.r + safety;
+      const Vec3 q{p[0], side * p[1], p[2]};  // mirrored to the leg's side
+      bool outside = false;
+      for (int a = 0; a < 3; ++a) outside = outside || q[a] < box.lo[a] - margin || q[a] > box.hi[a] + margin;
+      if (outside) continue;
       for (int j = 0; j < 4; ++j)
         chi = std::max(chi, cylinder(p, {leg.x[j], side * leg.y[j], leg.z[j]},
                                      {leg.x[j + 1], side * leg.y[j + 1], leg.z[j + 1]}, leg.r[j], h, safety));
+    }
   if (antennae) {
     chi = std::max(chi, cylinder(p, {kAntennaX[0], side * kAntennaY[0], kAntennaZ[0]},
                                  {kAntennaX[1], side * kAntennaY[1], kAntennaZ[1]}, kAntennaR, h, safety));
@@ -146,6 +183,28 @@ double WingOutline::radius(double theta) const {
 const WingOutline& bumblebee_wing() {
   static const WingOutline w{-0.1, 0.501549263807117};
   return w;
+}
+
+const WingRadiusBounds& wing_radius_bounds() {
+  static const WingRadiusBounds b = [] {
+    const WingOutline& w = bumblebee_wing();
+    double slope = 0.0;  // a bound on |dR0/dθ|
+    for (int i = 0; i < 25; ++i) slope += 2.0 * std::numbers::pi * (i + 1) * (std::abs(kWingA[i]) + std::abs(kWingB[i]));
+    constexpr int kSamples = 8;  // intervals per bin
+    const double width = 1.0 / WingRadiusBounds::kBins, step = width / kSamples;
+    const double between = 0.5 * step * slope + 1e-12;  // from a sample to any θ within half a step
+    WingRadiusBounds out{};
+    for (int k = 0; k < WingRadiusBounds::kBins; ++k) {
+      double lo = 1e300, hi = -1e300;
+      for (int s = 0; s <= kSamples; ++s) {
+        const double r = w.radius(k * width + s * step);
+        lo = std::min(lo, r), hi = std::max(hi, r);
+      }
+      out.bin[k] = {lo - between, hi + between};
+    }
+    return out;
+  }();
+  return b;
 }
 
 const WingExtent& wing_extent() {

@@ -26,6 +26,24 @@ struct WingOutline {
 };
 const WingOutline& bumblebee_wing();
 
+/// Bounds of the bumblebee outline's radius over bins of θ: lo <= R0(θ) <= hi for every θ in a
+/// bin (from 9 samples per bin and the bound Σ 2π i (|a_i| + |b_i|) on |dR0/dθ| between them,
+/// widened by 1e-12). A point clearly outside or inside the outline's smoothing layer then
+/// needs no evaluation of the 25 harmonics.
+struct WingRadiusBounds {
+  static constexpr int kBins = 1024;
+  struct Bin {
+    double lo, hi;
+  };
+  Bin bin[kBins];
+  /// The bin of θ ∈ [0, 1] (θ = 1, atan2's π, goes to the last).
+  const Bin& at(double theta) const {
+    const int i = static_cast<int>(theta * kBins);
+    return bin[i < 0 ? 0 : (i >= kBins ? kBins - 1 : i)];
+  }
+};
+const WingRadiusBounds& wing_radius_bounds();
+
 /// The bumblebee wing outline's extent in the wing frame (x chordwise, y spanwise), from 3600
 /// samples of the outline widened by 1e-3 (far more than the sampling can miss).
 struct WingExtent {

@@ -103,6 +103,7 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
   const InsectState s = state(t);
   const double h = p_.smooth, half = 0.5 * p_.wing_thickness;
   const WingOutline& outline = bumblebee_wing();
+  const WingRadiusBounds& radius_bounds = wing_radius_bounds();
   const Mat3 body_to_global = s.body.transpose();
   const Vec3 pivots[2] = {p_.pivot_left, p_.pivot_right};
   const bool present[2] = {p_.left_wing, p_.right_wing};
@@ -133,7 +134,12 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
       const double theta = (std::atan2(xw[1] - outline.yc, xw[0] - outline.xc) + std::numbers::pi) /
                            (2.0 * std::numbers::pi);
       const double R = std::hypot(xw[0] - outline.xc, xw[1] - outline.yc);
-      out.chi = penal::smooth_step(R, outline.radius(theta), h) * penal::smooth_step(std::abs(xw[2]), half, h);
+      // Outside the outline's smoothing layer the in-plane step is 0 or 1 whatever R0(θ) is
+      // within its bin's bounds: only the layer's points evaluate the harmonics.
+      const WingRadiusBounds::Bin& bounds = radius_bounds.at(theta);
+      if (R >= bounds.hi + h) return out;
+      const double in_plane = R <= bounds.lo - h ? 1.0 : penal::smooth_step(R, outline.radius(theta), h);
+      out.chi = in_plane * penal::smooth_step(std::abs(xw[2]), half, h);
       // v_b = M_wing^T (ω_w × x_w), plus the body's motion M_body v_c + Ω_b × x_b (FLUSI's order)
       Vec3 vb = s.wing[w].transpose() * s.omega_wing[w].cross(xw);
       if (pose_.moving) vb += s.body * pose_.velocity + pose_.omega.cross(xb);

@@ -108,6 +108,22 @@ TEST(BumblebeeShape, WingOutlineAndBodyHaveTheDocumentedSize) {
 
 // ---- free flight: the bee's units, the coin, a moving body's mask and solid velocity ----------
 
+TEST(BumblebeeShape, TheWingRadiusBoundsHoldAtEveryAngleAndAreTight) {
+  // 200,001 angles, bin edges included: every radius within its bin's bounds, which are at
+  // most 2 % of the radius apart in the outline's steepest bin.
+  const WingOutline& w = bumblebee_wing();
+  const WingRadiusBounds& b = wing_radius_bounds();
+  double widest = 0.0;
+  for (int i = 0; i <= 200000; ++i) {
+    const double theta = i / 200000.0, r = w.radius(theta);
+    const WingRadiusBounds::Bin& bin = b.at(theta);
+    ASSERT_LE(bin.lo, r) << theta;
+    ASSERT_GE(bin.hi, r) << theta;
+    widest = std::max(widest, (bin.hi - bin.lo) / r);
+  }
+  EXPECT_LT(widest, 0.02);  // measured: 0.0158
+}
+
 TEST(BeeUnits, MatchTheTableOfModelSection5_6) {
   PhysicalBee bee;  // the paper's bee, air at 1.225 kg/m^3
   const FreeFlightUnits u = bee.free_flight_units();
@@ -223,7 +239,8 @@ TEST(WingDrawing, SkipsOnlyPointsWhereChiIsZero) {
   // One wing (no body) of the coarse case's bee at h = R/32, drawn at five times of a beat:
   // every point of its region has the χ and u_s of the wing's formula evaluated there without
   // any pre-test (the outline's 25 harmonics everywhere). The drawing evaluates them only
-  // within h of the outline's extent and the thickness.
+  // within h of the outline's extent and the thickness, and there only in the outline's
+  // smoothing layer as far as WingRadiusBounds can tell.
   using namespace wingbeat;
   const grid::Grid g(grid::Box{{192, 128, 128}, {6.0, 4.0, 4.0}}, MPI_COMM_SELF);
   const std::array<double, 3> spacing{g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)};

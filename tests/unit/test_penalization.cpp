@@ -371,58 +371,61 @@ TEST(VorticitySponge, EverywhereItRelaxesTheVelocityItself) {
 TEST(VorticitySponge, BandSumsEqualTheFullTransformOfTheLayerWhereTheRuleKeeps) {
   // The reference is the sponge as FLUSI computes it: w = −χ_sp ω/C_sp on the whole grid, one
   // full forward transform, Ŝ = i k × ŵ/|k|². Layers at both ends, the inlet's solid exempt.
-  grid::Grid g({{24, 16, 12}, {tau, 2.0, 3.0}}, MPI_COMM_WORLD);
-  const auto box = ops::dealias_box(g);
-  fft::Transform t(g, fft::Planner::estimate, "", box);
-  penal::MaskStore store(g);
-  penal::add_inlet_layer(store, 2, {0, 0, 0});
-  const int thickness = 5;
-  const double c_sp = 0.3;
-  sponge::VorticitySponge sp(g, t, &store, sponge::SpongeType::xmin_xmax, thickness, c_sp);
-  EXPECT_EQ(sp.points(), static_cast<std::size_t>((2 * thickness - 2) * 16 * g.z_count()));
-  auto u = fft::make_vector_field(g), w = fft::make_vector_field(g), n = fft::make_vector_field(g),
-       ref = fft::make_vector_field(g);
-  for (int c = 0; c < 3; ++c)
-    test_fields::fill(g, w[c], [c](double x, double y, double z) {
-      return std::sin(x + c) * std::cos(2 * y - z) + 0.3 * std::cos(3 * x * (c + 1) + z);
-    });
-  for (int c = 0; c < 3; ++c) ref[c].copy_from(w[c]);
-  sp.observe_vorticity(u, w, 0.0);
-  sp.add_spectral(u, n, 0.0);
-  for (int c = 0; c < 3; ++c)
-    for (int zl = 0; zl < g.z_count(); ++zl)
-      for (int y = 0; y < 16; ++y)
-        for (int x = 0; x < 24; ++x) {
-          const bool layer = (x >= 24 - thickness || x < thickness) && store.chi_at(x, y, g.z_begin() + zl) < 1e-12;
-          double& v = ref[c].real()[g.physical_index(zl, y, x)];
-          v = layer ? -v / c_sp : 0.0;
-        }
-  t.forward(ref);
-  const ops::DealiasMask mask(g);
-  double worst = 0.0, largest = 0.0;
-  const fft::Complex I{0.0, 1.0};
-  for (int a = 0; a < g.s0_count(); ++a)
-    for (int b = 0; b < g.s1_count(); ++b) {
-      const auto r = ops::spectral_row(g, a, b);
-      if (std::abs(r.my) > box->my_max || std::abs(r.mz) > box->mz_max) continue;
-      for (int i = 0; i < box->kx_count; ++i) {
-        const std::size_t j = r.offset + i;
-        const double kk = g.k2(2)[i] + r.ky2 + r.kz2;
-        // Only the modes the 2/3 rule keeps are computed (the update discards the others).
-        if (kk == 0.0 || !ops::DealiasMask::keeps(mask.q(0, a) + mask.q(1, b) + mask.q(2, i))) continue;
-        const fft::Complex px = ref[0].spectral()[j] / kk, py = ref[1].spectral()[j] / kk, pz = ref[2].spectral()[j] / kk;
-        const fft::Complex s[3] = {I * (r.ky * pz - r.kz * py), I * (r.kz * px - g.k(2)[i] * pz),
-                                   I * (g.k(2)[i] * py - r.ky * px)};
-        for (int c = 0; c < 3; ++c) {
-          worst = std::max(worst, std::abs(n[c].spectral()[j] - s[c]));
-          largest = std::max(largest, std::abs(s[c]));
+  // Also nz = 10: an odd number of planes per rank on 2 ranks.
+  for (int nz : {12, 10}) {
+    grid::Grid g({{24, 16, nz}, {tau, 2.0, 3.0}}, MPI_COMM_WORLD);
+    const auto box = ops::dealias_box(g);
+    fft::Transform t(g, fft::Planner::estimate, "", box);
+    penal::MaskStore store(g);
+    penal::add_inlet_layer(store, 2, {0, 0, 0});
+    const int thickness = 5;
+    const double c_sp = 0.3;
+    sponge::VorticitySponge sp(g, t, &store, sponge::SpongeType::xmin_xmax, thickness, c_sp);
+    EXPECT_EQ(sp.points(), static_cast<std::size_t>((2 * thickness - 2) * 16 * g.z_count()));
+    auto u = fft::make_vector_field(g), w = fft::make_vector_field(g), n = fft::make_vector_field(g),
+         ref = fft::make_vector_field(g);
+    for (int c = 0; c < 3; ++c)
+      test_fields::fill(g, w[c], [c](double x, double y, double z) {
+        return std::sin(x + c) * std::cos(2 * y - z) + 0.3 * std::cos(3 * x * (c + 1) + z);
+      });
+    for (int c = 0; c < 3; ++c) ref[c].copy_from(w[c]);
+    sp.observe_vorticity(u, w, 0.0);
+    sp.add_spectral(u, n, 0.0);
+    for (int c = 0; c < 3; ++c)
+      for (int zl = 0; zl < g.z_count(); ++zl)
+        for (int y = 0; y < 16; ++y)
+          for (int x = 0; x < 24; ++x) {
+            const bool layer = (x >= 24 - thickness || x < thickness) && store.chi_at(x, y, g.z_begin() + zl) < 1e-12;
+            double& v = ref[c].real()[g.physical_index(zl, y, x)];
+            v = layer ? -v / c_sp : 0.0;
+          }
+    t.forward(ref);
+    const ops::DealiasMask mask(g);
+    double worst = 0.0, largest = 0.0;
+    const fft::Complex I{0.0, 1.0};
+    for (int a = 0; a < g.s0_count(); ++a)
+      for (int b = 0; b < g.s1_count(); ++b) {
+        const auto r = ops::spectral_row(g, a, b);
+        if (std::abs(r.my) > box->my_max || std::abs(r.mz) > box->mz_max) continue;
+        for (int i = 0; i < box->kx_count; ++i) {
+          const std::size_t j = r.offset + i;
+          const double kk = g.k2(2)[i] + r.ky2 + r.kz2;
+          // Only the modes the 2/3 rule keeps are computed (the update discards the others).
+          if (kk == 0.0 || !ops::DealiasMask::keeps(mask.q(0, a) + mask.q(1, b) + mask.q(2, i))) continue;
+          const fft::Complex px = ref[0].spectral()[j] / kk, py = ref[1].spectral()[j] / kk, pz = ref[2].spectral()[j] / kk;
+          const fft::Complex s[3] = {I * (r.ky * pz - r.kz * py), I * (r.kz * px - g.k(2)[i] * pz),
+                                     I * (g.k(2)[i] * py - r.ky * px)};
+          for (int c = 0; c < 3; ++c) {
+            worst = std::max(worst, std::abs(n[c].spectral()[j] - s[c]));
+            largest = std::max(largest, std::abs(s[c]));
+          }
         }
       }
-    }
-  MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-  EXPECT_GT(largest, 1e-3);
-  EXPECT_LT(worst, 1e-14 * largest) << worst;  // the same sums in another order: round-off
+    MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    EXPECT_GT(largest, 1e-3);
+    EXPECT_LT(worst, 1e-14 * largest) << "nz = " << nz << ": " << worst;  // the same sums in another order: round-off
+  }
 }
 
 TEST(MeanFlow, FixedPinsTheMeanModeAndDynamicFollowsTheForce) {
