@@ -68,7 +68,7 @@ void MaskRegion::locate(std::array<int, 3> start) {
   }
   row_k0_.assign(1, 0);
   for (std::size_t plane = 0; plane < z_of_plane_.size(); ++plane) {
-    const Span* spans = &spans_[static_cast<std::size_t>(plane_dz(plane)) * extent_[1]];
+    const Span* spans = spans_.data() + static_cast<std::size_t>(plane_dz(plane)) * extent_[1];
     for (int dy = 0; dy < extent_[1]; ++dy) row_k0_.push_back(row_k0_.back() + static_cast<std::size_t>(spans[dy].count));
   }
   const std::size_t points = row_k0_.back();
@@ -172,7 +172,7 @@ void MaskRegion::draw(const Drawer& drawer, bool ties_win, std::array<double, 3>
   for (std::size_t plane = 0; plane < z_of_plane_.size(); ++plane) {
     const int k = g_.z_begin() + z_of_plane_[plane];
     if (index[2][offset(k, start_[2], nz)] < 0) continue;
-    const Span* spans = &spans_[static_cast<std::size_t>(plane_dz(plane)) * extent_[1]];
+    const Span* spans = spans_.data() + static_cast<std::size_t>(plane_dz(plane)) * extent_[1];
     for (int dy = 0; dy < extent_[1]; ++dy) {
       const int j = index[1][dy];
       if (j < 0) continue;

@@ -75,9 +75,9 @@ class MaskRegion {
   void draw(const Drawer& drawer, bool ties_win, std::array<double, 3> lo, std::array<double, 3> hi);
   void clear();
   /// Moves the box to a new start (a free-flying insect's region follows its centre); the
-  /// extent and the ball's cut stay. If the start changes, the points are located anew and cleared (the caller
-  /// redraws). The store's no-overlap check is not repeated: a moving solid must keep clear of
-  /// the other regions itself.
+  /// extent and the ball's cut stay. If the start changes, the points are located anew and
+  /// cleared (the caller redraws). The store's no-overlap check is not repeated: a moving solid
+  /// must keep clear of the other regions itself.
   void move_to(std::array<int, 3> start);
   /// Resets the points of colour >= first_colour (χ, u_s and colour to 0).
   void erase_colours_from(int first_colour);
@@ -178,7 +178,7 @@ class MaskRegion {
     std::size_t k0 = 0;
     for (std::size_t plane = 0; plane < z_of_plane_.size(); ++plane) {
       const int zl = z_of_plane_[plane];
-      const Span* spans = &spans_[static_cast<std::size_t>(plane_dz(plane)) * extent_[1]];
+      const Span* spans = spans_.data() + static_cast<std::size_t>(plane_dz(plane)) * extent_[1];
       for (int dy = 0; dy < extent_[1]; ++dy) {
         if (spans[dy].count == 0) continue;
         const int j = (start_[1] + dy) % ny;

@@ -124,6 +124,26 @@ TEST(BumblebeeShape, TheWingRadiusBoundsHoldAtEveryAngleAndAreTight) {
   EXPECT_LT(widest, 0.02);  // measured: 0.0158
 }
 
+TEST(BumblebeeShape, TheBodysPreTestsSkipOnlyPointsWhereChiIsZero) {
+  // Every pre-test of the body (the trunk's tube and angle, the head's box, the details' and
+  // each leg's box, the cylinders' radii) widens with the safety margin, and beyond h of a
+  // surface χ is 0 whatever the margin: so χ must not depend on it. 96³ points over the body's
+  // reach at h = R/32, with FLUSI's 3.5 h and with 0.15: bit for bit the same. A pre-test that
+  // cuts into the body at 3.5 h (and not at the wider margin) shows here.
+  const double h = 1.0 / 32.0;
+  std::size_t solid = 0, differ = 0;
+  for (int i = 0; i < 96; ++i)
+    for (int j = 0; j < 96; ++j)
+      for (int k = 0; k < 96; ++k) {
+        const Vec3 x{-1.1 + 2.2 * i / 95.0, -1.1 + 2.2 * j / 95.0, -1.1 + 2.2 * k / 95.0};
+        const double chi = bumblebee_body(x, h, 3.5 * h, BodyDetails::all);
+        differ += chi != bumblebee_body(x, h, 0.15, BodyDetails::all);
+        solid += chi > 0.0;
+      }
+  EXPECT_GT(solid, 20000u);
+  EXPECT_EQ(differ, 0u);
+}
+
 TEST(BeeUnits, MatchTheTableOfModelSection5_6) {
   PhysicalBee bee;  // the paper's bee, air at 1.225 kg/m^3
   const FreeFlightUnits u = bee.free_flight_units();
