@@ -34,12 +34,12 @@ const double kAntennaR = f(0.015f * 1.3f);
 const std::array<double, 2> kProboscisX{f(0.43f), f(0.6f)}, kProboscisZ{f(-0.28f), f(-0.23f)};
 const double kProboscisR = f(0.017f * 1.3f);
 
-/// The box of a leg's points (its side y > 0) and its largest radius.
+/// The box of each leg's points (its side y > 0) and its largest radius, in kLegs' order.
 struct LegBox {
   Vec3 lo, hi;
   double r;
 };
-const LegBox& leg_box(const Leg& leg) {
+const std::array<LegBox, 3>& leg_boxes() {
   static const std::array<LegBox, 3> boxes = [] {
     std::array<LegBox, 3> out{};
     for (std::size_t k = 0; k < kLegs.size(); ++k) {
@@ -53,7 +53,7 @@ const LegBox& leg_box(const Leg& leg) {
     }
     return out;
   }();
-  return boxes[static_cast<std::size_t>(&leg - kLegs.data())];
+  return boxes;
 }
 
 /// FLUSI draw_cylinder: the segment's cylinder, tested inside the sphere over the segment,
@@ -82,7 +82,8 @@ double trunk(const Vec3& p, double h, double safety) {
   const double x0 = 0.0782301255230126, z0 = -1.26512552301255;
   // Cheap tests first, each 0 only where the full test at the end is: the tube's radius R0 is
   // below 1.2 (1 + 0.6 (1 + safety)²) 0.2005 (its profile polynomials peak at 0.2000, and s >=
-  // −safety), R >= |y|, and R >= 0.97 |d − rbc| (the flattening a >= 0.97 wherever R0 > 0).
+  // −safety), R >= |y|, and R >= 0.97 |d − rbc| (the flattening a >= 0.97 wherever R0 > 0;
+  // the test takes 0.9 for room).
   const double reach = 1.2 * (1.0 + 0.6 * (1.0 + safety) * (1.0 + safety)) * 0.2005 + safety;
   if (std::abs(y) >= reach) return 0.0;
   const double d = std::sqrt((x - x0) * (x - x0) + (z - z0) * (z - z0));
@@ -126,10 +127,11 @@ double details(const Vec3& p, double h, double safety, BodyDetails what) {
   const bool antennae = what == BodyDetails::all || what == BodyDetails::antennae_proboscis;
   double chi = 0.0;
   if (legs)
-    for (const Leg& leg : kLegs) {
+    for (std::size_t l = 0; l < kLegs.size(); ++l) {
       // A segment's cylinder and end spheres lie within r + safety of the segment, so within
       // the box of the leg's points widened by its largest r + safety.
-      const LegBox& box = leg_box(leg);
+      const Leg& leg = kLegs[l];
+      const LegBox& box = leg_boxes()[l];
       const double margin = box.r + safety;
       const Vec3 q{p[0], side * p[1], p[2]};  // mirrored to the leg's side
       bool outside = false;
