@@ -2,6 +2,7 @@
 // (the local launcher: a few processes) or submits it to Slurm, then writes its statistics.
 // It holds no numerics: the runs are `wingbeat run`, the statistics `wingbeat post campaign-stats`.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <stdexcept>
@@ -135,6 +136,11 @@ int campaign_command(int argc, char** argv) {
   if (file.empty()) return std::fprintf(stderr, "wingbeat campaign: no campaign file given\n%s", kUsage), 2;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines in order with the children's
   (void)self_executable();                    // the program's path, before anything can replace it
+  // Every mpirun a campaign starts loads hwloc, whose GL plugin opens the X displays :0 to :9 to
+  // look for GPUs; an X server that exits during that probe (a desktop session ending) kills the
+  // task with "X connection to :0 broken". Runs need no GPU, so the probe is off unless the user
+  // set HWLOC_COMPONENTS.
+  setenv("HWLOC_COMPONENTS", "-gl", 0);
   try {
     const CampaignConfig c = campaign::read_campaign(file);
     const CampaignPlan plan = campaign::plan_campaign(c);

@@ -55,6 +55,16 @@ function(wingbeat_add_gtest)
   endif()
 endfunction()
 
+# wingbeat_tests_skip_x_probe(): every test of this directory runs with hwloc's GL plugin off.
+# That plugin (Debian's libhwloc-plugins), loaded by every mpirun and MPI process, opens the X
+# displays :0 to :9 to look for GPUs; an X server that exits during the probe (app_render's Xvfb,
+# which ctest -j runs beside the others) kills the process with "X connection to :0 broken".
+# No test needs the probe. Call it after the directory's last add_test.
+function(wingbeat_tests_skip_x_probe)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  set_property(TEST ${tests} APPEND PROPERTY ENVIRONMENT HWLOC_COMPONENTS=-gl)
+endfunction()
+
 # wingbeat_add_verification(NAME <name> TARGET <exe> RANKS <n> ARGS ... CHECKS ... [LABELS ...])
 # Runs a verification program that writes <name>.json, then asserts each CHECK
 # ("key<=value", "key>=value", or "key=value+-tol") on the measured numbers in that file.

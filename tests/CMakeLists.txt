@@ -115,3 +115,5 @@ foreach(ranks 1 2)
     ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
   wingbeat_add_shared_test(app_dry_run_flusi_np${ranks})
 endforeach()
+
+wingbeat_tests_skip_x_probe()

@@ -65,3 +65,5 @@ target_link_libraries(hit PRIVATE wingbeat::all wingbeat_warnings)
 # dissipation equals eps_forcing within 2 %; its energy balance closes far tighter (AB2's error).
 wingbeat_add_verification(NAME hit_forcing TARGET hit RANKS 2 TIMEOUT 900 ARGS --n 64 --eps 0.1
   CHECKS "kaneda_energy_drift<=0.01" "machiels_dissipation_error<=0.02" "machiels_balance_error<=0.002")
+
+wingbeat_tests_skip_x_probe()

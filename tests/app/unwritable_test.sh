@@ -26,6 +26,19 @@ make_case() {
     "$here/restart_case.ini" > "$1/case.ini"
 }
 final() { ls -t "$1"/checkpoint_?.h5 | head -n 1; }
+# wait_for FILE PID WHAT: until FILE exists and is not empty, while PID runs; fails naming WHAT if
+# PID ends first or 600 s pass. No shorter deadline: under ctest -j2 a fixed 30 s wait once ran
+# out before the run's first checkpoint (step 200, 1 s into its time steps), and case 2 then
+# closed the folder too early.
+wait_for() {
+  local start=$SECONDS
+  until [ -s "$1" ]; do
+    kill -0 "$2" 2> /dev/null || { echo "FAIL $3: the run ended before $1 appeared"; return 1; }
+    [ $((SECONDS - start)) -lt 600 ] || { echo "FAIL $3: no $1 after 600 s"; return 1; }
+    sleep 0.01
+  done
+  echo "($1 after $((SECONDS - start)) s)"
+}
 
 make_case "$work/reference"
 (cd "$work/reference" && run case.ini > log)
@@ -58,7 +71,7 @@ if [ "${unprivileged[0]:-}" != skip ]; then
   (cd "$work/becomes_closed" && "${unprivileged[@]}" "$mpiexec" -np "$ranks" --oversubscribe "$exe" run case.ini \
      > "$work/log2" 2>&1) &
   pid=$!
-  for _ in $(seq 1 3000); do [ -e "$work/becomes_closed/checkpoint_0.h5" ] && break; sleep 0.01; done
+  wait_for "$work/becomes_closed/checkpoint_0.h5" "$pid" 2 || { cat "$work/log2"; exit 1; }
   chmod 555 "$work/becomes_closed"
   set +e
   wait "$pid"
@@ -79,7 +92,7 @@ fi
 make_case "$work/shared_folder"
 (cd "$work/shared_folder" && run case.ini > log_first 2>&1) &
 first=$!
-for _ in $(seq 1 3000); do [ -s "$work/shared_folder/ekin.t" ] && break; sleep 0.01; done
+wait_for "$work/shared_folder/ekin.t" "$first" 3 || { cat "$work/shared_folder/log_first"; exit 1; }
 set +e
 (cd "$work/shared_folder" && run case.ini > "$work/log_second" 2>&1)
 code=$?
