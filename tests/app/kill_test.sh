@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs that survive SIGKILL (issue: reliability), at RANKS ranks: the tethered bee and the free
 # bee of the restart tests, each killed KILLS times (default 5: 10 per rank count, 20 in CI over
-# 1 and 2 ranks; the slow soak app_kill_soak 25 each) at seeded random moments, every third kill
+# 1 and 2 ranks; the slow soak app_kill_soak 25 each) at seeded random moments (random steps and
+# start-ups: wait_for_kill_moment), every third kill
 # inside a checkpoint write (the test hook of io/checkpoint), and resumed with `--restart auto`
 # each time (from scratch while no checkpoint exists). The last state (û, the AB2 history, every
 # term's state) and every .t file must equal an uninterrupted run bit for bit (no torn or
@@ -16,6 +17,34 @@ trap 'rm -rf "$work"' EXIT
 RANDOM=$seed
 total_kills=0
 
+# wait_for_kill_moment LOG PID LEFT NT: returns at a random moment of the run PID, while it runs.
+# One time in four a moment of its start-up (0 to 300 ms after the launch: mpirun, MPI, planning,
+# reading the checkpoint); else a random step of the next 3/4 of its remaining steps divided by
+# the LEFT kills still wanted, read from its progress lines, and 0 to 40 ms into it. Counted in
+# steps, not seconds, so that no kill can come after the run's end however fast the machine is
+# (a time-based delay once let a run finish first under changing load, and the count fell short).
+wait_for_kill_moment() {
+  local log=$1 pid=$2 left=$3 nt=$4
+  if [ $((RANDOM % 4)) -eq 0 ]; then
+    sleep "0.$(printf '%03d' $((RANDOM % 300)))"
+    return
+  fi
+  local first="" target="" now
+  while kill -0 "$pid" 2> /dev/null; do
+    now=$(awk '$1 == "step" && $2 ~ /^[0-9]+$/ && $3 ~ /^t=/ { s = $2 } END { print s }' "$log" 2> /dev/null)
+    if [ -n "$now" ]; then
+      if [ -z "$first" ]; then
+        first=$now target=$((now + RANDOM % ((nt - now) * 3 / (4 * left) + 1)))
+      fi
+      if [ "$now" -ge "$target" ]; then
+        sleep "0.0$(printf '%02d' $((RANDOM % 40)))"
+        return
+      fi
+    fi
+    sleep 0.01
+  done
+}
+
 # One case: $1 name, $2 case file. Checkpoints every 3 steps, 24 steps per kill wanted (120 for
 # CI's 5), so that the kills come before the run can finish.
 survive() {
@@ -26,10 +55,8 @@ survive() {
     sed -e 's/^nt=20;/nt='"$((24 * kills_wanted))"';/' -e 's/^it_checkpoint=0;/it_checkpoint=3;/' -e 's/^tsave=.*/tsave=1000;/' "$case_file" > "$d/case.ini"
     grep -q '^it_checkpoint=' "$d/case.ini" || sed -i 's/^\[Saving\]/[Saving]\nit_checkpoint=3;/' "$d/case.ini"
   done
-  local t0=$SECONDS
   (cd "$full" && "$mpiexec" -np "$ranks" --oversubscribe "$exe" run case.ini > log 2>&1)
-  local whole=$((SECONDS - t0 + 1))  # seconds of an uninterrupted run: the kill delays scale with it
-  local kills=0 attempt=0 in_write=0 must_name=0
+  local nt=$((24 * kills_wanted)) kills=0 attempt=0 in_write=0 must_name=0
   while :; do
     attempt=$((attempt + 1))
     local args=()
@@ -40,10 +67,7 @@ survive() {
       "$mpiexec" -np "$ranks" --oversubscribe "$exe" run case.ini "${args[@]}" > "log_$attempt" 2>&1) &
     local pid=$!
     if [ "$kills" -lt "$kills_wanted" ] && [ "$hook" -eq 0 ]; then
-      # A random moment of the run's life, up to 0.75/KILLS of an uninterrupted run's time
-      # (start-up included; 15 % for 5 kills).
-      local delay_ms=$((200 + (RANDOM * 32768 + RANDOM) % (750 * whole / kills_wanted + 1)))
-      sleep "$((delay_ms / 1000)).$(printf '%03d' $((delay_ms % 1000)))"
+      wait_for_kill_moment "$killed/log_$attempt" "$pid" $((kills_wanted - kills)) "$nt"
       if kill -0 "$pid" 2> /dev/null; then
         # mpirun's ranks have process groups of their own but stay in its session: kill the
         # session, and wait until none of it is left (an orphaned rank would go on writing).
