@@ -78,8 +78,10 @@ BandTransform::BandTransform(const grid::Grid& g, std::vector<int> band_x, const
   send_counts_.resize(ranks), send_displs_.resize(ranks), recv_counts_.resize(ranks), recv_displs_.resize(ranks);
   int s = 0, q = 0;
   for (int r = 0; r < ranks; ++r) {
-    send_counts_[r] = fields * kept_per_rank_[r] * z_count_[me], send_displs_[r] = s, s += send_counts_[r];
-    recv_counts_[r] = fields * kept_local_ * z_count_[r], recv_displs_[r] = q, q += recv_counts_[r];
+    // gather() writes this rank's own rows in place: no block for it in the buffers.
+    const int peer = r == me ? 0 : 1;
+    send_counts_[r] = peer * fields * kept_per_rank_[r] * z_count_[me], send_displs_[r] = s, s += send_counts_[r];
+    recv_counts_[r] = peer * fields * kept_local_ * z_count_[r], recv_displs_[r] = q, q += recv_counts_[r];
   }
   block_ = (static_cast<std::size_t>(nz) * L_ + 3) / 4 * 4;  // 64-byte steps: one alignment for every block
   rows_ = allocate(static_cast<std::size_t>(kept_local_) * fields * block_);
@@ -114,7 +116,7 @@ BandTransform::~BandTransform() {
 
 void BandTransform::gather(const Fill& fill) {
   const int ny = g_.n(grid::Y), nzl = g_.z_count(), ranks = g_.ranks(), L = L_;
-  const int nkept = static_cast<int>(kept_y_.size());
+  const int nkept = static_cast<int>(kept_y_.size()), me = g_.rank();
   const int planes = fields_ * nzl;
 #pragma omp parallel for schedule(static)
   for (int p = 0; p < planes; ++p) {
@@ -126,8 +128,8 @@ void BandTransform::gather(const Fill& fill) {
       const Complex* from = plane + static_cast<std::size_t>(kept_y_[jg]) * L;
       const int r = kept_rank_[jg];
       Complex* to;
-      if (ranks == 1) {
-        to = rows_block(jg, c) + static_cast<std::size_t>(z) * L;
+      if (r == me) {  // this rank's own rows go where the z stage wants them, not through MPI
+        to = rows_block(jg - kept_before_rank_[me], c) + static_cast<std::size_t>(z_begin_[me] + z) * L;
       } else {
         const int n = kept_per_rank_[r], j = jg - kept_before_rank_[r];
         to = send_.data() + (static_cast<std::size_t>(send_displs_[r]) + (static_cast<std::size_t>(c) * n + j) * nzl + z) * L;
@@ -139,6 +141,7 @@ void BandTransform::gather(const Fill& fill) {
   MPI_Alltoallv(send_.data(), send_counts_.data(), send_displs_.data(), line_type_, recv_.data(),
                 recv_counts_.data(), recv_displs_.data(), line_type_, g_.comm());
   for (int src = 0; src < ranks; ++src) {
+    if (src == me) continue;  // already in place
     const int zc = z_count_[src], z_begin = z_begin_[src];
     const Complex* in = recv_.data() + static_cast<std::size_t>(recv_displs_[src]) * L;
 #pragma omp parallel for collapse(2) schedule(static)

@@ -108,6 +108,8 @@ PrunedTransform::PrunedTransform(const grid::Grid& g, const SpectralBox& box, un
       send_counts_[r] = kept_per_rank_[me] * z_count_[r], send_displs_[r] = s, s += send_counts_[r];
       recv_counts_[r] = kept_per_rank_[r] * z_count_[me], recv_displs_[r] = q, q += recv_counts_[r];
     }
+    peer_send_counts_ = send_counts_, peer_recv_counts_ = recv_counts_;
+    peer_send_counts_[me] = peer_recv_counts_[me] = 0;
     send_.resize(static_cast<std::size_t>(s) * width_);
     recv_.resize(ranks > 1 ? static_cast<std::size_t>(q) * width_ : 0);  // one rank: copy through send_
     MPI_Type_contiguous(2 * width_, MPI_DOUBLE, &line_type_);
@@ -156,9 +158,9 @@ PrunedTransform::~PrunedTransform() {
 void PrunedTransform::exchange(bool to_physical) const {
   if (g_.ranks() == 1) return;  // the data stay in send_
   // Forward is the mirror image of backward: counts swap roles.
-  const auto& sc = to_physical ? send_counts_ : recv_counts_;
+  const auto& sc = to_physical ? peer_send_counts_ : peer_recv_counts_;
   const auto& sd = to_physical ? send_displs_ : recv_displs_;
-  const auto& rc = to_physical ? recv_counts_ : send_counts_;
+  const auto& rc = to_physical ? peer_recv_counts_ : peer_send_counts_;
   const auto& rd = to_physical ? recv_displs_ : send_displs_;
   const std::vector<Complex>& from = to_physical ? send_ : recv_;
   std::vector<Complex>& to = to_physical ? recv_ : send_;
@@ -250,15 +252,16 @@ void PrunedTransform::forward(Field& f) const {
       }
   }
   exchange(false);
-  const std::vector<Complex>& in = send_;  // one rank: packed there, nothing moved
-  const int nrows = static_cast<int>(local_kept_rows_.size());
+  const int nrows = static_cast<int>(local_kept_rows_.size()), me = g_.rank();
   for (int s = 0; s < ranks; ++s) {
     const int zb = z_begin_[s], zc = z_count_[s];
-    const std::size_t base = static_cast<std::size_t>(send_displs_[s]);
+    // Rank s's block as received; this rank's own (and one rank's) where it was packed.
+    const Complex* block = s == me ? out.data() + static_cast<std::size_t>(displs[me]) * W
+                                   : send_.data() + static_cast<std::size_t>(send_displs_[s]) * W;
 #pragma omp parallel for collapse(2) schedule(static)
     for (int j = 0; j < nrows; ++j)
       for (int z = 0; z < zc; ++z) {
-        const Complex* from = in.data() + (base + static_cast<std::size_t>(j) * zc + z) * W;
+        const Complex* from = block + (static_cast<std::size_t>(j) * zc + z) * W;
         std::copy(from, from + W, c + (static_cast<std::size_t>(local_kept_rows_[j]) * nz + zb + z) * nk);
       }
   }
@@ -301,14 +304,16 @@ void PrunedTransform::backward(Field& f) const {
         }
     }
     exchange(true);
-    const std::vector<Complex>& in = ranks > 1 ? recv_ : send_;
+    const int me = g_.rank();
     for (int s = 0; s < ranks; ++s) {
       const int first = kept_before_rank_[s], nkept = kept_per_rank_[s];
-      const std::size_t base = static_cast<std::size_t>(recv_displs_[s]);
+      // Rank s's block as received; this rank's own (and one rank's) where it was packed.
+      const Complex* block = s == me ? send_.data() + static_cast<std::size_t>(send_displs_[me]) * W
+                                     : recv_.data() + static_cast<std::size_t>(recv_displs_[s]) * W;
 #pragma omp parallel for collapse(2) schedule(static)
       for (int j = 0; j < nkept; ++j)
         for (int z = 0; z < nzl; ++z) {
-          const Complex* from = in.data() + (base + static_cast<std::size_t>(j) * nzl + z) * W;
+          const Complex* from = block + (static_cast<std::size_t>(j) * nzl + z) * W;
           std::copy(from, from + W, c + (static_cast<std::size_t>(z) * ny + kept_y_[first + j]) * nk);
         }
     }

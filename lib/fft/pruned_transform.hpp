@@ -84,6 +84,9 @@ class PrunedTransform {
   std::vector<int> kept_before_rank_;   // kept y rows of the ranks before it
   MPI_Datatype line_type_ = MPI_DATATYPE_NULL;
   std::vector<int> send_counts_, send_displs_, recv_counts_, recv_displs_;  // backward; forward swaps
+  // The counts MPI is given: those above with this rank's own block 0. That block is unpacked
+  // straight from the buffer it was packed into, not copied across by MPI_Alltoallv first.
+  std::vector<int> peer_send_counts_, peer_recv_counts_;
   mutable std::vector<Complex> send_, recv_;
   std::unique_ptr<LinePlan> x_forward_, x_backward_;
   std::vector<std::unique_ptr<LinePlan>> y_forward_, y_backward_, z_forward_, z_backward_;  // per block
