@@ -9,7 +9,7 @@ function(wingbeat_layer name)
 endfunction()
 
 wingbeat_layer(grid SOURCES grid/grid.cpp DEPS MPI::MPI_CXX FFTW3::fftw3_mpi)
-wingbeat_layer(fft SOURCES fft/runtime.cpp fft/field.cpp fft/transform.cpp fft/pruned_transform.cpp fft/band_transform.cpp
+wingbeat_layer(fft SOURCES fft/runtime.cpp fft/field.cpp fft/transform.cpp fft/pruned_transform.cpp fft/band_transform.cpp fft/node_exchange.cpp
                DEPS wingbeat::grid FFTW3::fftw3_threads OpenMP::OpenMP_CXX)
 wingbeat_layer(operators SOURCES operators/differential.cpp operators/dealias.cpp
                operators/diagnostics.cpp DEPS wingbeat::fft)

@@ -10,6 +10,7 @@ wingbeat_add_gtest(NAME test_time SOURCES unit/test_time.cpp LIBS wingbeat::time
 wingbeat_add_gtest(NAME test_grid_fft MPI SOURCES unit/test_grid.cpp unit/test_fft.cpp
                    LIBS wingbeat::operators)
 wingbeat_add_gtest(NAME test_pruned_transform MPI SOURCES unit/test_pruned_transform.cpp LIBS wingbeat::solver)
+wingbeat_add_gtest(NAME test_node_exchange MPI SOURCES unit/test_node_exchange.cpp LIBS wingbeat::fft)
 wingbeat_add_gtest(NAME test_operators MPI SOURCES unit/test_operators.cpp LIBS wingbeat::operators)
 wingbeat_add_gtest(NAME test_solver MPI SOURCES unit/test_solver.cpp LIBS wingbeat::solver)
 wingbeat_add_gtest(NAME test_penalization MPI SOURCES unit/test_penalization.cpp LIBS wingbeat::sponge)

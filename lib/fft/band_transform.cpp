@@ -75,23 +75,20 @@ BandTransform::BandTransform(const grid::Grid& g, std::vector<int> band_x, const
   if (natural) kept_a_ = kept_y_;
   for (int a = 0; a < static_cast<int>(kept_index.size()); ++a)
     if (kept_index[a] >= 0) kept_a_.push_back(a);
-  send_counts_.resize(ranks), send_displs_.resize(ranks), recv_counts_.resize(ranks), recv_displs_.resize(ranks);
-  int s = 0, q = 0;
+  // gather() writes this rank's own rows in place: no block for it in the exchange.
+  NodeExchange::Layout blocks;
   for (int r = 0; r < ranks; ++r) {
-    // gather() writes this rank's own rows in place: no block for it in the buffers.
-    const int peer = r == me ? 0 : 1;
-    send_counts_[r] = peer * fields * kept_per_rank_[r] * z_count_[me], send_displs_[r] = s, s += send_counts_[r];
-    recv_counts_[r] = peer * fields * kept_local_ * z_count_[r], recv_displs_[r] = q, q += recv_counts_[r];
+    const std::size_t peer = r == me ? 0 : 1;
+    blocks.send.push_back(peer * fields * kept_per_rank_[r] * z_count_[me] * L_);
+    blocks.recv.push_back(peer * fields * kept_local_ * z_count_[r] * L_);
   }
   block_ = (static_cast<std::size_t>(nz) * L_ + 3) / 4 * 4;  // 64-byte steps: one alignment for every block
   rows_ = allocate(static_cast<std::size_t>(kept_local_) * fields * block_);
   planes_.resize(omp_get_max_threads());
   for (auto& plane : planes_) plane = allocate(static_cast<std::size_t>(ny) * L_);
-  if (ranks > 1) {
-    send_.resize(static_cast<std::size_t>(s) * L_), recv_.resize(static_cast<std::size_t>(q) * L_);
-    MPI_Type_contiguous(2 * std::max(L_, 1), MPI_DOUBLE, &line_type_);
-    MPI_Type_commit(&line_type_);
-  }
+  if (ranks > 1)
+    exchange_ = std::make_unique<NodeExchange>(g.comm(), std::vector<NodeExchange::Layout>{blocks},
+                                               NodeExchange::mode_from_environment());
   y_plan_ = plan_columns(planes_[0], ny, L_);
   z_plan_ = plan_columns(rows_, nz, L_);
 
@@ -109,7 +106,6 @@ BandTransform::BandTransform(const grid::Grid& g, std::vector<int> band_x, const
 BandTransform::~BandTransform() {
   if (y_plan_) fftw_destroy_plan(static_cast<fftw_plan>(y_plan_));
   if (z_plan_) fftw_destroy_plan(static_cast<fftw_plan>(z_plan_));
-  if (line_type_ != MPI_DATATYPE_NULL) MPI_Type_free(&line_type_);
   fftw_free(rows_);
   for (Complex* plane : planes_) fftw_free(plane);
 }
@@ -118,6 +114,9 @@ void BandTransform::gather(const Fill& fill) {
   const int ny = g_.n(grid::Y), nzl = g_.z_count(), ranks = g_.ranks(), L = L_;
   const int nkept = static_cast<int>(kept_y_.size()), me = g_.rank();
   const int planes = fields_ * nzl;
+  std::vector<Complex*> out(ranks, nullptr);
+  for (int r = 0; r < ranks; ++r)
+    if (r != me) out[r] = exchange_->outgoing(0, r);
 #pragma omp parallel for schedule(static)
   for (int p = 0; p < planes; ++p) {
     const int c = p / nzl, z = p % nzl;
@@ -132,18 +131,17 @@ void BandTransform::gather(const Fill& fill) {
         to = rows_block(jg - kept_before_rank_[me], c) + static_cast<std::size_t>(z_begin_[me] + z) * L;
       } else {
         const int n = kept_per_rank_[r], j = jg - kept_before_rank_[r];
-        to = send_.data() + (static_cast<std::size_t>(send_displs_[r]) + (static_cast<std::size_t>(c) * n + j) * nzl + z) * L;
+        to = out[r] + ((static_cast<std::size_t>(c) * n + j) * nzl + z) * L;
       }
       std::copy(from, from + L, to);
     }
   }
   if (ranks == 1) return;
-  MPI_Alltoallv(send_.data(), send_counts_.data(), send_displs_.data(), line_type_, recv_.data(),
-                recv_counts_.data(), recv_displs_.data(), line_type_, g_.comm());
+  exchange_->exchange(0);
   for (int src = 0; src < ranks; ++src) {
     if (src == me) continue;  // already in place
     const int zc = z_count_[src], z_begin = z_begin_[src];
-    const Complex* in = recv_.data() + static_cast<std::size_t>(recv_displs_[src]) * L;
+    const Complex* in = exchange_->incoming(0, src);
 #pragma omp parallel for collapse(2) schedule(static)
     for (int c = 0; c < fields_; ++c)
       for (int j = 0; j < kept_local_; ++j)

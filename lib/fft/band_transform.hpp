@@ -15,9 +15,11 @@
 #include <mpi.h>
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "fft/field.hpp"
+#include "fft/node_exchange.hpp"
 #include "fft/pruned_transform.hpp"
 #include "grid/grid.hpp"
 
@@ -69,11 +71,9 @@ class BandTransform {
   std::vector<int> kept_a_;                              // local kept index -> local spectral row
   int kept_local_ = 0;
   std::vector<int> kept_per_rank_, kept_before_rank_, z_begin_, z_count_;
-  std::vector<int> send_counts_, send_displs_, recv_counts_, recv_displs_;
-  MPI_Datatype line_type_ = MPI_DATATYPE_NULL;
+  std::unique_ptr<NodeExchange> exchange_;  // several ranks: the kept rows of the others
   Complex* rows_ = nullptr;                              // [kept row][field][z][band], fftw_malloc
   std::vector<Complex*> planes_;                         // one [y][band] buffer per thread
-  std::vector<Complex> send_, recv_;
   void* y_plan_ = nullptr;  // fftw_plan
   void* z_plan_ = nullptr;
   std::vector<double> tw_re_, tw_im_;

@@ -102,18 +102,14 @@ PrunedTransform::PrunedTransform(const grid::Grid& g, const SpectralBox& box, un
       if (keeps_y_[g.s0_begin() + a]) local_kept_rows_.push_back(a);
     // Backward: rank p sends its kept rows x r's z planes to r; receives s's kept rows x its planes.
     const int me = g.rank();
-    send_counts_.resize(ranks), send_displs_.resize(ranks), recv_counts_.resize(ranks), recv_displs_.resize(ranks);
-    int s = 0, q = 0;
+    NodeExchange::Layout backward, forward;
     for (int r = 0; r < ranks; ++r) {
-      send_counts_[r] = kept_per_rank_[me] * z_count_[r], send_displs_[r] = s, s += send_counts_[r];
-      recv_counts_[r] = kept_per_rank_[r] * z_count_[me], recv_displs_[r] = q, q += recv_counts_[r];
+      backward.send.push_back(static_cast<std::size_t>(kept_per_rank_[me]) * z_count_[r] * width_);
+      backward.recv.push_back(static_cast<std::size_t>(kept_per_rank_[r]) * z_count_[me] * width_);
     }
-    peer_send_counts_ = send_counts_, peer_recv_counts_ = recv_counts_;
-    peer_send_counts_[me] = peer_recv_counts_[me] = 0;
-    send_.resize(static_cast<std::size_t>(s) * width_);
-    recv_.resize(ranks > 1 ? static_cast<std::size_t>(q) * width_ : 0);  // one rank: copy through send_
-    MPI_Type_contiguous(2 * width_, MPI_DOUBLE, &line_type_);
-    MPI_Type_commit(&line_type_);
+    forward.send = backward.recv, forward.recv = backward.send;
+    exchange_ = std::make_unique<NodeExchange>(g.comm(), std::vector<NodeExchange::Layout>{backward, forward},
+                                               NodeExchange::mode_from_environment());
   }
 
   // The 1-D plans, made on a scratch array (MEASURE overwrites what it plans on).
@@ -151,22 +147,7 @@ PrunedTransform::PrunedTransform(const grid::Grid& g, const SpectralBox& box, un
   fftw_free(scratch);
 }
 
-PrunedTransform::~PrunedTransform() {
-  if (line_type_ != MPI_DATATYPE_NULL) MPI_Type_free(&line_type_);
-}
-
-void PrunedTransform::exchange(bool to_physical) const {
-  if (g_.ranks() == 1) return;  // the data stay in send_
-  // Forward is the mirror image of backward: counts swap roles.
-  const auto& sc = to_physical ? peer_send_counts_ : peer_recv_counts_;
-  const auto& sd = to_physical ? send_displs_ : recv_displs_;
-  const auto& rc = to_physical ? peer_recv_counts_ : peer_send_counts_;
-  const auto& rd = to_physical ? recv_displs_ : send_displs_;
-  const std::vector<Complex>& from = to_physical ? send_ : recv_;
-  std::vector<Complex>& to = to_physical ? recv_ : send_;
-  MPI_Alltoallv(from.data(), sc.data(), sd.data(), line_type_, to.data(), rc.data(), rd.data(), line_type_,
-                g_.comm());
-}
+PrunedTransform::~PrunedTransform() = default;
 
 void PrunedTransform::zero_outside_physical(Field& f) const {
   // Complex view of the physical slab, [z][y][kx]: rows the transpose did not fill.
@@ -238,26 +219,22 @@ void PrunedTransform::forward(Field& f) const {
   }
   // Pack for rank r: its kept y rows (in order) x my z planes, `width_` columns each.
   const int ranks = g_.ranks(), W = width_;
-  const std::vector<int>& displs = recv_displs_;  // forward sends what backward receives
-  std::vector<Complex>& out = ranks > 1 ? recv_ : send_;
   for (int r = 0; r < ranks; ++r) {
     const int first = kept_before_rank_[r], nkept = kept_per_rank_[r];
+    Complex* block = exchange_->outgoing(kForward, r);
 #pragma omp parallel for collapse(2) schedule(static)
     for (int j = 0; j < nkept; ++j)
       for (int z = 0; z < nzl; ++z) {
         const int y = kept_y_[first + j];
         const Complex* from = c + (static_cast<std::size_t>(z) * ny + y) * nk;
-        Complex* to = out.data() + (static_cast<std::size_t>(displs[r]) + static_cast<std::size_t>(j) * nzl + z) * W;
-        std::copy(from, from + W, to);
+        std::copy(from, from + W, block + (static_cast<std::size_t>(j) * nzl + z) * W);
       }
   }
-  exchange(false);
-  const int nrows = static_cast<int>(local_kept_rows_.size()), me = g_.rank();
+  exchange_->exchange(kForward);
+  const int nrows = static_cast<int>(local_kept_rows_.size());
   for (int s = 0; s < ranks; ++s) {
     const int zb = z_begin_[s], zc = z_count_[s];
-    // Rank s's block as received; this rank's own (and one rank's) where it was packed.
-    const Complex* block = s == me ? out.data() + static_cast<std::size_t>(displs[me]) * W
-                                   : send_.data() + static_cast<std::size_t>(send_displs_[s]) * W;
+    const Complex* block = exchange_->incoming(kForward, s);
 #pragma omp parallel for collapse(2) schedule(static)
     for (int j = 0; j < nrows; ++j)
       for (int z = 0; z < zc; ++z) {
@@ -295,21 +272,18 @@ void PrunedTransform::backward(Field& f) const {
     // Pack for rank r: my kept rows x r's z planes.
     for (int r = 0; r < ranks; ++r) {
       const int zb = z_begin_[r], zc = z_count_[r];
-      const std::size_t base = static_cast<std::size_t>(send_displs_[r]);
+      Complex* block = exchange_->outgoing(kBackward, r);
 #pragma omp parallel for collapse(2) schedule(static)
       for (int j = 0; j < nrows; ++j)
         for (int z = 0; z < zc; ++z) {
           const Complex* from = c + (static_cast<std::size_t>(local_kept_rows_[j]) * nz + zb + z) * nk;
-          std::copy(from, from + W, send_.data() + (base + static_cast<std::size_t>(j) * zc + z) * W);
+          std::copy(from, from + W, block + (static_cast<std::size_t>(j) * zc + z) * W);
         }
     }
-    exchange(true);
-    const int me = g_.rank();
+    exchange_->exchange(kBackward);
     for (int s = 0; s < ranks; ++s) {
       const int first = kept_before_rank_[s], nkept = kept_per_rank_[s];
-      // Rank s's block as received; this rank's own (and one rank's) where it was packed.
-      const Complex* block = s == me ? send_.data() + static_cast<std::size_t>(send_displs_[me]) * W
-                                     : recv_.data() + static_cast<std::size_t>(recv_displs_[s]) * W;
+      const Complex* block = exchange_->incoming(kBackward, s);
 #pragma omp parallel for collapse(2) schedule(static)
       for (int j = 0; j < nkept; ++j)
         for (int z = 0; z < nzl; ++z) {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "fft/field.hpp"
+#include "fft/node_exchange.hpp"
 #include "grid/grid.hpp"
 
 namespace wingbeat::fft {
@@ -64,7 +65,6 @@ class PrunedTransform {
   struct Block {
     int begin, count;  // kx columns [begin, begin + count)
   };
-  void exchange(bool to_physical) const;
   void zero_outside_physical(Field& f) const;
   void zero_outside_spectral(Field& f) const;
   void zero_pruned_z(Field& f) const;
@@ -82,12 +82,10 @@ class PrunedTransform {
   std::vector<int> z_begin_, z_count_;  // per rank
   std::vector<int> kept_per_rank_;      // kept y rows in each rank's spectral slab
   std::vector<int> kept_before_rank_;   // kept y rows of the ranks before it
-  MPI_Datatype line_type_ = MPI_DATATYPE_NULL;
-  std::vector<int> send_counts_, send_displs_, recv_counts_, recv_displs_;  // backward; forward swaps
-  // The counts MPI is given: those above with this rank's own block 0. That block is unpacked
-  // straight from the buffer it was packed into, not copied across by MPI_Alltoallv first.
-  std::vector<int> peer_send_counts_, peer_recv_counts_;
-  mutable std::vector<Complex> send_, recv_;
+  // The transpose's blocks: layout kBackward sends my kept rows x r's z planes to each r;
+  // kForward is its mirror image.
+  static constexpr int kBackward = 0, kForward = 1;
+  std::unique_ptr<NodeExchange> exchange_;
   std::unique_ptr<LinePlan> x_forward_, x_backward_;
   std::vector<std::unique_ptr<LinePlan>> y_forward_, y_backward_, z_forward_, z_backward_;  // per block
 };

@@ -1,0 +1,75 @@
+#pragma once
+/// \file node_exchange.hpp
+/// The all-to-all of a transpose, through memory that the ranks of one node share.
+///
+/// Why: on one node, MPI_Alltoallv moves a block in two steps: the sender packs it into its
+/// own buffer, and then Open MPI copies it into the receiver's buffer through the kernel (CMA).
+/// On the project's 2-core machine a freshly packed 3 MB block took 0.57 ms that way, against
+/// 0.18 ms when the sender copied it straight into the receiver's shared window
+/// (docs/performance.md, "Transposes through shared memory"). Here the sender packs straight
+/// into the receiver's window, so the pack is the only copy, and the exchange itself is one
+/// barrier. Where the ranks are not all on one node it falls back to MPI_Alltoallv of the same
+/// blocks, with the same results bit for bit.
+///
+/// Use: per exchange, write the block for every rank r at outgoing(layout, r) (the rank's own
+/// block included: it never goes through MPI), call exchange(layout) on every rank, then read
+/// the block from each rank r at incoming(layout, r). The incoming blocks stay valid until the
+/// next exchange's blocks are written. Layouts are alternative count sets (a transform's
+/// backward and forward directions) sharing one pair of buffers.
+
+#include <mpi.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "fft/field.hpp"
+
+namespace wingbeat::fft {
+
+class NodeExchange {
+ public:
+  /// automatic: shared windows where every rank of comm is on one node, else MPI_Alltoallv.
+  enum class Mode { automatic, alltoallv };
+  /// Complex numbers this rank sends to and receives from each rank of comm, per layout.
+  struct Layout {
+    std::vector<std::size_t> send, recv;
+  };
+  /// Collective over comm. Throws std::invalid_argument where the counts of the ranks do not
+  /// match (what r sends to s must be what s receives from r).
+  NodeExchange(MPI_Comm comm, std::vector<Layout> layouts, Mode mode = Mode::automatic);
+  ~NodeExchange();
+  NodeExchange(const NodeExchange&) = delete;
+  NodeExchange& operator=(const NodeExchange&) = delete;
+
+  Complex* outgoing(int layout, int rank);
+  const Complex* incoming(int layout, int rank) const;
+  /// Collective: after it, every rank's incoming blocks hold what the others wrote.
+  void exchange(int layout);
+  /// Whether the blocks travel through shared windows (else MPI_Alltoallv).
+  bool shared() const { return win_ != MPI_WIN_NULL; }
+
+  /// The mode the environment asks for: WINGBEAT_TRANSPOSE=alltoallv forces MPI_Alltoallv (to
+  /// compare the two); unset or "auto" is automatic; anything else is an error naming it.
+  static Mode mode_from_environment();
+
+ private:
+  std::size_t buffer_size() const;
+
+  MPI_Comm comm_;
+  int rank_ = 0, ranks_ = 1;
+  std::vector<Layout> layouts_;
+  std::vector<std::vector<std::size_t>> recv_displs_;  // [layout][sender]: offset in my buffer
+  // Shared mode: two buffers per rank (exchanges alternate between them, so that a rank that
+  // runs ahead into the next exchange never writes over blocks a slower one still reads).
+  MPI_Comm node_ = MPI_COMM_NULL;
+  MPI_Win win_ = MPI_WIN_NULL;
+  std::vector<Complex*> window_of_;                     // [rank]: start of its window
+  std::vector<std::size_t> half_of_;                    // [rank]: complex numbers per buffer
+  std::vector<std::vector<std::size_t>> peer_displs_;   // [layout][receiver]: my offset there
+  unsigned long exchanges_ = 0;
+  // Alltoallv mode: my own block is written into recv_, the others into send_.
+  std::vector<Complex> send_, recv_;
+  std::vector<std::vector<std::size_t>> send_displs_;  // [layout][receiver]
+};
+
+}  // namespace wingbeat::fft
