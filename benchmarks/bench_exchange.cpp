@@ -1,7 +1,7 @@
 // The transposes' all-to-all on one node, side by side in one process: NodeExchange through
 // shared windows against MPI_Alltoallv of the same blocks (fft/node_exchange.hpp).
 // Each timed exchange is what a transform does: pack every block (written at outgoing()), the
-// exchange, and the receiver reading every block it got; between exchanges a 64 MB sweep evicts
+// exchange, the receiver reading every block it got, and the release; between exchanges a 64 MB sweep evicts
 // the caches, as the rest of a time step does. The modes alternate, best and mean of 40 each.
 // Usage: mpirun -np 2 bench_exchange [MB per block...]   (default 1 3 6)
 #include <mpi.h>
@@ -39,6 +39,7 @@ double one_exchange(NodeExchange& x, std::size_t n, int me, int P, double& sink)
     const Complex* in = x.incoming(0, r);
     for (std::size_t i = 0; i < n; ++i) s += in[i].real();
   }
+  x.release();
   const double t = MPI_Wtime() - t0;
   sink += s;
   return t;
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) sizes_mb.push_back(std::atof(argv[i]));
   if (sizes_mb.empty()) sizes_mb = {1, 3, 6};
   double sink = 0.0;
-  if (me == 0) std::printf("%d ranks; per block MB, then ms per exchange (pack + exchange + read): best / mean\n", P);
+  if (me == 0) std::printf("%d ranks; per block MB, then ms per exchange (pack + exchange + read + release): best / mean\n", P);
   for (double mb : sizes_mb) {
     const std::size_t n = static_cast<std::size_t>(mb * 1048576.0 / sizeof(Complex));
     NodeExchange::Layout lay{std::vector<std::size_t>(P, n), std::vector<std::size_t>(P, n)};

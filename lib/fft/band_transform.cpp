@@ -150,6 +150,7 @@ void BandTransform::gather(const Fill& fill) {
           std::copy(from, from + L, rows_block(j, c) + static_cast<std::size_t>(z_begin + z) * L);
         }
   }
+  exchange_->release();
 }
 
 void BandTransform::for_each_row(const std::function<void(int j, int a)>& visit) {

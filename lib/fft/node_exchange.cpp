@@ -75,7 +75,7 @@ NodeExchange::NodeExchange(MPI_Comm comm, std::vector<Layout> layouts, Mode mode
   if (P > 1 && mode == Mode::automatic && all_on_one_node(comm_, node_)) {
     // Rank r's buffer holds what it receives in the largest layout; a sender's block sits at
     // the sum of what the ranks before it send to r.
-    half_of_.assign(P, 0);
+    std::vector<std::size_t> size_of(P, 0);  // [rank]: complex numbers in its window
     peer_displs_.assign(L, std::vector<std::size_t>(P, 0));
     for (int l = 0; l < L; ++l)
       for (int r = 0; r < P; ++r) {
@@ -84,13 +84,13 @@ NodeExchange::NodeExchange(MPI_Comm comm, std::vector<Layout> layouts, Mode mode
           if (s == rank_) peer_displs_[l][r] = sum;
           sum += sends_of[l][static_cast<std::size_t>(s) * P + r];
         }
-        half_of_[r] = std::max(half_of_[r], sum);
+        size_of[r] = std::max(size_of[r], sum);
       }
     MPI_Info info;
     MPI_Info_create(&info);
     MPI_Info_set(info, "alloc_shared_noncontig", "true");  // each rank's pages near its own core
     Complex* mine = nullptr;
-    MPI_Win_allocate_shared(static_cast<MPI_Aint>(2 * std::max<std::size_t>(half_of_[rank_], 1) * sizeof(Complex)),
+    MPI_Win_allocate_shared(static_cast<MPI_Aint>(std::max<std::size_t>(size_of[rank_], 1) * sizeof(Complex)),
                             sizeof(Complex), info, node_, &mine, &win_);
     MPI_Info_free(&info);
     window_of_.resize(P);
@@ -125,19 +125,20 @@ NodeExchange::~NodeExchange() {
 
 Complex* NodeExchange::outgoing(int layout, int rank) {
   if (shared()) {
-    const std::size_t half = half_of_[rank] * (exchanges_ % 2);
-    return window_of_[rank] + half + peer_displs_[layout][rank];
+    return window_of_[rank] + peer_displs_[layout][rank];
   }
   if (rank == rank_) return recv_.data() + recv_displs_[layout][rank];
   return send_.data() + send_displs_[layout][rank];
 }
 
 const Complex* NodeExchange::incoming(int layout, int rank) const {
-  if (shared()) {  // the buffer of the exchange just done
-    const std::size_t half = half_of_[rank_] * ((exchanges_ + 1) % 2);
-    return window_of_[rank_] + half + recv_displs_[layout][rank];
-  }
+  if (shared()) return window_of_[rank_] + recv_displs_[layout][rank];
   return recv_.data() + recv_displs_[layout][rank];
+}
+
+void NodeExchange::release() {
+  // Every rank has read its blocks: from here on the windows may be written again.
+  if (shared()) MPI_Barrier(node_);
 }
 
 void NodeExchange::exchange(int layout) {
@@ -147,7 +148,6 @@ void NodeExchange::exchange(int layout) {
     MPI_Win_sync(win_);
     MPI_Barrier(node_);
     MPI_Win_sync(win_);
-    ++exchanges_;
     return;
   }
   const Layout& lay = layouts_[layout];

@@ -12,10 +12,12 @@
 /// blocks, with the same results bit for bit.
 ///
 /// Use: per exchange, write the block for every rank r at outgoing(layout, r) (the rank's own
-/// block included: it never goes through MPI), call exchange(layout) on every rank, then read
-/// the block from each rank r at incoming(layout, r). The incoming blocks stay valid until the
-/// next exchange's blocks are written. Layouts are alternative count sets (a transform's
-/// backward and forward directions) sharing one pair of buffers.
+/// block included: it never goes through MPI), call exchange(layout) on every rank, read the
+/// block from each rank r at incoming(layout, r), then call release() on every rank. Layouts
+/// are alternative count sets (a transform's backward and forward directions) sharing one
+/// buffer. One buffer and two barriers per exchange, rather than two buffers used in turn and
+/// one barrier: as fast on the coarse tunnel bee (both 6–7 % off its step against
+/// MPI_Alltoallv), and 14 MB less resident memory per rank there.
 
 #include <mpi.h>
 
@@ -45,6 +47,9 @@ class NodeExchange {
   const Complex* incoming(int layout, int rank) const;
   /// Collective: after it, every rank's incoming blocks hold what the others wrote.
   void exchange(int layout);
+  /// Collective: this rank has read its incoming blocks (call it before the next exchange's
+  /// blocks are written; through shared windows a faster rank would otherwise write over them).
+  void release();
   /// Whether the blocks travel through shared windows (else MPI_Alltoallv).
   bool shared() const { return win_ != MPI_WIN_NULL; }
 
@@ -59,14 +64,11 @@ class NodeExchange {
   int rank_ = 0, ranks_ = 1;
   std::vector<Layout> layouts_;
   std::vector<std::vector<std::size_t>> recv_displs_;  // [layout][sender]: offset in my buffer
-  // Shared mode: two buffers per rank (exchanges alternate between them, so that a rank that
-  // runs ahead into the next exchange never writes over blocks a slower one still reads).
+  // Shared mode: one buffer per rank, its window.
   MPI_Comm node_ = MPI_COMM_NULL;
   MPI_Win win_ = MPI_WIN_NULL;
   std::vector<Complex*> window_of_;                     // [rank]: start of its window
-  std::vector<std::size_t> half_of_;                    // [rank]: complex numbers per buffer
   std::vector<std::vector<std::size_t>> peer_displs_;   // [layout][receiver]: my offset there
-  unsigned long exchanges_ = 0;
   // Alltoallv mode: my own block is written into recv_, the others into send_.
   std::vector<Complex> send_, recv_;
   std::vector<std::vector<std::size_t>> send_displs_;  // [layout][receiver]

@@ -242,6 +242,7 @@ void PrunedTransform::forward(Field& f) const {
         std::copy(from, from + W, c + (static_cast<std::size_t>(local_kept_rows_[j]) * nz + zb + z) * nk);
       }
   }
+  exchange_->release();
   zero_outside_spectral(f);
 #pragma omp parallel for collapse(2) schedule(static)
   for (int j = 0; j < nrows; ++j)
@@ -291,6 +292,7 @@ void PrunedTransform::backward(Field& f) const {
           std::copy(from, from + W, c + (static_cast<std::size_t>(z) * ny + kept_y_[first + j]) * nk);
         }
     }
+    exchange_->release();
     zero_outside_physical(f);
   }
   // y: only the kept kx columns; x: every physical line.

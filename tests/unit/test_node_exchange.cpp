@@ -1,6 +1,7 @@
 // The transposes' all-to-all (fft/node_exchange): every block arrives where its receiver reads
-// it, through shared windows and through MPI_Alltoallv alike, also while a faster rank is already
-// writing the next exchange's blocks; bad counts and a bad WINGBEAT_TRANSPOSE are clear errors.
+// it, through shared windows and through MPI_Alltoallv alike, also where a faster rank goes on
+// to the next exchange while a slower one still reads; bad counts and a bad WINGBEAT_TRANSPOSE
+// are clear errors.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -52,8 +53,8 @@ std::vector<NodeExchange::Layout> layouts(int me, int P) {
 }
 
 /// Ten exchanges alternating between the two layouts. After each, rank 0 waits 20 ms before it
-/// reads, so the other ranks are already writing the next exchange's blocks meanwhile: the
-/// blocks it reads must still be those of this exchange.
+/// reads, while the other ranks go on to the next exchange: until rank 0 releases, its blocks
+/// must still be those of this exchange.
 void exchange_and_check(NodeExchange::Mode mode) {
   const MPI_Comm comm = MPI_COMM_WORLD;
   const int me = rank_of(comm), P = size_of(comm);
@@ -71,6 +72,7 @@ void exchange_and_check(NodeExchange::Mode mode) {
       const Complex* in = x.incoming(l, s);
       for (std::size_t i = 0; i < count(l, s, me); ++i) wrong += in[i] != value(round, s, me, i);
     }
+    x.release();
     EXPECT_EQ(wrong, 0) << "rank " << me << ", exchange " << round;
   }
 }
@@ -86,7 +88,7 @@ bool all_ranks_on_one_node() {
 
 }  // namespace
 
-TEST(NodeExchange, EveryBlockArrivesThroughSharedWindowsEvenWhileAFasterRankWritesTheNext) {
+TEST(NodeExchange, EveryBlockArrivesThroughSharedWindowsAndStaysUntilReleased) {
   exchange_and_check(NodeExchange::Mode::automatic);
   const int P = size_of(MPI_COMM_WORLD);
   NodeExchange x(MPI_COMM_WORLD, layouts(rank_of(MPI_COMM_WORLD), P), NodeExchange::Mode::automatic);
