@@ -45,6 +45,13 @@ int default_threads(MPI_Comm comm, std::string* why) {
 }
 
 Runtime::Runtime(int* argc, char*** argv, int fft_threads) {
+  // Open MPI's MPI-IO opens every file through a shared-file-pointer component. Its default
+  // (sharedfp/sm) takes a named semaphore, /dev/shm/sem.OMPIO_<file name>, during the open. A
+  // rank killed inside an open (a job's time limit, kill -9) leaves it taken, and every later
+  // open of a file of that name on the node, by any run, then waits forever: in CI a killed
+  // checkpoint write hung every later run at its checkpoint_0.h5.tmp. Wingbeat never uses
+  // shared file pointers, so that component is left out unless the user chose one.
+  setenv("OMPI_MCA_sharedfp", "^sm", 0);
   int provided = 0;
   MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
   if (provided < MPI_THREAD_FUNNELED)

@@ -1,5 +1,6 @@
 // Field files: the in-place writer (packing in the work field's own storage) writes what the
-// buffered writer writes, in both precisions, at any number of ranks.
+// buffered writer writes, in both precisions, at any number of ranks; a write does not wait on
+// a semaphore that a killed run left taken.
 #include <gtest/gtest.h>
 
 #include <mpi.h>
@@ -7,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+
+#include <unistd.h>
 
 #include "fft/field.hpp"
 #include "io/field_file.hpp"
@@ -55,4 +58,43 @@ TEST(FieldFile, WritingInPlaceGivesTheBufferedWritersValuesInBothPrecisions) {
     MPI_Barrier(g.comm());
     if (g.rank() == 0) std::remove(buffered.c_str()), std::remove(in_place.c_str());
   }
+}
+
+TEST(FieldFile, AWriteIgnoresTheSemaphoreAKilledRunLeftTakenForItsName) {
+  // Open MPI's sharedfp/sm component names a semaphore after the file it opens; a process killed
+  // inside an open leaves it at 0, and every later open of that name waited forever (a CI hang).
+  // A 32-byte file of zeros in /dev/shm is such a semaphore (glibc: value 0, no waiters).
+  // fft::Runtime leaves that component out, so this write must end; else the alarm ends the test.
+  grid::Grid g({{8, 6, 4}, {8.0, 6.0, 4.0}}, MPI_COMM_WORLD);
+  long id = static_cast<long>(getpid());
+  MPI_Bcast(&id, 1, MPI_LONG, 0, g.comm());
+  const std::string name = "stale_semaphore_" + std::to_string(id) + "_np" + std::to_string(g.ranks()) + ".h5";
+  const std::string semaphore = "/dev/shm/sem.OMPIO_" + name;
+  int made = 1;
+  if (g.rank() == 0) {
+    std::FILE* s = std::fopen(semaphore.c_str(), "wb");
+    const char zeros[32] = {};
+    made = s && std::fwrite(zeros, 1, sizeof zeros, s) == sizeof zeros;
+    if (s) std::fclose(s);
+  }
+  MPI_Bcast(&made, 1, MPI_INT, 0, g.comm());
+  if (!made) GTEST_SKIP() << "cannot write " << semaphore;
+  fft::Field f(g);
+  test_fields::fill(g, f, pattern);
+  alarm(120);
+  io::write_field(g, f, name, "ux", io::FieldAttributes{0.0, 1e-3, 1e-2, ""}, io::Precision::double_);
+  alarm(0);
+  fft::Field back(g);
+  io::read_field(g, name, "ux", back);
+  long wrong = 0;
+  for (int z = 0; z < g.z_count(); ++z)
+    for (int y = 0; y < g.n(grid::Y); ++y)
+      for (int x = 0; x < g.n(grid::X); ++x) {
+        const std::size_t p = g.physical_index(z, y, x);
+        wrong += back.real()[p] != f.real()[p];
+      }
+  MPI_Allreduce(MPI_IN_PLACE, &wrong, 1, MPI_LONG, MPI_SUM, g.comm());
+  EXPECT_EQ(wrong, 0);
+  MPI_Barrier(g.comm());
+  if (g.rank() == 0) std::remove(name.c_str()), std::remove(semaphore.c_str());
 }
