@@ -56,7 +56,7 @@ function(wingbeat_add_gtest)
 endfunction()
 
 # wingbeat_tests_skip_x_probe(): every test of this directory runs with hwloc's GL plugin off.
-# That plugin (Debian's libhwloc-plugins), loaded by every mpirun and MPI process, opens the X
+# That plugin (Debian's libhwloc-plugins), loaded by every mpirun (the launcher), opens the X
 # displays :0 to :9 to look for GPUs; an X server that exits during the probe (app_render's Xvfb,
 # which ctest -j runs beside the others) kills the process with "X connection to :0 broken".
 # No test needs the probe. Call it after the directory's last add_test.

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace wingbeat::fft {
 
@@ -43,15 +44,14 @@ NodeExchange::Mode NodeExchange::mode_from_environment() {
                               "' is unknown (allowed: auto, alltoallv)");
 }
 
-NodeExchange::NodeExchange(MPI_Comm comm, std::vector<Layout> layouts, Mode mode)
-    : comm_(comm), layouts_(std::move(layouts)) {
+NodeExchange::NodeExchange(MPI_Comm comm, const std::vector<Layout>& layouts, Mode mode) : comm_(comm) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &ranks_);
-  const int P = ranks_, L = static_cast<int>(layouts_.size());
+  const int P = ranks_, L = static_cast<int>(layouts.size());
   // Every rank's send counts, to check them against the receivers' and to place the blocks.
   std::vector<std::vector<std::size_t>> sends_of(L);  // [layout][sender * P + receiver]
   int sizes_ok = 1;
-  for (const Layout& lay : layouts_)
+  for (const Layout& lay : layouts)
     sizes_ok &= static_cast<int>(lay.send.size()) == P && static_cast<int>(lay.recv.size()) == P &&
                 lay.send[rank_] == lay.recv[rank_];
   MPI_Allreduce(MPI_IN_PLACE, &sizes_ok, 1, MPI_INT, MPI_MIN, comm_);  // every rank throws, or none
@@ -59,7 +59,7 @@ NodeExchange::NodeExchange(MPI_Comm comm, std::vector<Layout> layouts, Mode mode
     throw std::invalid_argument("NodeExchange: a layout needs one send and one receive count per rank, "
                                 "the same for the rank itself");
   for (int l = 0; l < L; ++l) {
-    const Layout& lay = layouts_[l];
+    const Layout& lay = layouts[l];
     std::vector<unsigned long long> mine(lay.send.begin(), lay.send.end()), all(static_cast<std::size_t>(P) * P);
     MPI_Allgather(mine.data(), P, MPI_UNSIGNED_LONG_LONG, all.data(), P, MPI_UNSIGNED_LONG_LONG, comm_);
     sends_of[l].assign(all.begin(), all.end());
@@ -105,7 +105,7 @@ NodeExchange::NodeExchange(MPI_Comm comm, std::vector<Layout> layouts, Mode mode
     return;
   }
   std::size_t send_max = 0, recv_max = 0;
-  for (const Layout& lay : layouts_) {
+  for (const Layout& lay : layouts) {
     send_max = std::max(send_max, total(lay.send) - lay.send[rank_]);
     recv_max = std::max(recv_max, total(lay.recv));
   }
@@ -113,6 +113,19 @@ NodeExchange::NodeExchange(MPI_Comm comm, std::vector<Layout> layouts, Mode mode
     throw std::invalid_argument("NodeExchange: a buffer exceeds MPI_Alltoallv's int counts");
   send_.resize(send_max);
   recv_.resize(recv_max);
+  // MPI's int counts and displacements, once per layout. My own block is in recv_ already
+  // (outgoing() puts it there): MPI moves only the others.
+  for (int l = 0; l < L; ++l) {
+    AlltoallvCounts c;
+    for (int r = 0; r < P; ++r) {
+      const bool own = r == rank_;
+      c.send.push_back(own ? 0 : static_cast<int>(layouts[l].send[r]));
+      c.recv.push_back(own ? 0 : static_cast<int>(layouts[l].recv[r]));
+      c.send_displs.push_back(static_cast<int>(send_displs_[l][r]));
+      c.recv_displs.push_back(static_cast<int>(recv_displs_[l][r]));
+    }
+    counts_.push_back(std::move(c));
+  }
 }
 
 NodeExchange::~NodeExchange() {
@@ -150,16 +163,9 @@ void NodeExchange::exchange(int layout) {
     MPI_Win_sync(win_);
     return;
   }
-  const Layout& lay = layouts_[layout];
-  std::vector<int> sc(ranks_), sd(ranks_), rc(ranks_), rd(ranks_);
-  // My own block is in recv_ already: MPI moves only the others.
-  for (int r = 0; r < ranks_; ++r) {
-    const bool own = r == rank_;
-    sc[r] = own ? 0 : static_cast<int>(lay.send[r]), rc[r] = own ? 0 : static_cast<int>(lay.recv[r]);
-    sd[r] = static_cast<int>(send_displs_[layout][r]), rd[r] = static_cast<int>(recv_displs_[layout][r]);
-  }
-  MPI_Alltoallv(send_.data(), sc.data(), sd.data(), MPI_C_DOUBLE_COMPLEX, recv_.data(), rc.data(), rd.data(),
-                MPI_C_DOUBLE_COMPLEX, comm_);
+  const AlltoallvCounts& c = counts_[layout];
+  MPI_Alltoallv(send_.data(), c.send.data(), c.send_displs.data(), MPI_C_DOUBLE_COMPLEX, recv_.data(),
+                c.recv.data(), c.recv_displs.data(), MPI_C_DOUBLE_COMPLEX, comm_);
 }
 
 }  // namespace wingbeat::fft

@@ -4,12 +4,12 @@
 ///
 /// Why: on one node, MPI_Alltoallv moves a block in two steps: the sender packs it into its
 /// own buffer, and then Open MPI copies it into the receiver's buffer through the kernel (CMA).
-/// On the project's 2-core machine a freshly packed 3 MB block took 0.57 ms that way, against
-/// 0.18 ms when the sender copied it straight into the receiver's shared window
-/// (docs/performance.md, "Transposes through shared memory"). Here the sender packs straight
-/// into the receiver's window, so the pack is the only copy, and the exchange itself is one
-/// barrier. Where the ranks are not all on one node it falls back to MPI_Alltoallv of the same
-/// blocks, with the same results bit for bit.
+/// Here the sender packs straight into the receiver's shared window, so the pack is the only
+/// copy, and the exchange is a barrier. On the project's 2-core machine a transform's pack,
+/// exchange and read of 3 MB blocks took 0.73 ms this way against 1.31 ms through
+/// MPI_Alltoallv (benchmarks/bench_exchange.cpp; docs/performance.md, "Transposes through
+/// shared memory"). Where the ranks are not all on one node it falls back to MPI_Alltoallv of
+/// the same blocks, with the same results bit for bit.
 ///
 /// Use: per exchange, write the block for every rank r at outgoing(layout, r) (the rank's own
 /// block included: it never goes through MPI), call exchange(layout) on every rank, read the
@@ -38,7 +38,7 @@ class NodeExchange {
   };
   /// Collective over comm. Throws std::invalid_argument where the counts of the ranks do not
   /// match (what r sends to s must be what s receives from r).
-  NodeExchange(MPI_Comm comm, std::vector<Layout> layouts, Mode mode = Mode::automatic);
+  NodeExchange(MPI_Comm comm, const std::vector<Layout>& layouts, Mode mode = Mode::automatic);
   ~NodeExchange();
   NodeExchange(const NodeExchange&) = delete;
   NodeExchange& operator=(const NodeExchange&) = delete;
@@ -58,11 +58,12 @@ class NodeExchange {
   static Mode mode_from_environment();
 
  private:
-  std::size_t buffer_size() const;
+  struct AlltoallvCounts {
+    std::vector<int> send, send_displs, recv, recv_displs;
+  };
 
   MPI_Comm comm_;
   int rank_ = 0, ranks_ = 1;
-  std::vector<Layout> layouts_;
   std::vector<std::vector<std::size_t>> recv_displs_;  // [layout][sender]: offset in my buffer
   // Shared mode: one buffer per rank, its window.
   MPI_Comm node_ = MPI_COMM_NULL;
@@ -72,6 +73,7 @@ class NodeExchange {
   // Alltoallv mode: my own block is written into recv_, the others into send_.
   std::vector<Complex> send_, recv_;
   std::vector<std::vector<std::size_t>> send_displs_;  // [layout][receiver]
+  std::vector<AlltoallvCounts> counts_;                // [layout]: what MPI_Alltoallv is given
 };
 
 }  // namespace wingbeat::fft
