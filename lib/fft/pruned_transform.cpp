@@ -149,50 +149,39 @@ PrunedTransform::PrunedTransform(const grid::Grid& g, const SpectralBox& box, un
 
 PrunedTransform::~PrunedTransform() = default;
 
-void PrunedTransform::zero_outside_physical(Field& f) const {
-  // Complex view of the physical slab, [z][y][kx]: rows the transpose did not fill.
+void PrunedTransform::zero_outside_kept_rows(Complex* plane) const {
+  // One plane [y][kx] of the physical slab's complex view: what the kept lines do not cover.
   if (!prune_) return;
-  const int ny = g_.n(grid::Y), nk = g_.nkx(), nzl = g_.z_count();
-  Complex* c = f.spectral();
-  const int K = width_;
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int z = 0; z < nzl; ++z)
-    for (int y = 0; y < ny; ++y) {
-      Complex* row = c + (static_cast<std::size_t>(z) * ny + y) * nk;
-      const int from = keeps_y_[y] ? K : 0;
-      std::fill(row + from, row + nk, Complex{0.0, 0.0});
-    }
+  const int ny = g_.n(grid::Y), nk = g_.nkx(), K = width_;
+  for (int y = 0; y < ny; ++y) {
+    Complex* row = plane + static_cast<std::size_t>(y) * nk;
+    std::fill(row + (keeps_y_[y] ? K : 0), row + nk, Complex{0.0, 0.0});
+  }
 }
 
-void PrunedTransform::zero_outside_spectral(Field& f) const {
-  // Transposed spectral slab [a][z][kx]: rows of pruned y entirely, columns kx >= K elsewhere.
+void PrunedTransform::zero_pruned_rows(Field& f) const {
+  // Transposed spectral slab [a][z][kx]: the rows of pruned y, entirely.
   if (!prune_) return;
   const int nz = g_.n(grid::Z), nk = g_.nkx(), n0 = g_.s0_count();
+  const std::size_t row = static_cast<std::size_t>(nz) * nk;
   Complex* c = f.spectral();
-  const int K = width_;
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for schedule(static)
   for (int a = 0; a < n0; ++a)
-    for (int z = 0; z < nz; ++z) {
-      Complex* row = c + (static_cast<std::size_t>(a) * nz + z) * nk;
-      const int from = keeps_y_[g_.s0_begin() + a] ? K : 0;
-      std::fill(row + from, row + nk, Complex{0.0, 0.0});
-    }
+    if (!keeps_y_[g_.s0_begin() + a]) std::fill(c + a * row, c + (a + 1) * row, Complex{0.0, 0.0});
 }
 
 void PrunedTransform::zero_pruned_z(Field& f) const {
-  // Kept lines along z, entries |m_z| > mz_max: zero after the forward z stage (they are
-  // outside the box) and before the backward one (the input there is to be ignored).
+  // Natural order: the kept lines along z, entries |m_z| > mz_max. Zeroed after the forward z
+  // stage (they are outside the box) and before the backward one (the input there is to be
+  // ignored). The transposed path does this per row, inside its z-stage loops.
   if (!prune_ || pruned_z_.empty()) return;
-  const int ny = g_.n(grid::Y), nz = g_.n(grid::Z), nk = g_.nkx(), K = width_;
+  const int ny = g_.n(grid::Y), nk = g_.nkx(), K = width_;
   Complex* c = f.spectral();
-  const std::vector<int>& rows = natural_ ? kept_y_ : local_kept_rows_;
-  const int nrows = static_cast<int>(rows.size()), nzp = static_cast<int>(pruned_z_.size());
+  const int nrows = static_cast<int>(kept_y_.size()), nzp = static_cast<int>(pruned_z_.size());
 #pragma omp parallel for collapse(2) schedule(static)
   for (int j = 0; j < nrows; ++j)
     for (int q = 0; q < nzp; ++q) {
-      const int z = pruned_z_[q];
-      Complex* line = natural_ ? c + (static_cast<std::size_t>(z) * ny + rows[j]) * nk
-                               : c + (static_cast<std::size_t>(rows[j]) * nz + z) * nk;
+      Complex* line = c + (static_cast<std::size_t>(pruned_z_[q]) * ny + kept_y_[j]) * nk;
       std::fill(line, line + K, Complex{0.0, 0.0});
     }
 }
@@ -202,53 +191,60 @@ void PrunedTransform::forward(Field& f) const {
   Complex* c = f.spectral();
   const std::size_t plane = static_cast<std::size_t>(ny) * nk;
   const int nb = static_cast<int>(blocks_.size());
-  // x: every physical line; y: only the kept kx columns.
-#pragma omp parallel for schedule(static)
-  for (int z = 0; z < nzl; ++z) {
-    x_forward_->r2c(c + z * plane);
-    for (int b = 0; b < nb; ++b) y_forward_[b]->c2c(c + z * plane + blocks_[b].begin);
-  }
   if (natural_) {
+    // x: every physical line; y: only the kept kx columns; then what the box drops is zeroed
+    // while the plane is still in cache (the z stage below touches kept lines only).
+#pragma omp parallel for schedule(static)
+    for (int z = 0; z < nzl; ++z) {
+      x_forward_->r2c(c + z * plane);
+      for (int b = 0; b < nb; ++b) y_forward_[b]->c2c(c + z * plane + blocks_[b].begin);
+      zero_outside_kept_rows(c + z * plane);
+    }
     const int nkept = static_cast<int>(kept_y_.size());
 #pragma omp parallel for collapse(2) schedule(static)
     for (int j = 0; j < nkept; ++j)
       for (int b = 0; b < nb; ++b) z_forward_[b]->c2c(c + static_cast<std::size_t>(kept_y_[j]) * nk + blocks_[b].begin);
-    zero_outside_physical(f);  // same index map as the natural spectral layout
     zero_pruned_z(f);
     return;
   }
-  // Pack for rank r: its kept y rows (in order) x my z planes, `width_` columns each.
+  // Each plane is transformed along x and y and packed straight away, while it is in cache:
+  // for rank r its kept y rows (in order) x my z planes, `width_` columns each.
   const int ranks = g_.ranks(), W = width_;
-  for (int r = 0; r < ranks; ++r) {
-    const int first = kept_before_rank_[r], nkept = kept_per_rank_[r];
-    Complex* block = exchange_->outgoing(kForward, r);
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int j = 0; j < nkept; ++j)
-      for (int z = 0; z < nzl; ++z) {
-        const int y = kept_y_[first + j];
-        const Complex* from = c + (static_cast<std::size_t>(z) * ny + y) * nk;
-        std::copy(from, from + W, block + (static_cast<std::size_t>(j) * nzl + z) * W);
+  std::vector<Complex*> out(ranks);
+  for (int r = 0; r < ranks; ++r) out[r] = exchange_->outgoing(kForward, r);
+#pragma omp parallel for schedule(static)
+  for (int z = 0; z < nzl; ++z) {
+    Complex* p = c + z * plane;
+    x_forward_->r2c(p);
+    for (int b = 0; b < nb; ++b) y_forward_[b]->c2c(p + blocks_[b].begin);
+    for (int r = 0; r < ranks; ++r)
+      for (int j = 0; j < kept_per_rank_[r]; ++j) {
+        const Complex* from = p + static_cast<std::size_t>(kept_y_[kept_before_rank_[r] + j]) * nk;
+        std::copy(from, from + W, out[r] + (static_cast<std::size_t>(j) * nzl + z) * W);
       }
   }
   exchange_->exchange(kForward);
+  // Each kept row is unpacked, transformed along z and trimmed to the box in one visit.
   const int nrows = static_cast<int>(local_kept_rows_.size());
-  for (int s = 0; s < ranks; ++s) {
-    const int zb = z_begin_[s], zc = z_count_[s];
-    const Complex* block = exchange_->incoming(kForward, s);
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int j = 0; j < nrows; ++j)
+  std::vector<const Complex*> in(ranks);
+  for (int s = 0; s < ranks; ++s) in[s] = exchange_->incoming(kForward, s);
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < nrows; ++j) {
+    Complex* row = c + static_cast<std::size_t>(local_kept_rows_[j]) * nz * nk;
+    for (int s = 0; s < ranks; ++s) {
+      const int zb = z_begin_[s], zc = z_count_[s];
       for (int z = 0; z < zc; ++z) {
-        const Complex* from = block + (static_cast<std::size_t>(j) * zc + z) * W;
-        std::copy(from, from + W, c + (static_cast<std::size_t>(local_kept_rows_[j]) * nz + zb + z) * nk);
+        const Complex* from = in[s] + (static_cast<std::size_t>(j) * zc + z) * W;
+        std::copy(from, from + W, row + static_cast<std::size_t>(zb + z) * nk);
       }
+    }
+    if (W < nk)
+      for (int z = 0; z < nz; ++z) std::fill(row + static_cast<std::size_t>(z) * nk + W, row + (z + 1) * static_cast<std::size_t>(nk), Complex{});
+    for (int b = 0; b < nb; ++b) z_forward_[b]->c2c(row + blocks_[b].begin);
+    for (int z : pruned_z_) std::fill(row + static_cast<std::size_t>(z) * nk, row + static_cast<std::size_t>(z) * nk + W, Complex{});
   }
   exchange_->release();
-  zero_outside_spectral(f);
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int j = 0; j < nrows; ++j)
-    for (int b = 0; b < nb; ++b)
-      z_forward_[b]->c2c(c + static_cast<std::size_t>(local_kept_rows_[j]) * nz * nk + blocks_[b].begin);
-  zero_pruned_z(f);
+  zero_pruned_rows(f);
 }
 
 void PrunedTransform::backward(Field& f) const {
@@ -256,51 +252,52 @@ void PrunedTransform::backward(Field& f) const {
   Complex* c = f.spectral();
   const std::size_t plane = static_cast<std::size_t>(ny) * nk;
   const int nb = static_cast<int>(blocks_.size());
-  zero_pruned_z(f);
   if (natural_) {
+    zero_pruned_z(f);
     const int nkept = static_cast<int>(kept_y_.size());
 #pragma omp parallel for collapse(2) schedule(static)
     for (int j = 0; j < nkept; ++j)
       for (int b = 0; b < nb; ++b) z_backward_[b]->c2c(c + static_cast<std::size_t>(kept_y_[j]) * nk + blocks_[b].begin);
-    zero_outside_physical(f);
   } else {
+    // Each kept row is trimmed, transformed along z and packed in one visit: for rank r my
+    // kept rows x r's z planes.
     const int ranks = g_.ranks(), W = width_;
     const int nrows = static_cast<int>(local_kept_rows_.size());
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int j = 0; j < nrows; ++j)
-      for (int b = 0; b < nb; ++b)
-        z_backward_[b]->c2c(c + static_cast<std::size_t>(local_kept_rows_[j]) * nz * nk + blocks_[b].begin);
-    // Pack for rank r: my kept rows x r's z planes.
-    for (int r = 0; r < ranks; ++r) {
-      const int zb = z_begin_[r], zc = z_count_[r];
-      Complex* block = exchange_->outgoing(kBackward, r);
-#pragma omp parallel for collapse(2) schedule(static)
-      for (int j = 0; j < nrows; ++j)
+    std::vector<Complex*> out(ranks);
+    for (int r = 0; r < ranks; ++r) out[r] = exchange_->outgoing(kBackward, r);
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < nrows; ++j) {
+      Complex* row = c + static_cast<std::size_t>(local_kept_rows_[j]) * nz * nk;
+      for (int z : pruned_z_) std::fill(row + static_cast<std::size_t>(z) * nk, row + static_cast<std::size_t>(z) * nk + W, Complex{});
+      for (int b = 0; b < nb; ++b) z_backward_[b]->c2c(row + blocks_[b].begin);
+      for (int r = 0; r < ranks; ++r) {
+        const int zb = z_begin_[r], zc = z_count_[r];
         for (int z = 0; z < zc; ++z) {
-          const Complex* from = c + (static_cast<std::size_t>(local_kept_rows_[j]) * nz + zb + z) * nk;
-          std::copy(from, from + W, block + (static_cast<std::size_t>(j) * zc + z) * W);
+          const Complex* from = row + static_cast<std::size_t>(zb + z) * nk;
+          std::copy(from, from + W, out[r] + (static_cast<std::size_t>(j) * zc + z) * W);
         }
+      }
     }
     exchange_->exchange(kBackward);
-    for (int s = 0; s < ranks; ++s) {
-      const int first = kept_before_rank_[s], nkept = kept_per_rank_[s];
-      const Complex* block = exchange_->incoming(kBackward, s);
-#pragma omp parallel for collapse(2) schedule(static)
-      for (int j = 0; j < nkept; ++j)
-        for (int z = 0; z < nzl; ++z) {
-          const Complex* from = block + (static_cast<std::size_t>(j) * nzl + z) * W;
-          std::copy(from, from + W, c + (static_cast<std::size_t>(z) * ny + kept_y_[first + j]) * nk);
-        }
-    }
-    exchange_->release();
-    zero_outside_physical(f);
   }
-  // y: only the kept kx columns; x: every physical line.
+  // Each physical plane is filled (the kept rows from the transpose, zeros elsewhere) and
+  // transformed along y (kept kx columns only) and x (every line) while it is in cache.
+  const int ranks = natural_ ? 0 : g_.ranks(), W = width_;
+  std::vector<const Complex*> in(ranks);
+  for (int s = 0; s < ranks; ++s) in[s] = exchange_->incoming(kBackward, s);
 #pragma omp parallel for schedule(static)
   for (int z = 0; z < nzl; ++z) {
-    for (int b = 0; b < nb; ++b) y_backward_[b]->c2c(c + z * plane + blocks_[b].begin);
-    x_backward_->c2r(c + z * plane);
+    Complex* p = c + z * plane;
+    zero_outside_kept_rows(p);
+    for (int s = 0; s < ranks; ++s)
+      for (int j = 0; j < kept_per_rank_[s]; ++j) {
+        const Complex* from = in[s] + (static_cast<std::size_t>(j) * nzl + z) * W;
+        std::copy(from, from + W, p + static_cast<std::size_t>(kept_y_[kept_before_rank_[s] + j]) * nk);
+      }
+    for (int b = 0; b < nb; ++b) y_backward_[b]->c2c(p + blocks_[b].begin);
+    x_backward_->c2r(p);
   }
+  if (!natural_) exchange_->release();
 }
 
 }  // namespace wingbeat::fft

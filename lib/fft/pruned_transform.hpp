@@ -8,6 +8,12 @@
 /// |m_y| ≲ ny/3, the z stage touches 4/9 of the lines, the y stage 2/3, and the transpose moves
 /// 4/9 of the data; the x stage (one r2c/c2r per physical line) is the only full one.
 ///
+/// Each plane (x and y stages) and each spectral row (z stage) is visited once per transform:
+/// its zeroing, packing or unpacking for the transpose and its 1-D transforms follow each other
+/// while it is in cache. With separate passes over the field for each, a 2-rank step spent a
+/// quarter of its time in memcpy and memset; fusing them made the coarse tunnel step 8 % and the
+/// Taylor–Green 128³ step 9 % faster (docs/performance.md).
+///
 /// Bit-for-bit: every line is transformed by the same 1-D plan (same length, count and strides)
 /// whether pruning is on or off and whatever the rank count, so the kept modes are identical in
 /// both, and so is everything computed from them (tests/unit/test_pruned_transform.cpp).
@@ -65,9 +71,9 @@ class PrunedTransform {
   struct Block {
     int begin, count;  // kx columns [begin, begin + count)
   };
-  void zero_outside_physical(Field& f) const;
-  void zero_outside_spectral(Field& f) const;
-  void zero_pruned_z(Field& f) const;
+  void zero_outside_kept_rows(Complex* plane) const;  // physical plane: what the kept lines miss
+  void zero_pruned_rows(Field& f) const;              // transposed: spectral rows of pruned y
+  void zero_pruned_z(Field& f) const;                 // natural: |m_z| > mz_max on kept lines
 
   const grid::Grid& g_;
   SpectralBox box_;
