@@ -247,7 +247,7 @@ void PrunedTransform::forward(Field& f) const {
   zero_pruned_rows(f);
 }
 
-void PrunedTransform::backward(Field& f) const {
+void PrunedTransform::backward(Field& f, const PlaneVisitor* visit) const {
   const int ny = g_.n(grid::Y), nz = g_.n(grid::Z), nk = g_.nkx(), nzl = g_.z_count();
   Complex* c = f.spectral();
   const std::size_t plane = static_cast<std::size_t>(ny) * nk;
@@ -296,6 +296,7 @@ void PrunedTransform::backward(Field& f) const {
       }
     for (int b = 0; b < nb; ++b) y_backward_[b]->c2c(p + blocks_[b].begin);
     x_backward_->c2r(p);
+    if (visit) (*visit)(z, reinterpret_cast<const double*>(p));
   }
   if (!natural_) exchange_->release();
 }

@@ -24,6 +24,7 @@
 #include <mpi.h>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -45,6 +46,11 @@ struct SpectralBox {
   bool operator==(const SpectralBox&) const = default;
 };
 
+/// Reads one local physical z plane ([y][padded x] real) as a backward transform finishes it,
+/// from the thread that made it (several planes at once): a pass that needs a few points of
+/// every plane reads them while the plane is in cache.
+using PlaneVisitor = std::function<void(int z_local, const double* plane)>;
+
 class PrunedTransform {
  public:
   /// fftw_flags: FFTW_ESTIMATE / FFTW_MEASURE / FFTW_PATIENT. prune = false transforms and
@@ -57,8 +63,8 @@ class PrunedTransform {
 
   /// Physical -> spectral, unnormalized (FFTW's sign convention, no 1/N).
   void forward(Field& f) const;
-  /// Spectral -> physical; destroys the spectral data.
-  void backward(Field& f) const;
+  /// Spectral -> physical; destroys the spectral data. visit (if any) sees every plane.
+  void backward(Field& f, const PlaneVisitor* visit = nullptr) const;
 
   const SpectralBox& box() const { return box_; }
   bool prunes() const { return prune_; }

@@ -175,6 +175,22 @@ void Transform::backward_truncated(VectorField& v) const {
   for (auto& f : v) backward_truncated(f);
 }
 
+void Transform::backward_truncated(VectorField& v,
+                                   const std::function<void(int c, int z_local, const double* plane)>& visit) const {
+  const std::size_t plane = static_cast<std::size_t>(grid_.n(grid::Y)) * grid_.padded_nx();
+  for (int c = 0; c < 3; ++c) {
+    const PlaneVisitor one = [&visit, c](int z, const double* p) { visit(c, z, p); };
+    if (pruned_) {
+      pruned_->backward(v[c], &one);
+      continue;
+    }
+    backward(v[c]);
+    const double* r = v[c].real();
+#pragma omp parallel for schedule(static)
+    for (int z = 0; z < grid_.z_count(); ++z) one(z, r + z * plane);
+  }
+}
+
 void Transform::forward(VectorField& v) const {
   for (auto& f : v) forward(f);
 }

@@ -4,6 +4,7 @@
 /// the constructor (RAII) and executed on any Field of the same grid.
 /// Convention (FLUSI): the forward transform is normalized by 1/N, so û(0) is the mean.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -53,6 +54,9 @@ class Transform {
   void backward_truncated(Field& f) const;
   void forward_truncated(VectorField& v, bool normalize = true) const;
   void backward_truncated(VectorField& v) const;
+  /// As above, and visit(c, z_local, plane) sees every plane of component c as it is made
+  /// (pruned), or right after (full transforms); in parallel, distinct planes.
+  void backward_truncated(VectorField& v, const std::function<void(int c, int z_local, const double* plane)>& visit) const;
 
   /// The truncation the *_truncated transforms apply, if any (none on natural order with
   /// several ranks, where they fall back to the full transforms).

@@ -23,6 +23,8 @@ std::optional<fft::SpectralBox> dealias_box(const grid::Grid& g, bool enabled) {
   return fft::SpectralBox{largest_kept(g, grid::X) + 1, largest_kept(g, grid::Y), largest_kept(g, grid::Z)};
 }
 
+double DealiasMask::q_mode(grid::Axis a, int m) const { return enabled_ ? q_of(g_, a, m) : 0.0; }
+
 std::optional<fft::SpectralBox> DealiasMask::box() const { return dealias_box(g_, enabled_); }
 
 DealiasMask::DealiasMask(const grid::Grid& g, bool enabled) : g_(g), enabled_(enabled) {

@@ -22,6 +22,8 @@ class DealiasMask {
   /// (m/t)² along spectral dim d (0, 1, 2 = kx) for local index j; 0 when disabled.
   double q(int d, int j) const { return q_[d][j]; }
   const std::vector<double>& q(int d) const { return q_[d]; }
+  /// (m/t)² for integer mode number m along grid axis a (the same numbers as q(d, j)).
+  double q_mode(grid::Axis a, int m) const;
   static bool keeps(double q_sum) { return q_sum < 1.0; }
   bool enabled() const { return enabled_; }
   /// The smallest box of modes holding every kept mode (what a pruned transform may keep);

@@ -1,6 +1,7 @@
 #include "solver/navier_stokes.hpp"
 
 #include <mpi.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -122,6 +123,39 @@ void NavierStokes::set_rhs_history(int c, const fft::Field& in) {
   });
 }
 
+double NavierStokes::backward_vorticity() {
+  std::vector<std::size_t> observers;
+  for (std::size_t k = 0; k < terms_.size(); ++k)
+    if (terms_[k]->observes_vorticity_planes()) observers.push_back(k);
+  if (observers.empty()) {
+    fft_.backward_truncated(rhs_);
+    return 0.0;
+  }
+  // The observers' time inside the transform, per thread, counted as theirs (threads run
+  // side by side: the sum over threads is divided by their number).
+  const std::size_t n_obs = observers.size();
+  const int threads = omp_get_max_threads();
+  std::vector<double> busy(static_cast<std::size_t>(threads) * n_obs, 0.0);
+  fft_.backward_truncated(rhs_, [&](int c, int z, const double* plane) {
+    double* mine = busy.data() + static_cast<std::size_t>(omp_get_thread_num()) * n_obs;
+    for (std::size_t j = 0; j < n_obs; ++j) {
+      const double t0 = omp_get_wtime();
+      terms_[observers[j]]->observe_vorticity_plane(c, z, plane);
+      mine[j] += omp_get_wtime() - t0;
+    }
+  });
+  term_seconds_.resize(terms_.size(), 0.0);
+  double total = 0.0;
+  for (std::size_t j = 0; j < n_obs; ++j) {
+    double spent = 0.0;
+    for (int th = 0; th < threads; ++th) spent += busy[static_cast<std::size_t>(th) * n_obs + j];
+    spent /= threads;
+    term_seconds_[observers[j]] += spent;
+    total += spent;
+  }
+  return total;
+}
+
 void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic) {
   double t0 = MPI_Wtime();
   for_each_term([&](Term& term) { term.before_rhs(t); });
@@ -149,9 +183,10 @@ void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic)
   double t1 = MPI_Wtime();
   timings.nonlinear += t1 - t0;
   fft_.backward_truncated(u_);  // û and ω̂ are dealiased: only the kept box is transformed
-  fft_.backward_truncated(rhs_);
+  const double seconds_in_planes = backward_vorticity();
   t0 = MPI_Wtime();
-  timings.fft += t0 - t1;
+  timings.fft += t0 - t1 - seconds_in_planes;
+  timings.terms += seconds_in_planes;
   for_each_term([&](Term& term) { term.observe_vorticity(u_, rhs_, t); });
   t1 = MPI_Wtime();
   timings.terms += t1 - t0;

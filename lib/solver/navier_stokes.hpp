@@ -185,6 +185,9 @@ class NavierStokes {
   std::vector<std::unique_ptr<Term>> terms_;
   std::vector<double> term_seconds_;
 
+  /// ω̂ -> ω in rhs_, each plane shown to the terms that observe vorticity planes as it is
+  /// made; returns the seconds they spent (counted in term_seconds_).
+  double backward_vorticity();
   /// Calls f on every term, adding the time each takes to term_seconds_.
   template <class F>
   void for_each_term(F&& f) {

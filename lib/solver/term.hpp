@@ -31,6 +31,12 @@ class Term {
   virtual std::string name() const = 0;
   /// At the start of each right-hand side at time t (moving solids redraw their mask here).
   virtual void before_rhs(double /*t*/) {}
+  /// Whether observe_vorticity_plane is wanted (asked once, when the solver is built).
+  virtual bool observes_vorticity_planes() const { return false; }
+  /// Each local z plane of vorticity component c ([y][padded x]) as its backward transform
+  /// makes it, before observe_vorticity: a term that needs a few points of every plane reads
+  /// them while the plane is in cache. Called from several threads at once (distinct planes).
+  virtual void observe_vorticity_plane(int /*c*/, int /*z_local*/, const double* /*plane*/) {}
   /// Before u × ω overwrites the vorticity: a term that needs ω copies what it needs here.
   virtual void observe_vorticity(const fft::VectorField& /*u*/, const fft::VectorField& /*omega*/,
                                  double /*t*/) {}

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
+#include <string>
 #include <stdexcept>
 #include <vector>
 
@@ -30,6 +32,21 @@ fft::SpectralBox kept_modes(const grid::Grid& g, const fft::Transform& fft) {
   return fft.pruned() ? fft.pruned()->box() : fft::SpectralBox::everything(g);
 }
 
+/// With a truncated transform only the modes inside the 2/3 ellipse reach û: each row's kx
+/// stop where the rule starts removing (a monotone test in kx). Null: every kx of the box.
+fft::BandTransform::KxCount kept_kx(const grid::Grid& g, const fft::Transform& fft) {
+  if (!fft.pruned()) return nullptr;
+  auto mask = std::make_shared<ops::DealiasMask>(g);  // the solver checked it is its own
+  const int K_box = fft.pruned()->box().kx_count, ny = g.n(grid::Y), nz = g.n(grid::Z);
+  return [mask, K_box, ny, nz](int y, int z) {
+    const double q_row = mask->q_mode(grid::Y, grid::Grid::mode_number(y, ny)) +
+                         mask->q_mode(grid::Z, grid::Grid::mode_number(z, nz));
+    int K = 0;
+    while (K < K_box && ops::DealiasMask::keeps(q_row + mask->q_mode(grid::X, K))) ++K;
+    return K;
+  };
+}
+
 int checked_thickness(const grid::Grid& g, int thickness, double c_sp) {
   if (!(c_sp > 0.0)) throw std::invalid_argument("eps_sponge must be > 0");
   if (thickness < 1 || thickness > g.n(grid::X)) throw std::invalid_argument("sponge thickness out of range");
@@ -41,8 +58,7 @@ int checked_thickness(const grid::Grid& g, int thickness, double c_sp) {
 VorticitySponge::VorticitySponge(const grid::Grid& g, const fft::Transform& fft, const penal::MaskStore* store,
                                  SpongeType type, int thickness, double c_sp)
     : g_(g), store_(store), type_(type), thickness_(checked_thickness(g, thickness, c_sp)), c_sp_(c_sp),
-      band_(g, layer_planes(g.n(grid::X), type, thickness), kept_modes(g, fft), 3) {
-  if (fft.pruned()) dealias_ = std::make_unique<ops::DealiasMask>(g);  // the solver checked it is its own
+      band_(g, layer_planes(g.n(grid::X), type, thickness), kept_modes(g, fft), 3, kept_kx(g, fft)) {
   refresh();
 }
 
@@ -67,91 +83,69 @@ void VorticitySponge::refresh() {
       }
 }
 
-void VorticitySponge::observe_vorticity(const fft::VectorField&, const fft::VectorField& omega, double) {
-  const double k = -1.0 / c_sp_;
-  const int ny = g_.n(grid::Y), L = band_.band_size();
+void VorticitySponge::fill_line(int zl, int y, const double* row, fft::Complex* line) const {
+  const int L = band_.band_size();
   const std::vector<int>& xs = band_.band_x();
+  const double k = -1.0 / c_sp_;
+  const unsigned char* chi = chi_.data() + (static_cast<std::size_t>(zl) * g_.n(grid::Y) + y) * L;
+  for (int b = 0; b < L; ++b) line[b] = chi[b] ? k * row[xs[b]] : 0.0;
+}
+
+void VorticitySponge::observe_vorticity_plane(int c, int zl, const double* plane) {
+  // The plane is in cache: the layer's points cost no memory traffic here.
+  const std::size_t row = static_cast<std::size_t>(g_.padded_nx());
+  band_.gather_plane(c, zl, [&](int, int z, int y, fft::Complex* line) { fill_line(z, y, plane + y * row, line); });
+  planes_seen_.fetch_add(1, std::memory_order_relaxed);
+}
+
+void VorticitySponge::observe_vorticity(const fft::VectorField&, const fft::VectorField& omega, double) {
+  const int seen = planes_seen_.exchange(0), all = 3 * g_.z_count();
+  if (seen == all) {
+    band_.send();
+    return;
+  }
+  if (seen != 0)
+    throw std::logic_error("vorticity sponge: " + std::to_string(seen) + " of " + std::to_string(all) +
+                           " vorticity planes were shown to it");
+  // No planes shown (a caller that transforms ω itself): read them from ω.
   const std::size_t ahead = 8 * static_cast<std::size_t>(g_.padded_nx());
+  const int L = band_.band_size();
+  const std::vector<int>& xs = band_.band_x();
   band_.gather([&](int c, int zl, int y, fft::Complex* line) {
     const double* o = omega[c].real() + g_.physical_index(zl, y, 0);
     // The layer is a few cache lines at the end of each 1.5 kB row: without prefetching the
     // rows ahead, every line waits for memory (measured: the gather took 12 ms of a 176 ms step).
     for (int b = 0; b < L; b += 8) __builtin_prefetch(o + ahead + xs[b]);
-    const unsigned char* chi = chi_.data() + (static_cast<std::size_t>(zl) * ny + y) * L;
-    for (int b = 0; b < L; ++b) line[b] = chi[b] ? k * o[xs[b]] : 0.0;
+    fill_line(zl, y, o, line);
   });
 }
 
 void VorticitySponge::add_spectral(const fft::VectorField&, fft::VectorField& nhat, double) {
-  // ŵ_c(k) = (1/N) Σ_b G_c(x_b, k_y, k_z) e^{−i k_x x_b} for the box's modes, then
-  // N̂ += i k × ŵ/|k|². Outside the box ŵ is not needed: the solver discards those modes.
-  const fft::SpectralBox& box = band_.box();
-  const auto& kx = g_.k(2);
-  const auto& kx2 = g_.k2(2);
-  const int K_box = box.kx_count, L = band_.band_size(), nz = g_.n(grid::Z);
-  const double* twr = band_.twiddle_re().data();
-  const double* twi = band_.twiddle_im().data();
+  // ŵ_c(k) = (1/N) Σ_x w_c e^{−i k·x} for the modes the solver keeps (the band transform's),
+  // then N̂ += i k × ŵ/|k|². Outside them ŵ is not needed: the solver discards those modes.
+  const double* kx = g_.k(2).data();
+  const double* kx2 = g_.k2(2).data();
   const double scale = 1.0 / static_cast<double>(g_.points());
-  const fft::Complex I{0.0, 1.0};
-  fft::Complex *nx = nhat[0].spectral(), *ny = nhat[1].spectral(), *nz_hat = nhat[2].spectral();
+  double* n[3] = {reinterpret_cast<double*>(nhat[0].spectral()), reinterpret_cast<double*>(nhat[1].spectral()),
+                  reinterpret_cast<double*>(nhat[2].spectral())};
   const bool natural = g_.order() == grid::SpectralOrder::natural;
-  band_.for_each_row([&](int j, int a) {
-    std::vector<double> re(3 * static_cast<std::size_t>(K_box)), im(3 * static_cast<std::size_t>(K_box));
-    for (int b_z = 0; b_z < nz; ++b_z) {
-      const ops::SpectralRow r = natural ? ops::spectral_row(g_, b_z, a) : ops::spectral_row(g_, a, b_z);
-      if (std::abs(r.mz) > box.mz_max) continue;
-      // Only the modes inside the 2/3 ellipse reach û: with a truncation box, the row's kx
-      // stop where the rule starts removing (a monotone test in kx).
-      int K = K_box;
-      if (dealias_) {
-        const double q_row = dealias_->q(0, r.a) + dealias_->q(1, r.b);
-        K = 0;
-        while (K < K_box && ops::DealiasMask::keeps(q_row + dealias_->q(2, K))) ++K;
-        if (K == 0) continue;
-      }
-      const fft::Complex* g0 = band_.row(0, j, b_z);
-      const fft::Complex* g1 = band_.row(1, j, b_z);
-      const fft::Complex* g2 = band_.row(2, j, b_z);
-      // Blocks of kx modes held in registers across the band's sum: two twiddle loads feed
-      // twelve multiply-adds (three components, real and imaginary).
-      constexpr int B = 16;
-      for (int i0 = 0; i0 < K; i0 += B) {
-        const int n = std::min(B, K - i0);
-        double ar[3][B] = {}, ai[3][B] = {};
-        for (int b = 0; b < L; ++b) {
-          const double* tr = twr + static_cast<std::size_t>(b) * K_box + i0;
-          const double* ti = twi + static_cast<std::size_t>(b) * K_box + i0;
-          const double r0 = g0[b].real(), i0v = g0[b].imag(), r1 = g1[b].real(), i1 = g1[b].imag(),
-                       r2 = g2[b].real(), i2 = g2[b].imag();
-          if (n == B) {
+  band_.transform([&](int y_local, int z, int K, const double* re, const double* im) {
+    const ops::SpectralRow r = natural ? ops::spectral_row(g_, z, y_local) : ops::spectral_row(g_, y_local, z);
+    const double ky = r.ky, kz = r.kz, k2_row = r.ky2 + r.kz2;
+    double* __restrict nx = n[0] + 2 * r.offset;
+    double* __restrict ny = n[1] + 2 * r.offset;
+    double* __restrict nz = n[2] + 2 * r.offset;
+    const int first = k2_row == 0.0 && kx2[0] == 0.0 ? 1 : 0;  // the mean mode has no ψ̂
+    // In real arithmetic (std::complex's products check for NaN and do not vectorize):
+    // ψ̂ = scale ŵ/|k|², N̂ += i k × ψ̂, and i (a + ib) = −b + ia.
 #pragma omp simd
-            for (int q = 0; q < B; ++q) {
-              ar[0][q] += r0 * tr[q] - i0v * ti[q], ai[0][q] += r0 * ti[q] + i0v * tr[q];
-              ar[1][q] += r1 * tr[q] - i1 * ti[q], ai[1][q] += r1 * ti[q] + i1 * tr[q];
-              ar[2][q] += r2 * tr[q] - i2 * ti[q], ai[2][q] += r2 * ti[q] + i2 * tr[q];
-            }
-          } else {
-            for (int q = 0; q < n; ++q) {
-              ar[0][q] += r0 * tr[q] - i0v * ti[q], ai[0][q] += r0 * ti[q] + i0v * tr[q];
-              ar[1][q] += r1 * tr[q] - i1 * ti[q], ai[1][q] += r1 * ti[q] + i1 * tr[q];
-              ar[2][q] += r2 * tr[q] - i2 * ti[q], ai[2][q] += r2 * ti[q] + i2 * tr[q];
-            }
-          }
-        }
-        for (int c = 0; c < 3; ++c)
-          for (int q = 0; q < n; ++q) re[c * K + i0 + q] = ar[c][q], im[c * K + i0 + q] = ai[c][q];
-      }
-      for (int i = 0; i < K; ++i) {
-        const double kk = kx2[i] + r.ky2 + r.kz2;
-        if (kk == 0.0) continue;
-        const double f = scale / kk;
-        const std::size_t m = r.offset + i;
-        const fft::Complex px{f * re[i], f * im[i]}, py{f * re[K + i], f * im[K + i]},
-            pz{f * re[2 * K + i], f * im[2 * K + i]};  // ψ̂ = ŵ/|k|²
-        nx[m] += I * (r.ky * pz - r.kz * py);
-        ny[m] += I * (r.kz * px - kx[i] * pz);
-        nz_hat[m] += I * (kx[i] * py - r.ky * px);
-      }
+    for (int i = first; i < K; ++i) {
+      const double f = scale / (kx2[i] + k2_row);
+      const double xr = f * re[i], xi = f * im[i], yr = f * re[K + i], yi = f * im[K + i], zr = f * re[2 * K + i],
+                   zi = f * im[2 * K + i];
+      nx[2 * i] -= ky * zi - kz * yi, nx[2 * i + 1] += ky * zr - kz * yr;
+      ny[2 * i] -= kz * xi - kx[i] * zi, ny[2 * i + 1] += kz * xr - kx[i] * zr;
+      nz[2 * i] -= kx[i] * yi - ky * xi, nz[2 * i + 1] += kx[i] * yr - ky * xr;
     }
   });
 }

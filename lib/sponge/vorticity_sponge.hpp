@@ -5,9 +5,11 @@
 /// S = ∇ × ψ with ∇²ψ = −w, i.e. Ŝ = i k × ŵ/|k|², so that ∇ × S = w.
 /// w is nonzero in the layer's planes only, so ŵ comes from a band transform (y and z stages
 /// on those planes, then direct x sums per mode; fft/band_transform.hpp), and only for the
-/// modes the solver keeps (the transform's truncation box, or all). The sums are fused with the
-/// curl into the pass that adds S to N̂: no full-size field is stored.
+/// modes the solver keeps (inside the 2/3 ellipse with a truncated transform, or all). The
+/// curl is added to N̂ row by row as the band transform hands its sums over: no full-size
+/// field is stored.
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,12 +33,16 @@ class VorticitySponge : public solver::Term {
                   SpongeType type, int thickness, double c_sp);
 
   std::string name() const override;
+  bool observes_vorticity_planes() const override { return true; }
+  void observe_vorticity_plane(int c, int z_local, const double* plane) override;
   void observe_vorticity(const fft::VectorField& u, const fft::VectorField& omega, double t) override;
   void add_spectral(const fft::VectorField& uhat, fft::VectorField& nhat, double t) override;
   void refresh();
   std::size_t points() const { return points_; }  ///< local sponge points
 
  private:
+  void fill_line(int z_local, int y, const double* row, fft::Complex* line) const;  // w along one row
+
   const grid::Grid& g_;
   const penal::MaskStore* store_;
   SpongeType type_;
@@ -45,7 +51,7 @@ class VorticitySponge : public solver::Term {
   fft::BandTransform band_;          // the layer's planes, 3 components
   std::vector<unsigned char> chi_;  // χ_sp at the layer's points, [z_local][y][band index]
   std::size_t points_ = 0;
-  std::unique_ptr<ops::DealiasMask> dealias_;  // with a truncated transform: the modes û keeps
+  std::atomic<int> planes_seen_{0};  // vorticity planes gathered since the last observe_vorticity
 };
 
 }  // namespace wingbeat::sponge

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "fft/transform.hpp"
 #include "operators/dealias.hpp"
@@ -389,8 +390,22 @@ TEST(VorticitySponge, BandSumsEqualTheFullTransformOfTheLayerWhereTheRuleKeeps) 
         return std::sin(x + c) * std::cos(2 * y - z) + 0.3 * std::cos(3 * x * (c + 1) + z);
       });
     for (int c = 0; c < 3; ++c) ref[c].copy_from(w[c]);
+    // The same sponge fed plane by plane (as the solver's backward transform shows them)
+    // must give the same N̂ bit for bit; a partial set of planes is refused.
+    sponge::VorticitySponge by_planes(g, t, &store, sponge::SpongeType::xmin_xmax, thickness, c_sp);
+    auto n_planes = fft::make_vector_field(g);
+    const std::size_t plane = static_cast<std::size_t>(16) * g.padded_nx();
+    for (int c = 0; c < 3; ++c)
+      for (int zl = 0; zl < g.z_count(); ++zl) by_planes.observe_vorticity_plane(c, zl, w[c].real() + zl * plane);
+    by_planes.observe_vorticity(u, w, 0.0);
+    by_planes.add_spectral(u, n_planes, 0.0);
+    by_planes.observe_vorticity_plane(1, 0, w[1].real());
+    EXPECT_THROW(by_planes.observe_vorticity(u, w, 0.0), std::logic_error);
     sp.observe_vorticity(u, w, 0.0);
     sp.add_spectral(u, n, 0.0);
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t j = 0; j < g.spectral_size(); ++j)
+        ASSERT_EQ(n[c].spectral()[j], n_planes[c].spectral()[j]) << "component " << c << ", mode " << j;
     for (int c = 0; c < 3; ++c)
       for (int zl = 0; zl < g.z_count(); ++zl)
         for (int y = 0; y < 16; ++y)
