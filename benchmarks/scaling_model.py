@@ -36,7 +36,19 @@ K, my = kept(nx) + 1, kept(ny)
 rows = 2 * my + 1
 sponge = nx // 8  # the outlet sponge: 0.75 R of 6 R, as in the coarse case
 per_transform = rows * nz * K * 16  # bytes through the pruned transpose, whole grid
-band = 3 * rows * nz * sponge * 16  # the sponge's band transform
+# The sponge's band transform sends the source rows (k_y >= 0) of its layer, then the sums of
+# their mirror rows (k_y < 0): 3 components of each mode inside the 2/3 ellipse.
+t_x, t_y, t_z = ((2.0 / 3.0) * (n / 2 - 1) for n in (nx, ny, nz))
+mirror_modes = 0
+for m in range(1, my + 1):
+    for mz in range(-kept(nz), kept(nz) + 1):
+        rest = 1.0 - (m / t_y) ** 2 - (mz / t_z) ** 2
+        if rest > 0.0:
+            k = min(K, math.ceil(t_x * math.sqrt(rest)))
+            while k > 0 and (k - 1) ** 2 / t_x ** 2 >= rest:  # (k/t)^2 < rest, as the mask's test
+                k -= 1
+            mirror_modes += k
+band = 3 * (my + 1) * nz * sponge * 16 + 3 * mirror_modes * 16
 step_bytes = 9 * per_transform + band
 plain_step_bytes = 12 * ny * nz * nk * 16  # FFTW-MPI transposed: one global transpose per transform (9 + sponge's 3)
 

@@ -57,8 +57,9 @@ class BandTransform {
   /// Fills each (field, z plane) in a cache-sized buffer, transforms it along y there, and
   /// sends the source rows to the ranks that sum them. Called from the main thread.
   void gather(const Fill& fill);
-  /// gather() in parts: gather_plane for every (field c, local plane z), from any threads
-  /// (distinct planes at once, each thread using its own buffer), then send() (collective).
+  /// gather() in parts: gather_plane for every (field c, local plane z), from the main thread
+  /// or an OpenMP team no larger than at construction (distinct planes at once; each thread
+  /// uses its own buffer, by thread number), then send() (collective).
   void gather_plane(int c, int z_local, const Fill& fill);
   void send();
 
