@@ -133,11 +133,11 @@ double NavierStokes::backward_vorticity() {
   }
   // The observers' time inside the transform, per thread, counted as theirs (threads run
   // side by side: the sum over threads is divided by their number).
-  const std::size_t n_obs = observers.size();
+  const std::size_t n_obs = observers.size(), stride = std::max<std::size_t>(n_obs, 8);  // a cache line each
   const int threads = omp_get_max_threads();
-  std::vector<double> busy(static_cast<std::size_t>(threads) * n_obs, 0.0);
+  std::vector<double> busy(static_cast<std::size_t>(threads) * stride, 0.0);
   fft_.backward_truncated(rhs_, [&](int c, int z, const double* plane) {
-    double* mine = busy.data() + static_cast<std::size_t>(omp_get_thread_num()) * n_obs;
+    double* mine = busy.data() + static_cast<std::size_t>(omp_get_thread_num()) * stride;
     for (std::size_t j = 0; j < n_obs; ++j) {
       const double t0 = omp_get_wtime();
       terms_[observers[j]]->observe_vorticity_plane(c, z, plane);
@@ -148,7 +148,7 @@ double NavierStokes::backward_vorticity() {
   double total = 0.0;
   for (std::size_t j = 0; j < n_obs; ++j) {
     double spent = 0.0;
-    for (int th = 0; th < threads; ++th) spent += busy[static_cast<std::size_t>(th) * n_obs + j];
+    for (int th = 0; th < threads; ++th) spent += busy[static_cast<std::size_t>(th) * stride + j];
     spent /= threads;
     term_seconds_[observers[j]] += spent;
     total += spent;
