@@ -10,13 +10,11 @@
 /// field is stored.
 
 #include <atomic>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "fft/band_transform.hpp"
 #include "fft/transform.hpp"
-#include "operators/dealias.hpp"
 #include "penalization/mask_store.hpp"
 #include "solver/term.hpp"
 
