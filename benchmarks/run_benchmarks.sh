@@ -4,11 +4,13 @@
 # within minutes, so each case's two layouts run back to back). Usage:
 # bash benchmarks/run_benchmarks.sh [filter] (builds the release preset first). Output:
 # build/release/bench_1x2.json and bench_2x1.json (every case) and the console tables.
+# Then bench_layouts times the layouts round by round inside one process (Taylor–Green 128³
+# and 256³; build/release/bench_layouts_N.json): its ratios compare the same minute.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 filter=${1:-.}
 cmake --preset release >/dev/null
-cmake --build build/release -j "$(nproc)" --target bench_step
+cmake --build build/release -j "$(nproc)" --target bench_step bench_layouts
 exe=build/release/benchmarks/bench_step
 root=()
 [ "$(id -u)" -eq 0 ] && root=(--allow-run-as-root)
@@ -42,4 +44,10 @@ for f in files:
 with open(target, "w") as h:
     json.dump(merged or {"benchmarks": []}, h, indent=1)
 PY
+done
+for size in "128 12 4" "256 8 2"; do
+  read -r n rounds steps <<< "$size"
+  echo "== bench_layouts $n^3: $rounds rounds of $steps steps per layout"
+  mpirun -np 2 --oversubscribe --bind-to none "${root[@]}" -x OMP_NUM_THREADS=2 build/release/benchmarks/bench_layouts \
+    "$n" "$rounds" "$steps" --json "build/release/bench_layouts_$n.json"
 done
