@@ -2,9 +2,7 @@
 // Taylor–Green step as 2 ranks × 1 thread (transposed order) and as 1 rank × 2 threads
 // (natural and transposed order), and, at 1 rank × 2 threads in natural order (the fastest
 // plain layout here), FFTW-MPI's plain 9 transforms and the pruned 9 the step runs (the step's
-// cost without any of its pointwise passes: a bound for step / plain). The 2 × 1 and natural
-// 1 × 2 steps also run a second time with u × ω in a pass of its own (as a penalized run
-// computes it) instead of in the vorticity planes, in alternating order round by round. Separate runs of each layout, even alternating ones, differ by
+// cost without any of its pointwise passes: a bound for step / plain). Separate runs of each layout, even alternating ones, differ by
 // up to 25 % on this VM as its speed drifts within minutes; here every round times each layout
 // right after the others, so each round's ratios compare the same minute.
 //
@@ -41,9 +39,8 @@ constexpr double kTau = 6.283185307179586;
 
 /// A Taylor–Green solver on g, warmed up (first touch, the Euler step, one AB2 step).
 struct Case {
-  Case(const grid::Grid& grid, bool product_in_planes)
+  explicit Case(const grid::Grid& grid)
       : g(grid), t(g, fft::Planner::measure, "", ops::dealias_box(g), true), ns(g, t, {1.0 / 1600.0, true}) {
-    ns.set_product_in_planes(product_in_planes);
     auto u = fft::make_vector_field(g);
     solver::taylor_green_3d(g, u);
     ns.set_velocity(std::move(u));
@@ -116,19 +113,18 @@ int main(int argc, char** argv) {
   const bool pinning = CPU_COUNT(&allowed) >= ranks;  // unbound: every rank sees every core
   omp_set_num_threads(1);
   grid::Grid g2(box, MPI_COMM_WORLD, grid::SpectralOrder::transposed);
-  Case two_ranks(g2, true), two_ranks_own_pass(g2, false);
+  Case two_ranks(g2);
   // The one-rank layouts live on rank 0 alone.
   std::unique_ptr<grid::Grid> g_nat, g_tr;
-  std::unique_ptr<Case> natural, natural_own_pass, transposed;
+  std::unique_ptr<Case> natural, transposed;
   std::unique_ptr<fft::Transform> plain;
   std::vector<fft::Field> arrays;
   if (me == 0) {
     omp_set_num_threads(2);
     g_nat = std::make_unique<grid::Grid>(box, MPI_COMM_SELF, grid::SpectralOrder::natural);
     g_tr = std::make_unique<grid::Grid>(box, MPI_COMM_SELF, grid::SpectralOrder::transposed);
-    natural = std::make_unique<Case>(*g_nat, true);
-    natural_own_pass = std::make_unique<Case>(*g_nat, false);
-    transposed = std::make_unique<Case>(*g_tr, true);
+    natural = std::make_unique<Case>(*g_nat);
+    transposed = std::make_unique<Case>(*g_tr);
     plain = std::make_unique<fft::Transform>(*g_nat, fft::Planner::measure);
     for (int a = 0; a < 9; ++a) {
       arrays.emplace_back(*g_nat);
@@ -137,37 +133,29 @@ int main(int argc, char** argv) {
   }
   MPI_Barrier(MPI_COMM_WORLD);
 
-  std::vector<double> t2x1, tnat, ttr, tplain, tpruned, t2x1_own, tnat_own;
+  std::vector<double> t2x1, tnat, ttr, tplain, tpruned;
   if (me == 0)
     std::printf("Taylor-Green %d^3, %d steps per layout and round, the 2 ranks %s; ms per step\n"
-                "(own pass: u x w in a pass of its own; the ratios are in planes / own pass)\n"
-                "round   2x1 T   1x2 N   1x2 T  plain 9  pruned 9  1x2 N/2x1  1x2 T/2x1  best/plain  pruned/plain"
-                "  | own pass: 2x1 T   1x2 N  ratio 2x1  ratio 1x2 N\n",
+                "round   2x1 T   1x2 N   1x2 T  plain 9  pruned 9  1x2 N/2x1  1x2 T/2x1  best/plain  pruned/plain\n",
                 n, k, pinning ? "pinned to a core each" : "as launched");
   for (int r = 0; r < rounds; ++r) {
-    const bool planes_first = r % 2 == 0;
     omp_set_num_threads(1);
     if (pinning) pin(allowed, me);
-    double s[2];
-    for (int q = 0; q < 2; ++q) {
-      const bool in_planes = (q == 0) == planes_first;
-      MPI_Barrier(MPI_COMM_WORLD);
-      s[in_planes ? 0 : 1] = (in_planes ? two_ranks : two_ranks_own_pass).steps(k);
-    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    double s = two_ranks.steps(k);
     if (pinning) pin(allowed, -1);
-    MPI_Allreduce(MPI_IN_PLACE, s, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    t2x1.push_back(s[0]);
-    t2x1_own.push_back(s[1]);
+    MPI_Allreduce(MPI_IN_PLACE, &s, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    t2x1.push_back(s);
     if (me == 0) {
       omp_set_num_threads(2);
-      double nat[2];
-      for (int q = 0; q < 2; ++q) {
-        const bool in_planes = (q == 0) == planes_first;
-        nat[in_planes ? 0 : 1] = (in_planes ? natural : natural_own_pass)->steps(k);
+      // The two one-rank layouts in alternating order, round by round.
+      if (r % 2 == 0) {
+        tnat.push_back(natural->steps(k));
+        ttr.push_back(transposed->steps(k));
+      } else {
+        ttr.push_back(transposed->steps(k));
+        tnat.push_back(natural->steps(k));
       }
-      tnat.push_back(nat[0]);
-      tnat_own.push_back(nat[1]);
-      ttr.push_back(transposed->steps(k));
       const double t0 = MPI_Wtime();
       for (int rep = 0; rep < k; ++rep) {
         for (int a = 0; a < 6; ++a) plain->backward(arrays[static_cast<std::size_t>(a)]);
@@ -181,30 +169,26 @@ int main(int argc, char** argv) {
       }
       tpruned.push_back((MPI_Wtime() - t1) / k);
       const double best = std::min({t2x1.back(), tnat.back(), ttr.back()});
-      std::printf("%5d %7.1f %7.1f %7.1f %8.1f %9.1f %10.3f %10.3f %11.3f %13.3f  | %15.1f %7.1f %10.3f %12.3f\n",
-                  r + 1, 1e3 * t2x1.back(), 1e3 * tnat.back(), 1e3 * ttr.back(), 1e3 * tplain.back(),
-                  1e3 * tpruned.back(), tnat.back() / t2x1.back(), ttr.back() / t2x1.back(), best / tplain.back(),
-                  tpruned.back() / tplain.back(), 1e3 * t2x1_own.back(), 1e3 * tnat_own.back(),
-                  t2x1.back() / t2x1_own.back(), tnat.back() / tnat_own.back());
+      std::printf("%5d %7.1f %7.1f %7.1f %8.1f %9.1f %10.3f %10.3f %11.3f %13.3f\n", r + 1, 1e3 * t2x1.back(),
+                  1e3 * tnat.back(), 1e3 * ttr.back(), 1e3 * tplain.back(), 1e3 * tpruned.back(),
+                  tnat.back() / t2x1.back(), ttr.back() / t2x1.back(), best / tplain.back(),
+                  tpruned.back() / tplain.back());
       std::fflush(stdout);
     }
     sleeping_barrier(MPI_COMM_WORLD);
   }
   if (me == 0) {
-    std::vector<double> rn, rt, rb, rp, r2o, rno;
+    std::vector<double> rn, rt, rb, rp;
     for (int r = 0; r < rounds; ++r) {
       const std::size_t i = static_cast<std::size_t>(r);
       rn.push_back(tnat[i] / t2x1[i]);
       rt.push_back(ttr[i] / t2x1[i]);
       rb.push_back(std::min({t2x1[i], tnat[i], ttr[i]}) / tplain[i]);
       rp.push_back(tpruned[i] / tplain[i]);
-      r2o.push_back(t2x1[i] / t2x1_own[i]);
-      rno.push_back(tnat[i] / tnat_own[i]);
     }
-    std::printf("median %6.1f %7.1f %7.1f %8.1f %9.1f %10.3f %10.3f %11.3f %13.3f  | %15.1f %7.1f %10.3f %12.3f\n",
-                1e3 * median(t2x1), 1e3 * median(tnat), 1e3 * median(ttr), 1e3 * median(tplain),
-                1e3 * median(tpruned), median(rn), median(rt), median(rb), median(rp), 1e3 * median(t2x1_own),
-                1e3 * median(tnat_own), median(r2o), median(rno));
+    std::printf("median %6.1f %7.1f %7.1f %8.1f %9.1f %10.3f %10.3f %11.3f %13.3f\n", 1e3 * median(t2x1),
+                1e3 * median(tnat), 1e3 * median(ttr), 1e3 * median(tplain), 1e3 * median(tpruned), median(rn),
+                median(rt), median(rb), median(rp));
     if (!json.empty()) {
       FILE* f = std::fopen(json.c_str(), "w");
       if (!f) {
@@ -224,11 +208,7 @@ int main(int argc, char** argv) {
         list("ratio_1x2_natural_to_2x1", rn, 1.0, false);
         list("ratio_1x2_transposed_to_2x1", rt, 1.0, false);
         list("ratio_best_step_to_plain", rb, 1.0, false);
-        list("ratio_pruned_to_plain", rp, 1.0, false);
-        list("ms_2x1_transposed_own_pass", t2x1_own, 1e3, false);
-        list("ms_1x2_natural_own_pass", tnat_own, 1e3, false);
-        list("ratio_2x1_in_planes_to_own_pass", r2o, 1.0, false);
-        list("ratio_1x2_natural_in_planes_to_own_pass", rno, 1.0, true);
+        list("ratio_pruned_to_plain", rp, 1.0, true);
         std::fprintf(f, "}\n");
         std::fclose(f);
       }

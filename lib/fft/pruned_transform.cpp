@@ -100,8 +100,13 @@ PrunedTransform::PrunedTransform(const grid::Grid& g, const SpectralBox& box, un
   if (!natural_) {
     for (int a = 0; a < g.s0_count(); ++a)
       if (keeps_y_[g.s0_begin() + a]) local_kept_rows_.push_back(a);
-    const NodeExchange::Layout backward = backward_layout(1);
-    NodeExchange::Layout forward;
+    // Backward: rank p sends its kept rows x r's z planes to r; receives s's kept rows x its planes.
+    const int me = g.rank();
+    NodeExchange::Layout backward, forward;
+    for (int r = 0; r < ranks; ++r) {
+      backward.send.push_back(static_cast<std::size_t>(kept_per_rank_[me]) * z_count_[r] * width_);
+      backward.recv.push_back(static_cast<std::size_t>(kept_per_rank_[r]) * z_count_[me] * width_);
+    }
     forward.send = backward.recv, forward.recv = backward.send;
     exchange_ = std::make_unique<NodeExchange>(g.comm(), std::vector<NodeExchange::Layout>{backward, forward},
                                                NodeExchange::mode_from_environment());
@@ -143,18 +148,6 @@ PrunedTransform::PrunedTransform(const grid::Grid& g, const SpectralBox& box, un
 }
 
 PrunedTransform::~PrunedTransform() = default;
-
-NodeExchange::Layout PrunedTransform::backward_layout(int n) const {
-  // Rank p sends its kept rows x r's z planes to r and receives s's kept rows x its planes,
-  // n times over.
-  const int me = g_.rank(), W = width_;
-  NodeExchange::Layout backward;
-  for (int r = 0; r < g_.ranks(); ++r) {
-    backward.send.push_back(static_cast<std::size_t>(n) * kept_per_rank_[me] * z_count_[r] * W);
-    backward.recv.push_back(static_cast<std::size_t>(n) * kept_per_rank_[r] * z_count_[me] * W);
-  }
-  return backward;
-}
 
 void PrunedTransform::zero_outside_kept_rows(Complex* plane) const {
   // One plane [y][kx] of the physical slab's complex view: what the kept lines do not cover.
@@ -255,84 +248,57 @@ void PrunedTransform::forward(Field& f) const {
 }
 
 void PrunedTransform::backward(Field& f, const PlaneVisitor* visit) const {
-  Field* fields[1] = {&f};
-  if (!visit) {
-    backward_fields(fields, 1, exchange_.get(), nullptr);
-    return;
-  }
-  const PlanesVisitor one = [visit](int z, double* const* planes) { (*visit)(z, planes[0]); };
-  backward_fields(fields, 1, exchange_.get(), &one);
-}
-
-void PrunedTransform::backward(VectorField& v, const PlanesVisitor& visit) const {
-  if (!natural_ && !exchange3_)
-    exchange3_ = std::make_unique<NodeExchange>(g_.comm(), std::vector<NodeExchange::Layout>{backward_layout(3)},
-                                                NodeExchange::mode_from_environment());
-  Field* fields[3] = {&v[0], &v[1], &v[2]};
-  backward_fields(fields, 3, exchange3_.get(), &visit);
-}
-
-void PrunedTransform::backward_fields(Field* const* f, int n, NodeExchange* ex, const PlanesVisitor* visit) const {
   const int ny = g_.n(grid::Y), nz = g_.n(grid::Z), nk = g_.nkx(), nzl = g_.z_count();
+  Complex* c = f.spectral();
   const std::size_t plane = static_cast<std::size_t>(ny) * nk;
   const int nb = static_cast<int>(blocks_.size());
-  const int ranks = natural_ ? 0 : g_.ranks(), W = width_, me = g_.rank();
   if (natural_) {
+    zero_pruned_z(f);
     const int nkept = static_cast<int>(kept_y_.size());
-    for (int c = 0; c < n; ++c) zero_pruned_z(*f[c]);
 #pragma omp parallel for collapse(2) schedule(static)
-    for (int q = 0; q < n * nkept; ++q)
-      for (int b = 0; b < nb; ++b)
-        z_backward_[b]->c2c(f[q / nkept]->spectral() + static_cast<std::size_t>(kept_y_[q % nkept]) * nk +
-                            blocks_[b].begin);
+    for (int j = 0; j < nkept; ++j)
+      for (int b = 0; b < nb; ++b) z_backward_[b]->c2c(c + static_cast<std::size_t>(kept_y_[j]) * nk + blocks_[b].begin);
   } else {
-    // Each kept row is trimmed, transformed along z and packed in one visit: for rank r, field
-    // by field, my kept rows x r's z planes.
+    // Each kept row is trimmed, transformed along z and packed in one visit: for rank r my
+    // kept rows x r's z planes.
+    const int ranks = g_.ranks(), W = width_;
     const int nrows = static_cast<int>(local_kept_rows_.size());
     std::vector<Complex*> out(ranks);
-    for (int r = 0; r < ranks; ++r) out[r] = ex->outgoing(kBackward, r);
+    for (int r = 0; r < ranks; ++r) out[r] = exchange_->outgoing(kBackward, r);
 #pragma omp parallel for schedule(static)
-    for (int q = 0; q < n * nrows; ++q) {
-      const int c = q / nrows, j = q % nrows;
-      Complex* row = f[c]->spectral() + static_cast<std::size_t>(local_kept_rows_[j]) * nz * nk;
+    for (int j = 0; j < nrows; ++j) {
+      Complex* row = c + static_cast<std::size_t>(local_kept_rows_[j]) * nz * nk;
       for (int z : pruned_z_) std::fill(row + static_cast<std::size_t>(z) * nk, row + static_cast<std::size_t>(z) * nk + W, Complex{});
       for (int b = 0; b < nb; ++b) z_backward_[b]->c2c(row + blocks_[b].begin);
       for (int r = 0; r < ranks; ++r) {
         const int zb = z_begin_[r], zc = z_count_[r];
-        Complex* to = out[r] + static_cast<std::size_t>(c) * kept_per_rank_[me] * zc * W;
         for (int z = 0; z < zc; ++z) {
           const Complex* from = row + static_cast<std::size_t>(zb + z) * nk;
-          std::copy(from, from + W, to + (static_cast<std::size_t>(j) * zc + z) * W);
+          std::copy(from, from + W, out[r] + (static_cast<std::size_t>(j) * zc + z) * W);
         }
       }
     }
-    ex->exchange(kBackward);
+    exchange_->exchange(kBackward);
   }
   // Each physical plane is filled (the kept rows from the transpose, zeros elsewhere) and
-  // transformed along y (kept kx columns only) and x (every line) while it is in cache; with
-  // several fields, their planes of the same z one after the other.
+  // transformed along y (kept kx columns only) and x (every line) while it is in cache.
+  const int ranks = natural_ ? 0 : g_.ranks(), W = width_;
   std::vector<const Complex*> in(ranks);
-  for (int s = 0; s < ranks; ++s) in[s] = ex->incoming(kBackward, s);
+  for (int s = 0; s < ranks; ++s) in[s] = exchange_->incoming(kBackward, s);
 #pragma omp parallel for schedule(static)
   for (int z = 0; z < nzl; ++z) {
-    double* planes[3] = {nullptr, nullptr, nullptr};
-    for (int c = 0; c < n; ++c) {
-      Complex* p = f[c]->spectral() + z * plane;
-      zero_outside_kept_rows(p);
-      for (int s = 0; s < ranks; ++s) {
-        const Complex* block = in[s] + static_cast<std::size_t>(c) * kept_per_rank_[s] * nzl * W;
-        for (int j = 0; j < kept_per_rank_[s]; ++j) {
-          const Complex* from = block + (static_cast<std::size_t>(j) * nzl + z) * W;
-          std::copy(from, from + W, p + static_cast<std::size_t>(kept_y_[kept_before_rank_[s] + j]) * nk);
-        }
+    Complex* p = c + z * plane;
+    zero_outside_kept_rows(p);
+    for (int s = 0; s < ranks; ++s)
+      for (int j = 0; j < kept_per_rank_[s]; ++j) {
+        const Complex* from = in[s] + (static_cast<std::size_t>(j) * nzl + z) * W;
+        std::copy(from, from + W, p + static_cast<std::size_t>(kept_y_[kept_before_rank_[s] + j]) * nk);
       }
-      for (int b = 0; b < nb; ++b) y_backward_[b]->c2c(p + blocks_[b].begin);
-      x_backward_->c2r(p);
-      planes[c] = reinterpret_cast<double*>(p);
-    }
-    if (visit) (*visit)(z, planes);
+    for (int b = 0; b < nb; ++b) y_backward_[b]->c2c(p + blocks_[b].begin);
+    x_backward_->c2r(p);
+    if (visit) (*visit)(z, reinterpret_cast<const double*>(p));
   }
-  if (!natural_) ex->release();
+  if (!natural_) exchange_->release();
 }
 
 }  // namespace wingbeat::fft

@@ -50,9 +50,6 @@ struct SpectralBox {
 /// from the thread that made it (several planes at once): a pass that needs a few points of
 /// every plane reads them while the plane is in cache.
 using PlaneVisitor = std::function<void(int z_local, const double* plane)>;
-/// The same for several fields transformed together: planes[c] is field c's local z plane,
-/// all of them finished; the visitor may rewrite them (the solver writes u × ω over ω there).
-using PlanesVisitor = std::function<void(int z_local, double* const* planes)>;
 
 class PrunedTransform {
  public:
@@ -68,11 +65,6 @@ class PrunedTransform {
   void forward(Field& f) const;
   /// Spectral -> physical; destroys the spectral data. visit (if any) sees every plane.
   void backward(Field& f, const PlaneVisitor* visit = nullptr) const;
-  /// The three fields of v at once, each line by the same plans as backward(Field&): one
-  /// transpose carries all three, and each z plane of the three is made side by side and shown
-  /// to visit while it is in cache. The first call builds an exchange buffer three fields deep
-  /// (collective: every rank calls it together).
-  void backward(VectorField& v, const PlanesVisitor& visit) const;
 
   const SpectralBox& box() const { return box_; }
   bool prunes() const { return prune_; }
@@ -85,11 +77,6 @@ class PrunedTransform {
   struct Block {
     int begin, count;  // kx columns [begin, begin + count)
   };
-  /// The backward transform of n fields, one exchange for all (`ex`, its backward layout 0
-  /// carrying n fields' blocks, field-major within each rank's block).
-  void backward_fields(Field* const* f, int n, NodeExchange* ex, const PlanesVisitor* visit) const;
-  /// What the backward transpose sends to and receives from each rank, for n fields.
-  NodeExchange::Layout backward_layout(int n) const;
   void zero_outside_kept_rows(Complex* plane) const;  // physical plane: what the kept lines miss
   void zero_pruned_rows(Field& f) const;              // transposed: spectral rows of pruned y
   void zero_pruned_z(Field& f) const;                 // natural: |m_z| > mz_max on kept lines
@@ -111,7 +98,6 @@ class PrunedTransform {
   // kForward is its mirror image.
   static constexpr int kBackward = 0, kForward = 1;
   std::unique_ptr<NodeExchange> exchange_;
-  mutable std::unique_ptr<NodeExchange> exchange3_;  // three fields' backward blocks, built on first use
   std::unique_ptr<LinePlan> x_forward_, x_backward_;
   std::vector<std::unique_ptr<LinePlan>> y_forward_, y_backward_, z_forward_, z_backward_;  // per block
 };

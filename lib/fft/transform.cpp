@@ -199,18 +199,4 @@ void Transform::backward(VectorField& v) const {
   for (auto& f : v) backward(f);
 }
 
-void Transform::backward_truncated_together(VectorField& v, const PlanesVisitor& visit) const {
-  if (pruned_) {
-    pruned_->backward(v, visit);
-    return;
-  }
-  for (auto& f : v) backward(f);
-  const std::size_t plane = static_cast<std::size_t>(grid_.n(grid::Y)) * grid_.padded_nx();
-#pragma omp parallel for schedule(static)
-  for (int z = 0; z < grid_.z_count(); ++z) {
-    double* planes[3] = {v[0].real() + z * plane, v[1].real() + z * plane, v[2].real() + z * plane};
-    visit(z, planes);
-  }
-}
-
 }  // namespace wingbeat::fft

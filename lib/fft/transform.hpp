@@ -57,11 +57,6 @@ class Transform {
   /// As above, and visit(c, z_local, plane) sees every plane of component c as it is made
   /// (pruned), or right after (full transforms); in parallel, distinct planes.
   void backward_truncated(VectorField& v, const std::function<void(int c, int z_local, const double* plane)>& visit) const;
-  /// The three together: visit(z_local, planes) sees each local z plane of all three fields
-  /// at once, as they are made (pruned: one transpose carries the three, at the price of an
-  /// exchange buffer three fields deep, built on the first call) or right after; it may
-  /// rewrite them. In parallel, distinct planes.
-  void backward_truncated_together(VectorField& v, const PlanesVisitor& visit) const;
 
   /// The truncation the *_truncated transforms apply, if any (none on natural order with
   /// several ranks, where they fall back to the full transforms).

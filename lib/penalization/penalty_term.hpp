@@ -46,7 +46,6 @@ class Penalization : public solver::Term {
                int colours = kColours);
 
   std::string name() const override;
-  bool reads_vorticity_field() const override { return true; }  // Σ(2χ−χ²)ω² in the solid
   void observe_vorticity(const fft::VectorField& u, const fft::VectorField& omega, double t) override;
   void add_physical(solver::PhysicalRhs& rhs) override;
   double dt_limit() const override { return cfl_eta_ * c_eta_; }

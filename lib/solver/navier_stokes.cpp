@@ -123,75 +123,37 @@ void NavierStokes::set_rhs_history(int c, const fft::Field& in) {
   });
 }
 
-NavierStokes::PlaneSeconds NavierStokes::backward_vorticity(bool product, double scale, double& umax2) {
+double NavierStokes::backward_vorticity() {
   std::vector<std::size_t> observers;
   for (std::size_t k = 0; k < terms_.size(); ++k)
     if (terms_[k]->observes_vorticity_planes()) observers.push_back(k);
-  umax2 = 0.0;
-  if (observers.empty() && !product) {
+  if (observers.empty()) {
     fft_.backward_truncated(rhs_);
-    return {};
+    return 0.0;
   }
-  // Per thread: each observer's time, the product's time and the thread's max|u|², a cache
-  // line apart from the next thread's. Threads run side by side: the times summed over
-  // threads are divided by their number.
-  const std::size_t n_obs = observers.size(), stride = std::max<std::size_t>(n_obs + 2, 8);
+  // The observers' time inside the transform, per thread, counted as theirs (threads run
+  // side by side: the sum over threads is divided by their number).
+  const std::size_t n_obs = observers.size(), stride = std::max<std::size_t>(n_obs, 8);  // a cache line each
   const int threads = omp_get_max_threads();
   std::vector<double> busy(static_cast<std::size_t>(threads) * stride, 0.0);
-  if (!product) {
-    fft_.backward_truncated(rhs_, [&](int c, int z, const double* plane) {
-      double* mine = busy.data() + static_cast<std::size_t>(omp_get_thread_num()) * stride;
-      for (std::size_t j = 0; j < n_obs; ++j) {
-        const double t0 = omp_get_wtime();
-        terms_[observers[j]]->observe_vorticity_plane(c, z, plane);
-        mine[j] += omp_get_wtime() - t0;
-      }
-    });
-  } else {
-    // The three planes of ω at z are in cache here: N = scale (u × ω) over them saves reading
-    // ω back and writing it twice (the same products as the separate pass, bit for bit).
-    const int nx = g_.n(grid::X), ny = g_.n(grid::Y);
-    const std::size_t row = static_cast<std::size_t>(g_.padded_nx()), plane = row * ny;
-    fft_.backward_truncated_together(rhs_, [&](int z, double* const* w) {
-      double* mine = busy.data() + static_cast<std::size_t>(omp_get_thread_num()) * stride;
-      for (std::size_t j = 0; j < n_obs; ++j) {
-        const double t0 = omp_get_wtime();
-        for (int c = 0; c < 3; ++c) terms_[observers[j]]->observe_vorticity_plane(c, z, w[c]);
-        mine[j] += omp_get_wtime() - t0;
-      }
-      const double t0 = omp_get_wtime();
-      const std::size_t at = static_cast<std::size_t>(z) * plane;
-      const double *ux = u_[0].real() + at, *uy = u_[1].real() + at, *uz = u_[2].real() + at;
-      double *n_x = w[0], *n_y = w[1], *n_z = w[2];
-      double m = mine[n_obs + 1];
-      for (int y = 0; y < ny; ++y) {
-        const std::size_t begin = static_cast<std::size_t>(y) * row, end = begin + nx;
-        // Distinct points, no aliasing: vectorized (the per-point arithmetic is unchanged).
-#pragma omp simd reduction(max : m)
-        for (std::size_t p = begin; p < end; ++p) {
-          const double wx = n_x[p], wy = n_y[p], wz = n_z[p];
-          n_x[p] = scale * (uy[p] * wz - uz[p] * wy);
-          n_y[p] = scale * (uz[p] * wx - ux[p] * wz);
-          n_z[p] = scale * (ux[p] * wy - uy[p] * wx);
-          m = std::max(m, ux[p] * ux[p] + uy[p] * uy[p] + uz[p] * uz[p]);
-        }
-      }
-      mine[n_obs + 1] = m;
-      mine[n_obs] += omp_get_wtime() - t0;
-    });
-  }
-  term_seconds_.resize(terms_.size(), 0.0);
-  PlaneSeconds spent;
-  for (int th = 0; th < threads; ++th) {
-    const double* of = busy.data() + static_cast<std::size_t>(th) * stride;
+  fft_.backward_truncated(rhs_, [&](int c, int z, const double* plane) {
+    double* mine = busy.data() + static_cast<std::size_t>(omp_get_thread_num()) * stride;
     for (std::size_t j = 0; j < n_obs; ++j) {
-      term_seconds_[observers[j]] += of[j] / threads;
-      spent.observers += of[j] / threads;
+      const double t0 = omp_get_wtime();
+      terms_[observers[j]]->observe_vorticity_plane(c, z, plane);
+      mine[j] += omp_get_wtime() - t0;
     }
-    spent.product += of[n_obs] / threads;
-    umax2 = std::max(umax2, of[n_obs + 1]);
+  });
+  term_seconds_.resize(terms_.size(), 0.0);
+  double total = 0.0;
+  for (std::size_t j = 0; j < n_obs; ++j) {
+    double spent = 0.0;
+    for (int th = 0; th < threads; ++th) spent += busy[static_cast<std::size_t>(th) * stride + j];
+    spent /= threads;
+    term_seconds_[observers[j]] += spent;
+    total += spent;
   }
-  return spent;
+  return total;
 }
 
 void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic) {
@@ -221,35 +183,30 @@ void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic)
   double t1 = MPI_Wtime();
   timings.nonlinear += t1 - t0;
   fft_.backward_truncated(u_);  // û and ω̂ are dealiased: only the kept box is transformed
-  // N = (u × ω)/N_points is written over ω, with max|u|² for the CFL rule: plane by plane as
-  // the transform makes ω where no term reads the whole ω field, else in a pass of its own.
-  const double scale = 1.0 / static_cast<double>(g_.points());
-  const bool product_in_planes = fuse_product_ && std::none_of(terms_.begin(), terms_.end(), [](const auto& term) {
-                                   return term->reads_vorticity_field();
-                                 });
-  double umax2 = 0.0;
-  const PlaneSeconds in_planes = backward_vorticity(product_in_planes, scale, umax2);
+  const double seconds_in_planes = backward_vorticity();
   t0 = MPI_Wtime();
-  timings.fft += t0 - t1 - in_planes.observers - in_planes.product;
-  timings.terms += in_planes.observers;
-  timings.nonlinear += in_planes.product;
+  timings.fft += t0 - t1 - seconds_in_planes;
+  timings.terms += seconds_in_planes;
   for_each_term([&](Term& term) { term.observe_vorticity(u_, rhs_, t); });
   t1 = MPI_Wtime();
   timings.terms += t1 - t0;
 
-  if (!product_in_planes) {
+  // One physical pass: N = (u × ω)/N_points written over ω, and max|u|² for the CFL rule.
+  const double scale = 1.0 / static_cast<double>(g_.points());
+  {
     const double *ux = u_[0].real(), *uy = u_[1].real(), *uz = u_[2].real();
     double *nx = rhs_[0].real(), *ny = rhs_[1].real(), *nz = rhs_[2].real();
-    umax2 = ops::reduce_points<ops::Reduce::max>(g_, [&](std::size_t p) {
+    const double umax2 = ops::reduce_points<ops::Reduce::max>(g_, [&](std::size_t p) {
       const double wx = nx[p], wy = ny[p], wz = nz[p];
       nx[p] = scale * (uy[p] * wz - uz[p] * wy);
       ny[p] = scale * (uz[p] * wx - ux[p] * wz);
       nz[p] = scale * (ux[p] * wy - uy[p] * wx);
       return ux[p] * ux[p] + uy[p] * uy[p] + uz[p] * uz[p];
     });
+    double global = umax2;
+    MPI_Allreduce(MPI_IN_PLACE, &global, 1, MPI_DOUBLE, MPI_MAX, g_.comm());
+    umax_ = std::sqrt(global);
   }
-  MPI_Allreduce(MPI_IN_PLACE, &umax2, 1, MPI_DOUBLE, MPI_MAX, g_.comm());
-  umax_ = std::sqrt(umax2);
   t0 = MPI_Wtime();
   timings.nonlinear += t0 - t1;
   PhysicalRhs physical{u_, rhs_, scale, t, diagnostic};

@@ -154,10 +154,6 @@ class NavierStokes {
   /// Bytes of the history stored on the box rows (the solver's fields are fft::Field
   /// allocations and counted by fft::field_bytes_allocated(); this is not).
   std::size_t history_bytes() const { return 3 * history_[0].size() * sizeof(fft::Complex); }
-  /// On (the default): where no term reads the whole ω field, u × ω is written over each
-  /// plane of ω as its backward transform makes it. Off: in a pass of its own, as a term
-  /// that reads ω needs (tests and benchmarks compare the two; the results are bit-identical).
-  void set_product_in_planes(bool on) { fuse_product_ = on; }
   const time::Ab2Clock& clock() const { return clock_; }
   double time() const { return clock_.time(); }
   long step_count() const { return clock_.step(); }
@@ -185,20 +181,13 @@ class NavierStokes {
   double umax_ = 0.0;
   bool rhs_fresh_ = false;       // rhs_, u_, umax_ are those of û at the current time
   bool lent_ = false;            // u_[0] is a WorkLoan's field (it does not hold u_x)
-  bool fuse_product_ = true;     // u × ω in the vorticity planes where no term reads ω
   StepTimings fresh_timings_;    // what prepare_rhs() spent, reported by the step using it
   std::vector<std::unique_ptr<Term>> terms_;
   std::vector<double> term_seconds_;
 
-  /// What backward_vorticity spent inside the transforms (per thread, averaged over threads).
-  struct PlaneSeconds {
-    double observers = 0.0;  // in the terms' observe_vorticity_plane (counted in term_seconds_)
-    double product = 0.0;    // in N = scale (u × ω)
-  };
   /// ω̂ -> ω in rhs_, each plane shown to the terms that observe vorticity planes as it is
-  /// made. With `product` (no term reads the whole ω field), each plane of ω is then at once
-  /// overwritten with N = scale (u × ω), u_ being physical already, and umax2 = max|u|².
-  PlaneSeconds backward_vorticity(bool product, double scale, double& umax2);
+  /// made; returns the seconds they spent (counted in term_seconds_).
+  double backward_vorticity();
   /// Calls f on every term, adding the time each takes to term_seconds_.
   template <class F>
   void for_each_term(F&& f) {

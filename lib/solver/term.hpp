@@ -37,12 +37,7 @@ class Term {
   /// makes it, before observe_vorticity: a term that needs a few points of every plane reads
   /// them while the plane is in cache. Called from several threads at once (distinct planes).
   virtual void observe_vorticity_plane(int /*c*/, int /*z_local*/, const double* /*plane*/) {}
-  /// Whether observe_vorticity reads the `omega` field it is given. Where no term does, the
-  /// solver writes u × ω over each vorticity plane as soon as it is made (a pass over the
-  /// fields saved), and `omega` already holds u × ω when observe_vorticity is called.
-  virtual bool reads_vorticity_field() const { return false; }
-  /// Before u × ω overwrites the vorticity: a term that needs ω copies what it needs here
-  /// (and says so through reads_vorticity_field).
+  /// Before u × ω overwrites the vorticity: a term that needs ω copies what it needs here.
   virtual void observe_vorticity(const fft::VectorField& /*u*/, const fft::VectorField& /*omega*/,
                                  double /*t*/) {}
   /// Adds the term in physical space (after u × ω, before the forward transform).

@@ -181,50 +181,6 @@ TEST_P(PrunedTransformTest, PrunedAndUnprunedAreBitIdenticalInsideTheBox) {
   EXPECT_EQ(all_ranks_sum(differ), 0);
 }
 
-TEST_P(PrunedTransformTest, ThreeFieldsTogetherEqualEachAloneAndShowEveryPlaneOnce) {
-  // backward_truncated_together: one transpose for three fields, their planes side by side.
-  // Pruned, unpruned, and (natural order on several ranks) the full transforms' fallback.
-  grid::Grid g(kBox, MPI_COMM_WORLD, GetParam());
-  const auto box = ops::dealias_box(g);
-  for (const bool prune : {true, false}) {
-    const fft::Transform t(g, fft::Planner::estimate, "", box, prune);
-    auto alone = fft::make_vector_field(g), together = fft::make_vector_field(g);
-    for (int c = 0; c < 3; ++c) {
-      fill_noise(g, alone[c]);
-      for (int z = 0; z < g.z_count(); ++z)  // three distinct fields
-        for (int y = 0; y < g.n(grid::Y); ++y) alone[c].real()[g.physical_index(z, y, (y + c) % g.n(grid::X))] += 1.0 + c;
-      t.forward_truncated(alone[c]);
-      together[c].copy_from(alone[c]);
-    }
-    t.backward_truncated(alone);
-    std::vector<int> seen(static_cast<std::size_t>(g.z_count()), 0);
-    int wrong_plane = 0;
-    const std::size_t plane = static_cast<std::size_t>(g.n(grid::Y)) * g.padded_nx();
-    t.backward_truncated_together(together, [&](int z, double* const* planes) {
-#pragma omp atomic
-      ++seen[static_cast<std::size_t>(z)];
-      for (int c = 0; c < 3; ++c)
-        if (planes[c] != together[c].real() + z * plane) {
-#pragma omp atomic
-          ++wrong_plane;
-        }
-    });
-    int differ = 0, unseen = 0;
-    for (int z = 0; z < g.z_count(); ++z) {
-      unseen += seen[static_cast<std::size_t>(z)] != 1;
-      for (int c = 0; c < 3; ++c)
-        for (int y = 0; y < g.n(grid::Y); ++y)
-          for (int x = 0; x < g.n(grid::X); ++x) {
-            const std::size_t p = g.physical_index(z, y, x);
-            differ += !same_bits(alone[c].real()[p], together[c].real()[p]);
-          }
-    }
-    EXPECT_EQ(all_ranks_sum(differ), 0) << "prune " << prune;
-    EXPECT_EQ(all_ranks_sum(unseen), 0) << "prune " << prune;
-    EXPECT_EQ(all_ranks_sum(wrong_plane), 0) << "prune " << prune;
-  }
-}
-
 INSTANTIATE_TEST_SUITE_P(Orders, PrunedTransformTest,
                          ::testing::Values(grid::SpectralOrder::transposed, grid::SpectralOrder::natural));
 
@@ -320,32 +276,6 @@ int modes_differing(const grid::Grid& g, const fft::VectorField& a, const fft::V
   return all_ranks_sum(differ);
 }
 }  // namespace
-
-TEST(PrunedTransform, SolverProductInTheVorticityPlanesIsBitIdenticalToItsOwnPass) {
-  // u × ω written over each vorticity plane as the transform makes it (no term reads ω) against
-  // the separate pass a penalized run takes: the same û, step by step, and the same max|u|.
-  grid::Grid g({{32, 32, 32}, {tau, tau, tau}}, MPI_COMM_WORLD);
-  const auto dealias = ops::dealias_box(g);
-  for (const bool prune : {true, false}) {
-    const fft::Transform t(g, fft::Planner::estimate, "", dealias, prune);
-    solver::NavierStokes in_planes(g, t, {1.0 / 1600, true}), own_pass(g, t, {1.0 / 1600, true});
-    own_pass.set_product_in_planes(false);
-    for (auto* ns : {&in_planes, &own_pass}) {
-      auto u0 = fft::make_vector_field(g);
-      solver::taylor_green_3d(g, u0);
-      ns->set_velocity(std::move(u0));
-    }
-    int differ = 0, umax_differ = 0;
-    for (int s = 0; s < 8; ++s) {
-      const auto a = in_planes.step(time::DtRule::fixed(0.02)), b = own_pass.step(time::DtRule::fixed(0.02));
-      umax_differ += !same_bits(a.umax, b.umax);
-      differ += modes_differing(g, in_planes.velocity_hat(), own_pass.velocity_hat());
-    }
-    EXPECT_EQ(differ, 0) << "prune " << prune;
-    EXPECT_EQ(umax_differ, 0) << "prune " << prune;
-    EXPECT_GT(in_planes.step(time::DtRule::fixed(0.02)).umax, 0.5);  // the vortex is there to be multiplied
-  }
-}
 
 TEST(PrunedTransform, SolverHistoryIsStoredOnTheBoxRowsAndRestartsBitForBit) {
   grid::Grid g({{32, 32, 32}, {tau, tau, tau}}, MPI_COMM_WORLD);
