@@ -103,14 +103,20 @@ int main(int argc, char** argv) {
     if (me == 0)
       std::fprintf(stderr, "usage: mpirun -np 2 --bind-to none -x OMP_NUM_THREADS=2 bench_layouts [N >= 16] "
                            "[rounds >= 1] [steps >= 1] [--json FILE]\n");
-    MPI_Finalize();
     return 2;
   }
   const grid::Box box{{n, n, n}, {kTau, kTau, kTau}};
   cpu_set_t allowed;
   CPU_ZERO(&allowed);
   sched_getaffinity(0, sizeof allowed, &allowed);
-  const bool pinning = CPU_COUNT(&allowed) >= ranks;  // unbound: every rank sees every core
+  int cores = CPU_COUNT(&allowed);
+  MPI_Allreduce(MPI_IN_PLACE, &cores, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (cores < 2) {  // bound by the launcher: rank 0's two threads would share one core
+    if (me == 0)
+      std::fprintf(stderr, "bench_layouts: each rank may use %d core(s); launch it with mpirun --bind-to none\n", cores);
+    return 2;
+  }
+  const bool pinning = cores >= ranks;  // unbound: every rank sees every core
   omp_set_num_threads(1);
   grid::Grid g2(box, MPI_COMM_WORLD, grid::SpectralOrder::transposed);
   Case two_ranks(g2);
