@@ -144,7 +144,8 @@ int main(int argc, char** argv) {
     std::printf("Taylor-Green %d^3, %d steps per layout and round, the 2 ranks %s; ms per step\n"
                 "round   2x1 T   1x2 N   1x2 T  plain 9  pruned 9  1x2 N/2x1  1x2 T/2x1  best/plain  pruned/plain\n",
                 n, k, pinning ? "pinned to a core each" : "as launched");
-  for (int r = 0; r < rounds; ++r) {
+  // Round 0 warms up (the first pinning and the switch of thread counts; printed, not kept).
+  for (int r = 0; r <= rounds; ++r) {
     omp_set_num_threads(1);
     if (pinning) pin(allowed, me);
     MPI_Barrier(MPI_COMM_WORLD);
@@ -175,7 +176,8 @@ int main(int argc, char** argv) {
       }
       tpruned.push_back((MPI_Wtime() - t1) / k);
       const double best = std::min({t2x1.back(), tnat.back(), ttr.back()});
-      std::printf("%5d %7.1f %7.1f %7.1f %8.1f %9.1f %10.3f %10.3f %11.3f %13.3f\n", r + 1, 1e3 * t2x1.back(),
+      std::printf("%5s %7.1f %7.1f %7.1f %8.1f %9.1f %10.3f %10.3f %11.3f %13.3f\n",
+                  r == 0 ? "warm" : std::to_string(r).c_str(), 1e3 * t2x1.back(),
                   1e3 * tnat.back(), 1e3 * ttr.back(), 1e3 * tplain.back(), 1e3 * tpruned.back(),
                   tnat.back() / t2x1.back(), ttr.back() / t2x1.back(), best / tplain.back(),
                   tpruned.back() / tplain.back());
@@ -184,6 +186,7 @@ int main(int argc, char** argv) {
     sleeping_barrier(MPI_COMM_WORLD);
   }
   if (me == 0) {
+    for (auto* v : {&t2x1, &tnat, &ttr, &tplain, &tpruned}) v->erase(v->begin());
     std::vector<double> rn, rt, rb, rp;
     for (int r = 0; r < rounds; ++r) {
       const std::size_t i = static_cast<std::size_t>(r);
