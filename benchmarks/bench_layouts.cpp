@@ -2,9 +2,10 @@
 // Taylor–Green step as 2 ranks × 1 thread (transposed order) and as 1 rank × 2 threads
 // (natural and transposed order), and, at 1 rank × 2 threads in natural order (the fastest
 // plain layout here), FFTW-MPI's plain 9 transforms and the pruned 9 the step runs (the step's
-// cost without any of its pointwise passes: a bound for step / plain). Separate runs of each layout, even alternating ones, differ by
-// up to 25 % on this VM as its speed drifts within minutes; here every round times each layout
-// right after the others, so each round's ratios compare the same minute.
+// cost without any of its pointwise passes: a bound for step / plain). Separate runs of each
+// layout, even alternating ones, differ by up to 25 % on this VM as its speed drifts within
+// minutes; here every round times each layout right after the others, so each round's ratios
+// compare the same minute.
 //
 // As the launcher would place them, each rank's thread is pinned to a core of its own while the
 // two ranks step (Open MPI binds 2 ranks to cores by default), and rank 0's two threads are free
@@ -95,7 +96,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   std::string json;
   for (std::size_t i = 0; i < args.size(); ++i)
-    if (args[i] == "--json" && i + 1 < args.size()) json = args[i + 1], args.erase(args.begin() + i, args.begin() + i + 2);
+    if (args[i] == "--json" && i + 1 < args.size()) {
+      json = args[i + 1];
+      args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
+    }
   const int n = args.size() > 0 ? std::atoi(args[0].c_str()) : 128;
   const int rounds = args.size() > 1 ? std::atoi(args[1].c_str()) : 12;
   const int k = args.size() > 2 ? std::atoi(args[2].c_str()) : 4;
@@ -113,7 +117,8 @@ int main(int argc, char** argv) {
   MPI_Allreduce(MPI_IN_PLACE, &cores, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
   if (cores < 2) {  // bound by the launcher: rank 0's two threads would share one core
     if (me == 0)
-      std::fprintf(stderr, "bench_layouts: each rank may use %d core(s); launch it with mpirun --bind-to none\n", cores);
+      std::fprintf(stderr, "bench_layouts: each rank may use %d core(s); launch it with mpirun --bind-to none\n",
+                   cores);
     return 2;
   }
   const bool pinning = cores >= ranks;  // unbound: every rank sees every core
