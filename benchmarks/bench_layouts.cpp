@@ -24,11 +24,13 @@
 #include <ctime>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fft/runtime.hpp"
 #include "fft/transform.hpp"
 #include "operators/dealias.hpp"
+#include "post/ensemble.hpp"
 #include "solver/initial_conditions.hpp"
 #include "solver/navier_stokes.hpp"
 
@@ -80,11 +82,7 @@ void pin(const cpu_set_t& allowed, int which) {
   sched_setaffinity(0, sizeof mask, &mask);
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
-}
+double median(const std::vector<double>& v) { return post::box_statistics(v).median; }
 
 }  // namespace
 
@@ -203,6 +201,14 @@ int main(int argc, char** argv) {
     std::printf("median %6.1f %7.1f %7.1f %8.1f %9.1f %10.3f %10.3f %11.3f %13.3f\n", 1e3 * median(t2x1),
                 1e3 * median(tnat), 1e3 * median(ttr), 1e3 * median(tplain), 1e3 * median(tpruned), median(rn),
                 median(rt), median(rb), median(rp));
+    // The ratios' spread over the rounds (quartiles as the campaign statistics take them).
+    const std::pair<const char*, const std::vector<double>*> spread[] = {
+        {"1x2 N / 2x1", &rn}, {"1x2 T / 2x1", &rt}, {"best / plain", &rb}, {"pruned / plain", &rp}};
+    for (const auto& [name, v] : spread) {
+      const post::BoxStatistics b = post::box_statistics(*v);
+      std::printf("%-15s median %.3f, quartiles %.3f-%.3f, range %.3f-%.3f\n", name, b.median, b.q1, b.q3,
+                  *std::min_element(v->begin(), v->end()), *std::max_element(v->begin(), v->end()));
+    }
     if (!json.empty()) {
       FILE* f = std::fopen(json.c_str(), "w");
       if (!f) {
