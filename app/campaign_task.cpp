@@ -181,7 +181,7 @@ TaskStatus task_status(const Task& t) {
   }
   s.failed = fs::exists(folder / kFailed);
   if (s.failed) s.detail = read_text(folder / kFailed);
-  s.checkpoint = fs::exists(folder / "checkpoint_0.h5") || fs::exists(folder / "checkpoint_1.h5");
+  s.checkpoint = fs::exists(folder / "runtime_backup0.h5") || fs::exists(folder / "runtime_backup1.h5");
   return s;
 }
 

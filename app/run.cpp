@@ -47,6 +47,7 @@ void report_setup(const io::Parameters& p, const grid::Grid& g, const solver::Na
     say("FLUSI keys not supported yet (read, without effect):");
     for (const auto& k : p.not_supported_yet()) say("  " + k);
   }
+  for (const auto& n : p.not_read()) say(n);
   char b[256];
   std::snprintf(b, sizeof b, "grid %d x %d x %d, box %g x %g x %g, %d ranks x %d threads (threads from %s), nu = %g",
                 g.n(grid::X), g.n(grid::Y), g.n(grid::Z), g.length(grid::X), g.length(grid::Y),
@@ -87,6 +88,7 @@ int check(const RunOptions& o) {
   check_insect_layout(c, g);
   for (const auto& w : p.warnings()) say("warning: " + w);
   for (const auto& k : p.not_supported_yet()) say("not supported yet (no effect): " + k);
+  for (const auto& n : p.not_read()) say(n);
   say(p.effective_ini());
   say(o.params + ": OK");
   return 0;
@@ -102,11 +104,17 @@ int run(const RunOptions& o) {
   const io::RunFolderClaim folder(MPI_COMM_WORLD);
   if (!folder.warning().empty()) say("warning: " + folder.warning());
   std::string restart = o.restart;
+  if (!c.backup.empty()) {  // FLUSI's inicond=backup::FILE is --restart FILE
+    if (!restart.empty() && restart != c.backup)
+      throw io::InputError(p.where("InitialCondition", "inicond") + "names a backup, and --restart names " + restart +
+                           ": give one of them");
+    restart = c.backup;
+  }
   if (restart == "auto") {
     std::vector<std::string> skipped;
     restart = io::newest_checkpoint(io::RunOutputs::checkpoint_names(), MPI_COMM_WORLD, &skipped);
     for (const auto& why : skipped) say("--restart auto: " + why);
-    if (restart.empty()) throw io::InputError("--restart auto: no complete checkpoint_0.h5 or checkpoint_1.h5 here");
+    if (restart.empty()) throw io::InputError("--restart auto: no complete checkpoint (runtime_backup0.h5 or runtime_backup1.h5) here");
   }
 
   const fft::Transform fft(g, c.planner, c.wisdom_file, ops::dealias_box(g, c.fluid.dealias), c.prune);
@@ -147,7 +155,7 @@ int run(const RunOptions& o) {
     out.schedule() = resumed.schedule;
     out.continue_after_checkpoint(restart);
   }
-  out.set_insects({physics.insect_terms.begin(), physics.insect_terms.end()}, !restart.empty(), ns.time());
+  out.set_insects({physics.insect_terms.begin(), physics.insect_terms.end()}, !restart.empty(), ns.time(), o.dry_run);
   if (o.dry_run) {
     // FLUSI's --dry-run: the solids at t = 0, tsave, 2 tsave, ... Tmax; no fluid.
     if (!physics.mask) throw io::InputError(o.params + ": --dry-run draws solids, and this case has none (iPenalization=0)");
@@ -183,9 +191,11 @@ int run(const RunOptions& o) {
   std::vector<double> term_seconds_before;
   auto write_due_outputs = [&](bool at_start) {
     auto& s = out.schedule();
-    const bool by_time = due(ns.time(), s.next_series, c.saving.tintegral);
+    // FLUSI's time_for_output: also at the final time Tmax, whether or not it is on the interval.
+    const bool at_end = !at_start && ns.time() >= c.tmax - 1e-12 * std::max(1.0, c.tmax);
+    const bool by_time = due(ns.time(), s.next_series, c.saving.tintegral) || at_end;
     const bool by_steps = !at_start && ns.step_count() % c.saving.itdrag == 0;
-    const bool snapshot = ns.time() >= c.saving.tsave_first && due(ns.time(), s.next_snapshot, c.saving.tsave);
+    const bool snapshot = ns.time() >= c.saving.tsave_first && (due(ns.time(), s.next_snapshot, c.saving.tsave) || at_end);
     // FLUSI's AB2_rigid_solid integrates the loads for the body every step and writes them
     // (forces*.t, rigidsolidsolver.t) every step; the other series keep their interval.
     const bool loads = by_time || by_steps || c.physics.free_flight();
@@ -195,8 +205,9 @@ int run(const RunOptions& o) {
       prepared_seconds = MPI_Wtime() - tp;
     }
     const double t1 = MPI_Wtime();
+    if (!at_start) out.write_kinetic_energy(ns);  // every step, as FLUSI's ekin.t
     if (by_time || by_steps) out.write_series(ns, last, last_step_seconds);
-    if (loads) out.write_loads();  // nothing without solids
+    if (loads) out.write_loads(by_time || by_steps);  // nothing without solids
     while (due(ns.time(), s.next_series, c.saving.tintegral)) s.next_series += c.saving.tintegral;
     if (snapshot) {
       out.write_snapshot(ns);
@@ -234,6 +245,7 @@ int run(const RunOptions& o) {
       return 0;
     }
     const double t1 = MPI_Wtime();
+    out.before_step(ns.time());
     const solver::StepInfo info = ns.step(rule);
     last_step_seconds = MPI_Wtime() - t1 + prepared_seconds;
     prepared_seconds = 0.0;
@@ -276,7 +288,7 @@ int run(const RunOptions& o) {
   if (root()) std::printf("%s", table.c_str());
   say(io::peak_memory_line(MPI_COMM_WORLD, static_cast<double>(g.z_count()) * g.n(grid::Y) * g.n(grid::X)));
   say("done: " + std::to_string(ns.step_count() - step0) + " steps in " + io::hms(loop) +
-      "; outputs in the current folder (*.t, *_NNNNNN.h5, fields.xmf, checkpoint_*.h5)");
+      "; outputs in the current folder (*.t, *_NNNNNN.h5, fields.xmf, runtime_backup*.h5)");
   return exit_code;
 }
 

@@ -40,6 +40,6 @@ echo "  forces.t forces_part1..3.t     loads of the whole insect, body, left and
 echo "  kinematics.t                   wing angles, angular velocities and accelerations"
 echo "  fields.xmf                     open in ParaView (XDMF Reader): mask and |vorticity| every 0.1 beat"
 echo "  ekin.t energy.t dt.t divu.t    fluid time series"
-echo "  checkpoint_*.h5                restart with: wingbeat run $case_file --restart auto"
+echo "  runtime_backup*.h5                restart with: wingbeat run $case_file --restart auto"
 echo "  run.log                        progress and timers"
 echo "(the Taylor-Green vortex of the spectral core runs with: wingbeat run app/cases/taylor_green_64.ini)"

@@ -56,7 +56,8 @@ else  # without it the render test skips, saying so; everything else still runs
 fi
 end_stage render-setup
 find "$cov" -name '*.gcda' -delete  # old counters would mix into this run's coverage
-ctest --test-dir "$cov" -LE 'slow|verification' -j "$jobs" --output-on-failure --timeout 1200
+# FLUSI's suite (label flusi_suite) is .ci/run's next step, in an optimized build (ci/flusi_suite.sh).
+ctest --test-dir "$cov" -LE 'slow|verification|flusi_suite' -j "$jobs" --output-on-failure --timeout 1200
 end_stage coverage-tests
 
 # --- noshared: the same binaries, the shared folder missing --------------------------------------

@@ -36,9 +36,9 @@ endif()
 set(WINGBEAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and h5py (Debian's)")
 foreach(ranks 1 2)
   foreach(script restart fields stop penalization free_fall free_symmetry four_bees inlet disk_full unwritable kill
-                 bad_checkpoint post_fields post_pressure body_frame)
+                 bad_checkpoint post_fields post_pressure body_frame flusi_command_line)
     set(args $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE})
-    if(NOT script STREQUAL "stop")
+    if(NOT script MATCHES "^(stop|flusi_command_line)$")
       list(APPEND args ${WINGBEAT_PYTHON})
     endif()
     add_test(NAME app_${script}_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/${script}_test.sh ${args})
@@ -116,5 +116,50 @@ foreach(ranks 1 2)
     ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
   wingbeat_add_shared_test(app_dry_run_flusi_np${ranks})
 endforeach()
+
+# FLUSI's own test suite (label flusi_suite; ci/flusi_suite.sh runs it in an optimized build):
+# each of FLUSI's 22 scripts unchanged, as FLUSI's unittest.sh runs it, judged by Wingbeat's
+# reimplementation of FLUSI's judges (tests/flusi_suite/run_suite_test.sh). Each test states
+# what it must show: pass, refused:KEY (a feature Wingbeat lacks, refused before any output), or
+# sad:CHECKS (runs, and exactly these checks differ from FLUSI's references); docs/flusi.md
+# gives the reason and the measured error of each.
+set(flusi_suite_expectations
+  "insects_mask_BB_tethered|sad:mask_000250.key,mask_000500.key,mask_000750.key,mask_001000.key,usy_000750.key,usz_000750.key"
+  "insects_mask_FF_tethered|refused:BodyType"
+  "insects_mask_FF_tethered_bodyrotated|refused:BodyType"
+  "insects_mask_FF_tethered_kineloader|refused:BodyType"
+  "insects_mask_FF_moving_rotation|refused:BodyType"
+  "insects_mask_FF_moving_rotationtranslation|refused:BodyType"
+  "insects_mask_jerry|refused:BodyType"
+  "insects_mask_corrugation|refused:save_only_one_period"
+  "insects_flow_FF_tethered|refused:BodyType"
+  "insects_flow_FF_freeflight|refused:BodyType"
+  "insects_flow_BB_tethered_AB2|sad:energy.t,forces.t,forces_part1.t,forces_part2.t,forces_part3.t,mask_000250.key,vorabs_000250.key"
+  "insects_flow_BB_tethered_AB2_periodic|sad:energy.t,forces.t,forces_part1.t,forces_part2.t,forces_part3.t,mask_000250.key,vorabs_000250.key"
+  "insects_flow_BB_tethered_RK4|refused:iTimeMethodFluid"
+  "insects_flow_COIN_freeflight|sad:energy.t"
+  "vortexring1_AB2|sad:p_000000.key,p_000300.key,p_000500.key,ux_000000.key,ux_000300.key,uy_000000.key,uy_000300.key,uz_000000.key,uz_000300.key,vorx_000000.key,vorx_000300.key,vorx_000500.key,vory_000000.key,vory_000300.key,vorz_000000.key,vorz_000300.key"
+  "vortexring2_RK2|refused:iTimeMethodFluid"
+  "vortexring4_sponge|refused:iSpongeType"
+  "sphere|sad:p_001001.key,p_002000.key"
+  "sphere_restart|sad:p_002000.key"
+  "sphere_sponge_RK2|refused:iTimeMethodFluid"
+  "striding|refused:striding"
+  "scalar|refused:use_passive_scalar")
+foreach(entry ${flusi_suite_expectations})
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 expect)
+  add_test(NAME flusi_suite_${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flusi_suite/run_suite_test.sh ${name}
+           ${expect} $<TARGET_FILE:wingbeat> ${MPIEXEC_EXECUTABLE} ${WINGBEAT_SHARED_DIR} ${CMAKE_BINARY_DIR}/flusi_suite)
+  set_tests_properties(flusi_suite_${name} PROPERTIES LABELS "flusi_suite;app;mpi" PROCESSORS 2
+    ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1" TIMEOUT 900 FIXTURES_SETUP flusi_suite_runs)
+  wingbeat_add_shared_test(flusi_suite_${name})
+endforeach()
+# The suite's table (happy, sad, time per test) and flusi_suite.json, after the tests that ran.
+add_test(NAME flusi_suite_summary COMMAND ${WINGBEAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/flusi_suite/summarize.py
+         ${CMAKE_BINARY_DIR}/flusi_suite ${CMAKE_BINARY_DIR}/flusi_suite.json)
+set_tests_properties(flusi_suite_summary PROPERTIES LABELS "flusi_suite" FIXTURES_CLEANUP flusi_suite_runs)
+wingbeat_add_shared_test(flusi_suite_summary)
 
 wingbeat_tests_skip_x_probe()

@@ -49,7 +49,7 @@ Runtime::Runtime(int* argc, char*** argv, int fft_threads) {
   // (sharedfp/sm) takes a named semaphore, /dev/shm/sem.OMPIO_<file name>, during the open. A
   // rank killed inside an open (a job's time limit, kill -9) leaves it taken, and every later
   // open of a file of that name on the node, by any run, then waits forever: in CI a killed
-  // checkpoint write hung every later run at its checkpoint_0.h5.tmp. Wingbeat never uses
+  // checkpoint write hung every later run at its first checkpoint (.h5.tmp). Wingbeat never uses
   // shared file pointers, so that component is left out unless the user chose one.
   setenv("OMPI_MCA_sharedfp", "^sm", 0);
   int provided = 0;

@@ -48,14 +48,23 @@ std::string InsectTerm::name() const {
   return b;
 }
 
-void InsectTerm::draw_free(double t) {
-  const rigidbody::State& s = body_->state();
+namespace {
+
+/// The body pose a free insect's rigid-body state describes.
+BodyPose pose_of(const rigidbody::State& s) {
   BodyPose pose;
   pose.centre = {s[rigidbody::X], s[rigidbody::X + 1], s[rigidbody::X + 2]};
   pose.body = rigidbody::global_to_body(rigidbody::attitude(s));
   pose.velocity = {s[rigidbody::VX], s[rigidbody::VX + 1], s[rigidbody::VX + 2]};
   pose.omega = {s[rigidbody::OMEGA_X], s[rigidbody::OMEGA_X + 1], s[rigidbody::OMEGA_X + 2]};
   pose.moving = true;
+  return pose;
+}
+
+}  // namespace
+
+void InsectTerm::draw_free(double t) {
+  const BodyPose pose = pose_of(body_->state());
   insect_.set_pose(pose);
   region_.move_to(insect_.index_box(spacing_)[0]);
   // Regions hold one object each and never overlap (the max rule does not act across them):
@@ -137,7 +146,10 @@ void InsectTerm::restore_state(const std::vector<double>& v) {
   std::copy(v.begin(), v.begin() + n, s.begin());
   std::copy(v.begin() + n, v.begin() + 2 * n, h.begin());
   body_->restore(s, h, time::Ab2Clock(v[2 * n], static_cast<long>(v[2 * n + 1]), v[2 * n + 2]));
-  drawn_at_ = -1e300;  // the next right-hand side draws the restored pose
+  // The restored pose at once (kinematics.t reads it before the first step), its mask at the
+  // next right-hand side.
+  insect_.set_pose(pose_of(s));
+  drawn_at_ = -1e300;
 }
 
 void InsectTerm::add_spectral(const fft::VectorField&, fft::VectorField&, double t) {

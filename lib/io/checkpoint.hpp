@@ -5,7 +5,7 @@
 /// step, the last dt, the output schedule, the effective parameters, and a group `layers` where
 /// later layers (rigid bodies, inflow) keep their state. Files are written under a temporary
 /// name and renamed, so a crash mid-write never spoils an existing checkpoint; two names
-/// alternate (checkpoint_0.h5, checkpoint_1.h5).
+/// alternate (runtime_backup0.h5, runtime_backup1.h5: FLUSI's names for its backups).
 
 #include <map>
 #include <string>

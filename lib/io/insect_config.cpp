@@ -38,12 +38,16 @@ std::optional<insect::FreeFlightParameters> free_flight(const Parameters& p, con
 }
 
 /// The kinematics of one wing: FlappingMotion_left/right = from_file::FILE, from_file (the key
-/// infile) or none. FLUSI reads the file relative to the working folder; so do we, then beside
+/// infile) or none (FLUSI's default). FLUSI reads the file relative to the working folder; so do we, then beside
 /// the parameter file.
 insect::FourierKinematics wing_kinematics(const Parameters& p, const std::string& sec, const std::string& key) {
   const std::string motion = p.text(sec, key);
   std::string file;
-  if (motion == "none") return insect::FourierKinematics{};  // FLUSI: the wing at rest, all angles 0
+  if (motion == "none") {  // FLUSI (wings_motion.f90): the wing at rest, phi = theta = 0, alpha = 45°
+    insect::FourierKinematics rest;
+    rest.alpha.a0 = 2.0 * 45.0;  // the series' constant is a0/2, in degrees
+    return rest;
+  }
   if (motion.rfind("from_file::", 0) == 0) file = motion.substr(11);
   else if (motion == "from_file") file = p.text(sec, "infile");
   else throw InputError(p.where(sec, key) + "not supported yet by Wingbeat (allowed: from_file::FILE, from_file, none)");
@@ -100,8 +104,9 @@ InsectConfig read_insect(const Parameters& p, int k, const grid::Box& box) {
   ic.body_redraw = p.text(sec, "body_redraw") == "flusi" ? insect::BodyRedraw::flusi : insect::BodyRedraw::keep;
   ic.wing_inertia = {p.real(sec, "Jxx"), p.real(sec, "Jyy"), p.real(sec, "Jzz"), p.real(sec, "Jxy")};
   // A wing that is not drawn needs no kinematics (FLUSI's coin names a file it never reads).
-  if (ip.left_wing) ip.left = wing_kinematics(p, sec, "FlappingMotion_left");
-  if (ip.right_wing) ip.right = wing_kinematics(p, sec, "FlappingMotion_right");
+  // FLUSI evaluates both wings' motions whether or not it draws them (kinematics.t holds them).
+  ip.left = wing_kinematics(p, sec, "FlappingMotion_left");
+  ip.right = wing_kinematics(p, sec, "FlappingMotion_right");
   ic.free_flight = free_flight(p, sec, box, ip);
   ic.frequency_hz = p.real(sec, "frequency_hz");
   return ic;

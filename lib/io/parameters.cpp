@@ -59,6 +59,39 @@ bool is_inactive(const KeySpec& s, const std::string& value) {
   return false;
 }
 
+/// The text of section/key as the file gives it, or `fallback` where it gives none.
+std::string raw(const IniFile& ini, const std::string& section, const std::string& key, const std::string& fallback) {
+  const IniEntry* e = ini.find(section, key);
+  return e && !e->value.empty() ? e->value : fallback;
+}
+
+bool raw_true(const std::string& v) {
+  const std::string t = lower(v);
+  return t == "1" || t == "yes" || t == "true";
+}
+
+/// Why FLUSI does not use this entry, or "" where it does. FLUSI reads a section only while its
+/// feature is on (or reads it and uses none of it): [Insects] for iPenalization=1 and iMask=Insect (init_fields.f90), the passive
+/// scalar's keys for use_passive_scalar=1 (params.f90, get_params_scalars). With the feature off
+/// none of its keys is read, checked or used: FLUSI's sphere files carry an [Insects] section of
+/// another case. (Wingbeat's [Insects2] .. are not FLUSI's and stay checked.)
+std::string not_read_because(const IniFile& ini, const IniEntry& e) {
+  // FLUSI reads [Penalization] always but uses none of it without iPenalization=1: its vortex
+  // ring files name iMask=sphere with the penalization off.
+  if (e.section == "Penalization" && e.key != "iPenalization" && !raw_true(raw(ini, "Penalization", "iPenalization", "0")))
+    return "iPenalization is off";
+  if (e.section == "Insects") {
+    const std::string mask = raw(ini, "Penalization", "iMask", "none");
+    if (!raw_true(raw(ini, "Penalization", "iPenalization", "0"))) return "iPenalization is off";
+    if (lower(mask) != "insect") return "iMask=" + mask + " is not Insect";
+  }
+  const bool scalar_section = e.section.size() == 7 && e.section.compare(0, 6, "Scalar") == 0 &&
+                              std::isdigit(static_cast<unsigned char>(e.section[6]));
+  if ((e.section == "PassiveScalar" && e.key != "use_passive_scalar") || scalar_section)
+    if (!raw_true(raw(ini, "PassiveScalar", "use_passive_scalar", "0"))) return "use_passive_scalar is off";
+  return "";
+}
+
 }  // namespace
 
 Value parse_value(const KeySpec& s, const std::string& text) {
@@ -83,10 +116,15 @@ Value parse_value(const KeySpec& s, const std::string& text) {
       throw InputError("'" + text + "' is not a boolean (allowed: yes/no/1/0)");
     }
     case Kind::choice: {
+      // "PREFIX::*" stands for every value PREFIX::X (FLUSI's inicond=backup::FILE); X is kept.
+      const auto matches = [&](const std::string& c) {
+        return lower(c) == lower(text) ||
+               (c.ends_with("::*") && text.size() > c.size() - 1 && lower(text).starts_with(lower(c.substr(0, c.size() - 1))));
+      };
       for (const auto& c : s.choices)
-        if (lower(c) == lower(text)) return c;
+        if (matches(c)) return c.ends_with("::*") ? c.substr(0, c.size() - 1) + text.substr(c.size() - 1) : c;
       for (const auto& c : s.not_yet_values)
-        if (lower(c) == lower(text))
+        if (matches(c))
           throw InputError("'" + text + "' is not supported yet by Wingbeat (allowed: " + allowed_text(s) + ")");
       throw InputError("'" + text + "' is not one of the allowed values (allowed: " + allowed_text(s) + ")");
     }
@@ -145,7 +183,13 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
     errors.push_back(p.file_ + ": [Insects2] .. need [Insects], the first insect (their missing keys are taken from it)");
   p.extra_insects_ = last_insect - 1;
   std::map<std::string, const IniEntry*> given_extra;  // "InsectsK/key"
+  std::map<std::string, std::pair<int, std::string>> not_read;  // section -> (keys, why)
   for (const auto& e : ini.entries()) {
+    if (const std::string why = not_read_because(ini, e); !why.empty()) {
+      auto& n = not_read[e.section];
+      n.first += 1, n.second = why;
+      continue;
+    }
     const int insect = extra_insect_number(e.section);
     const KeySpec* spec = find_spec(insect >= 2 ? "Insects" : e.section, e.key);
     if (insect >= 2 && spec && spec->supported) {
@@ -175,6 +219,8 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
       p.warnings_.push_back(io::where(p.file_, e) + "given again; this later value is used");
     given[id(e.section, e.key)] = &e;
   }
+  for (const auto& [section, n] : not_read)
+    p.not_read_.push_back("[" + section + "]: " + std::to_string(n.first) + " key(s) not used, as in FLUSI (" + n.second + ")");
   struct Inactive {
     const KeySpec* spec;
     std::string message, text;

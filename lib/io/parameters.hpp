@@ -60,6 +60,10 @@ class Parameters {
   /// "[Section] key = value (line N)" of each FLUSI key present that is not supported yet.
   const std::vector<std::string>& not_supported_yet() const { return not_yet_; }
 
+  /// Sections whose feature is off, which FLUSI does not use and Wingbeat neither checks nor
+  /// uses: "[Insects]: 25 key(s) not used, as in FLUSI (iMask=sphere is not Insect)".
+  const std::vector<std::string>& not_read() const { return not_read_; }
+
   /// The effective parameters in FLUSI's dialect (for params_used.ini and HDF5 attributes).
   std::string effective_ini() const;
 
@@ -70,7 +74,7 @@ class Parameters {
   std::map<std::string, Value> values_;        // "Section/key"
   std::map<std::string, std::string> text_;    // "Section/key" -> the text given or the default
   std::map<std::string, int> lines_;           // "Section/key" -> line in the file
-  std::vector<std::string> warnings_, not_yet_;
+  std::vector<std::string> warnings_, not_yet_, not_read_;
   int extra_insects_ = 0;  // [Insects2] .. [Insects(1 + extra)]
 };
 

@@ -42,6 +42,9 @@ RunConfig RunConfig::from(const Parameters& p) {
   c.dt_max = p.real("Time", "dt_max");
   c.intelligent_dt = p.boolean("Time", "intelligent_dt");
   c.inicond = p.text("InitialCondition", "inicond");
+  // FLUSI's restart: inicond=backup::FILE, or bare backup for the newer of its two backups.
+  if (c.inicond == "backup") c.backup = "auto";
+  if (c.inicond.starts_with("backup::")) c.backup = c.inicond.substr(8);
   const char* files[3] = {"file_ux", "file_uy", "file_uz"};
   for (int i = 0; i < 3; ++i) {
     c.infiles[i] = p.text("InitialCondition", files[i]);
@@ -50,6 +53,11 @@ RunConfig RunConfig::from(const Parameters& p) {
                        "inicond=infile needs an HDF5 file here (allowed: a path)");
   }
   c.mean_flow = {p.real("MeanFlow", "ux"), p.real("MeanFlow", "uy"), p.real("MeanFlow", "uz")};
+  if (c.inicond == "VortexRing") {
+    c.vortex_ring.radius = p.real("Geometry", "Size");
+    c.vortex_ring.circulation = p.real("InitialCondition", "omega1");
+    c.vortex_ring.centre = {p.real("Geometry", "x0"), p.real("Geometry", "y0"), p.real("Geometry", "z0")};
+  }
 
   auto& s = c.saving;
   s.tsave = p.real("Saving", "tsave");
@@ -87,6 +95,9 @@ RunConfig RunConfig::from(const Parameters& p) {
   ph.size = p.real("Geometry", "Size");
   ph.mean_flow_modes = {p.text("MeanFlow", "iMeanFlow_x"), p.text("MeanFlow", "iMeanFlow_y"),
                         p.text("MeanFlow", "iMeanFlow_z")};
+  // FLUSI's older files switch the mean flow with iMeanFlow=1 (params.f90: "for compatibility with
+  // old files"), which overrides the three modes.
+  if (p.text("MeanFlow", "iMeanFlow") == "1") ph.mean_flow_modes = {"fixed", "fixed", "fixed"};
   ph.m_fluid = p.real("MeanFlow", "m_fluid");
   ph.sponge = p.boolean("Sponge", "iVorticitySponge");
   ph.sponge_type = p.text("Sponge", "iSpongeType");
@@ -115,7 +126,7 @@ RunConfig RunConfig::from(const Parameters& p) {
   const bool solids = ph.mask != "none" || ph.channel != "no" || ph.laminar_inlet || ph.inlet.turbulent;
   if (solids && !ph.penalization)
     throw InputError(p.where("Penalization", "iPenalization") +
-                     "iMask, iChannel, laminar_inlet or use_turbulent_inlet need iPenalization=1 (allowed: 1 with a solid)");
+                     "laminar_inlet or use_turbulent_inlet need iPenalization=1: the inlet is a penalized layer (allowed: 1)");
   if (ph.inlet.turbulent && ph.laminar_inlet)
     throw InputError(p.where("TurbulentInlet", "laminar_inlet") +
                      "the laminar inlet is the turbulent one without u': set one of laminar_inlet, use_turbulent_inlet");
@@ -197,6 +208,7 @@ void initial_velocity(const RunConfig& c, const grid::Grid& g, const fft::Transf
   }
   if (c.inicond == "taylor_green_2d") return solver::taylor_green_2d(g, c.fluid.nu, 0.0, u);
   if (c.inicond == "taylor_green_3d") return solver::taylor_green_3d(g, u);
+  if (c.inicond == "VortexRing") return solver::vortex_ring(g, fft, c.vortex_ring, u);
   if (c.inicond == "infile") {
     for (int i = 0; i < 3; ++i) read_field(g, c.infiles[i], "", u[i]);
     return;

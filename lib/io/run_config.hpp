@@ -14,6 +14,7 @@
 #include "io/inlet_files.hpp"
 #include "io/insect_config.hpp"
 #include "io/parameters.hpp"
+#include "solver/initial_conditions.hpp"
 #include "solver/navier_stokes.hpp"
 #include "time/dt_rule.hpp"
 #include "turbulence/forcing.hpp"
@@ -72,6 +73,8 @@ struct RunConfig {
   bool intelligent_dt = false;
   std::string inicond;
   std::array<std::string, 3> infiles;
+  solver::VortexRing vortex_ring;  ///< inicond=VortexRing
+  std::string backup;              ///< inicond=backup::FILE: FILE; inicond=backup: "auto"
   std::array<double, 3> mean_flow{};
   SavingConfig saving;
   PhysicsConfig physics;

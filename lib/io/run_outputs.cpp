@@ -1,6 +1,7 @@
 #include "io/run_outputs.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 
@@ -61,6 +62,9 @@ RunOutputs::RunOutputs(const RunConfig& c, const std::string& effective_params, 
     for (const auto& region : mask_->regions())
       for (std::size_t k = 0; k < region.size(); ++k) colours = std::max(colours, region.colour(k));
     MPI_Allreduce(MPI_IN_PLACE, &colours, 1, MPI_INT, MPI_MAX, g.comm());
+    // FLUSI writes forces_part1..3.t for its insect whatever it has (a wingless coin's 2 and 3
+    // are zero); several insects keep theirs per insect.
+    if (c.physics.insect && c.physics.insects.size() == 1) colours = std::max(colours, 3);
     for (int part = 1; part <= colours && penalization_->colours() <= penal::kColours; ++part)
       parts_.push_back(open_series("forces_part" + std::to_string(part) + ".t", columns, restarted, t_restart, r));
   }
@@ -98,7 +102,6 @@ void RunOutputs::write_series(solver::NavierStokes& ns, const solver::StepInfo& 
   if (g_.rank() != 0) return;
   if (turbulence_) turbulence_->append(turbulence::statistics_row(t, hit));
   const double dx = g_.min_spacing();
-  ekin_->append({t, et});
   meanflow_->append({t, mean[0], mean[1], mean[2]});
   // Totals over the box (solids included) from the spectral sums; the fluid columns weight u
   // and ω by (1 − χ) as FLUSI does, from the masked integrals of the right-hand side at t.
@@ -118,9 +121,17 @@ void RunOutputs::write_series(solver::NavierStokes& ns, const solver::StepInfo& 
   steps_->append({t, seconds_per_step, static_cast<double>(ns.step_count()), last.dt, static_cast<double>(ranks)});
 }
 
-void RunOutputs::set_insects(const std::vector<const insect::InsectTerm*>& insects, bool restarted, double t_restart) {
+void RunOutputs::set_insects(const std::vector<const insect::InsectTerm*>& insects, bool restarted, double t_restart,
+                             bool dry_run) {
   const int r = g_.rank();
-  u_inf_ = std::hypot(c_.mean_flow[0], c_.mean_flow[1], c_.mean_flow[2]);
+  // The imposed free stream: the fixed components of the mean flow, all three behind an inlet
+  // (which penalizes to ux uy uz); [MeanFlow] ux uy uz default to FLUSI's 1 even where nothing
+  // imposes them.
+  const auto& ph = c_.physics;
+  const bool inlet = ph.laminar_inlet || ph.inlet.turbulent;
+  std::array<double, 3> imposed{};
+  for (int i = 0; i < 3; ++i) imposed[i] = inlet || ph.mean_flow_modes[i] == "fixed" ? c_.mean_flow[i] : 0.0;
+  u_inf_ = std::hypot(imposed[0], imposed[1], imposed[2]);
   const bool several = insects.size() > 1;
   for (std::size_t k = 0; k < insects.size(); ++k) {
     const insect::InsectTerm* term = insects[k];
@@ -129,7 +140,9 @@ void RunOutputs::set_insects(const std::vector<const insect::InsectTerm*>& insec
     f.frequency_hz = c_.physics.insects.at(k).frequency_hz;
     // "" for a single insect (FLUSI's names), "_insectK" for insect K of several.
     const std::string tag = several ? "_insect" + std::to_string(k + 1) : "";
-    f.kinematics = open_series("kinematics" + tag + ".t", insect::InsectTerm::kinematics_columns(), restarted, t_restart, r);
+    // FLUSI's dry run names its series kinematics.dry-run.t (dry_run.f90), beside a run's kinematics.t.
+    f.kinematics = open_series("kinematics" + tag + (dry_run ? ".dry-run" : "") + ".t",
+                               insect::InsectTerm::kinematics_columns(), restarted, t_restart, r);
     if (several && forces_) {
       f.forces = open_series("forces" + tag + ".t", load_columns(), restarted, t_restart, r);
       const auto& ip = term->insect().parameters();
@@ -139,11 +152,13 @@ void RunOutputs::set_insects(const std::vector<const insect::InsectTerm*>& insec
                                       t_restart, r));
     }
     if (term->body()) {
-      // FLUSI's rows carry the state after the step they are labelled with; Wingbeat's row at t
-      // holds STATE(t) (docs/free_flight.md).
-      f.rigid_solid = open_series("rigidsolidsolver" + tag + ".t", rigidbody::RigidBody::columns(), restarted, t_restart, r);
+      // FLUSI's rows carry the state after the step they are labelled with (write_loads): on a
+      // restart at t the row labelled t belongs to the step after it, so only rows labelled
+      // before t are kept (any dt exceeds the 1e-9 margin).
+      const double before = t_restart - 1e-9 * std::max(1.0, std::abs(t_restart));
+      f.rigid_solid = open_series("rigidsolidsolver" + tag + ".t", rigidbody::RigidBody::columns(), restarted, before, r);
       f.insect_state = open_series("insect_state" + tag + ".t", insect::InsectTerm::insect_state_columns(), restarted,
-                                   t_restart, r);
+                                   before, r);
       f.body = open_series("body" + tag + ".t", insect::InsectTerm::body_columns(u_inf_ > 0.0), restarted, t_restart, r);
     }
     insects_.push_back(std::move(f));
@@ -168,14 +183,36 @@ void RunOutputs::write_solid_snapshot(double t, long number) {
   record_snapshot(snapshot, number);
 }
 
-void RunOutputs::write_loads() {
+void RunOutputs::before_step(double t) {
+  step_start_ = t;
+  stepped_ = true;
+  if (g_.rank() != 0) return;
+  for (auto& f : insects_)
+    if (f.kinematics) f.step_start_kinematics = f.term->kinematics_row(t);
+}
+
+void RunOutputs::write_kinetic_energy(const solver::NavierStokes& ns) {
+  const double volume = g_.length(grid::X) * g_.length(grid::Y) * g_.length(grid::Z);
+  const double e = ops::kinetic_energy(g_, ns.velocity_hat()) * volume;
+  if (g_.rank() == 0) ekin_->append({ns.time(), e});
+}
+
+void RunOutputs::write_loads(bool series_row) {
   if (g_.rank() != 0 || penalization_ == nullptr) return;
   const double t = penalization_->time();
   for (auto& f : insects_) {
-    if (f.kinematics) f.kinematics->append(f.term->kinematics_row(t));
+    if (f.kinematics && series_row) {
+      std::vector<double> row = stepped_ ? f.step_start_kinematics : f.term->kinematics_row(t);
+      row[0] = t;
+      f.kinematics->append(row);
+    }
     if (f.rigid_solid) {
-      f.rigid_solid->append(f.term->body()->row());
-      f.insect_state->append(f.term->insect_state_row());
+      if (stepped_) {
+        std::vector<double> state = f.term->body()->row(), full = f.term->insect_state_row();
+        state[0] = full[0] = step_start_;
+        f.rigid_solid->append(state);
+        f.insect_state->append(full);
+      }
       f.body->append(f.term->body_row(u_inf_, f.frequency_hz));
     }
     if (f.forces) f.forces->append(load_row(t, f.term->loads()));
@@ -183,7 +220,10 @@ void RunOutputs::write_loads() {
       f.parts[k]->append(load_row(t, penalization_->part(f.term->insect().body_colour() + static_cast<int>(k))));
   }
   if (forces_) forces_->append(load_row(t, penalization_->total()));
-  for (std::size_t k = 0; k < parts_.size(); ++k) parts_[k]->append(load_row(t, penalization_->part(static_cast<int>(k) + 1)));
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const int colour = static_cast<int>(k) + 1;
+    parts_[k]->append(load_row(t, colour < penalization_->colours() ? penalization_->part(colour) : penal::PartLoads{}));
+  }
   std::vector<double> residual{t}, volume{t, 0.0, 0.0, 0.0, 0.0};
   for (int col = 0; col < penalization_->colours(); ++col) {
     const auto& l = penalization_->part(col);

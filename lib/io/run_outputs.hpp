@@ -35,19 +35,28 @@ class RunOutputs {
   /// Fields of the current state as selected by iSave*, plus the XDMF. Collective (the
   /// pressure needs an extra right-hand side, hence the non-const solver).
   void write_snapshot(solver::NavierStokes& ns);
-  /// One row of forces.t, forces_partN.t, u_residual.t, mask_volume.t (and kinematics.t with
-  /// an insect, the free-flight files in free flight): the loads of the last right-hand side
-  /// (time level t_n of the step, as FLUSI) and the body's state at that time.
-  void write_loads();
+  /// One row of forces.t, forces_partN.t, u_residual.t, mask_volume.t (and, with series_row,
+  /// kinematics.t; in free flight the free-flight files): the loads of the last right-hand side.
+  /// File conventions of FLUSI: a single insect has forces_part1..3.t, zero for a colour it lacks
+  /// (a wingless coin); kinematics.t's row at t_{n+1} holds the insect's state at t_n, the start
+  /// of the step just taken (at t = 0, the state then); rigidsolidsolver.t and insect_state.t
+  /// hold STATE(t_{n+1}) under the label t_n, one row per step and none for the initial state.
+  void write_loads(bool series_row);
+  /// Before each step from time t: keeps what FLUSI's conventions above write after it.
+  void before_step(double t);
+  /// After each step: ekin.t's row, ½∫|u|² at the new time (FLUSI writes it every step).
+  void write_kinetic_energy(const solver::NavierStokes& ns);
   /// With insects, their files. One insect keeps FLUSI's names: kinematics.t (FLUSI's 26
   /// columns); in free flight also FLUSI's rigidsolidsolver.t and insect_state.t and Wingbeat's
   /// body.t (angles, Ω_b in deg/s). With several, insect K writes forces_insectK.t (its
   /// loads, moments about its centre), forces_insectK_partN.t (N = 1 body, 2 left, 3 right
   /// wing), kinematics_insectK.t and, free, rigidsolidsolver_insectK.t, insect_state_insectK.t
   /// and body_insectK.t; forces.t stays the sum over every solid.
-  void set_insects(const std::vector<const insect::InsectTerm*>& insects, bool restarted, double t_restart);
+  /// A dry run's series is kinematics.dry-run.t, FLUSI's name.
+  void set_insects(const std::vector<const insect::InsectTerm*>& insects, bool restarted, double t_restart,
+                   bool dry_run = false);
   /// Dry run (FLUSI --dry-run): the solid's mask and velocity at time t, number as the
-  /// snapshots', with their XDMF, and a kinematics.t row.
+  /// snapshots', with their XDMF, and a kinematics.dry-run.t row.
   void write_solid_snapshot(double t, long number);
   /// Writes the next of the two checkpoint files (and flushes the .t files first).
   std::string write_checkpoint(solver::NavierStokes& ns);
@@ -57,7 +66,7 @@ class RunOutputs {
   /// buffer it borrows), also used by the progress line.
   double max_divergence(solver::NavierStokes& ns);
 
-  static std::vector<std::string> checkpoint_names() { return {"checkpoint_0.h5", "checkpoint_1.h5"}; }
+  static std::vector<std::string> checkpoint_names() { return {"runtime_backup0.h5", "runtime_backup1.h5"}; }
   /// After a restart from `file`: the next checkpoint goes to the other name, so the state the
   /// run restarted from survives until a newer one is complete.
   void continue_after_checkpoint(const std::string& file);
@@ -85,8 +94,11 @@ class RunOutputs {
     std::unique_ptr<TimeSeriesFile> forces;  // several insects only
     std::vector<std::unique_ptr<TimeSeriesFile>> parts;  // several insects only
     std::unique_ptr<TimeSeriesFile> kinematics;
+    std::vector<double> step_start_kinematics;  // the kinematics row at the start of the step
     std::unique_ptr<TimeSeriesFile> rigid_solid, insect_state, body;  // free flight
   };
+  double step_start_ = 0.0;  // t_n of the step just taken
+  bool stepped_ = false;     // before_step has been called (not at the initial output)
   std::vector<InsectFiles> insects_;
   double u_inf_ = 0.0;  // |mean flow|, for body.t's |u_b|/u_inf
   // No work field of its own: snapshots, checkpoints and the divergence check borrow the

@@ -29,7 +29,8 @@ struct KeySpec {
   /// For keys not supported yet: values that request nothing (a FLUSI file may carry them);
   /// "*" = any value (a parameter of an option that is off). Other values are refused.
   std::vector<std::string> inactive;
-  /// For supported choices: FLUSI's other values, refused as "not supported yet".
+  /// For supported choices: FLUSI's other values, refused as "not supported yet" ("PREFIX::*":
+  /// every value that starts with PREFIX::, as FLUSI's inicond=backup::FILE).
   std::vector<std::string> not_yet_values;
   /// "Section/key" of a boolean that switches this key's feature on (or several joined by '|':
   /// on when any is); while it is off, a value not supported yet is only listed (FLUSI files

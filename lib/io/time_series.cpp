@@ -19,8 +19,14 @@ TimeSeriesFile::TimeSeriesFile(std::string path, std::vector<std::string> column
   if (!out)
     throw std::runtime_error("cannot write time series '" + path_ + "'" +
                              (errno ? std::string(" (") + std::strerror(errno) + ")" : std::string()));
+  // FLUSI's layout: each name right-aligned above its column of 15 characters and a blank
+  // (the first one after the '%', with at least one blank between them).
   out << '%';
-  for (const auto& c : columns) out << ' ' << c;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const std::size_t width = i == 0 ? 14 : 15;
+    const std::size_t lead = columns[i].size() < width ? width - columns[i].size() : (i == 0 ? 1 : 0);
+    out << std::string(lead, ' ') << columns[i] << ' ';
+  }
   out << '\n';
 }
 
@@ -89,9 +95,11 @@ void TimeSeriesFile::append(const std::vector<double>& row) {
   if (row.size() != columns_)
     throw std::invalid_argument("time series '" + path_ + "': row of " + std::to_string(row.size()) +
                                 " values, header has " + std::to_string(columns_));
+  // FLUSI's (N(es15.8,1x)): each value in 15 characters, then one blank, so a line starts with
+  // one blank before a positive number. FLUSI's compare-timeseries counts columns on that.
   char cell[32];
   for (double v : row) {
-    std::snprintf(cell, sizeof cell, " %15.8e", v);
+    std::snprintf(cell, sizeof cell, "%15.8E ", v);
     buffer_ += cell;
   }
   buffer_ += '\n';

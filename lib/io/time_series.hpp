@@ -1,7 +1,8 @@
 #pragma once
 /// \file time_series.hpp
-/// FLUSI-style `.t` files: a first line `%` + column names, then whitespace-separated columns
-/// in es15.8 format, so the scripts users already have keep working. Rows are buffered and
+/// FLUSI's `.t` files: a first line `%` + column names, then rows written as FLUSI writes them,
+/// `(N(es15.8,1x))` (15 characters a value, then one blank), so FLUSI's compare-timeseries and
+/// the fixed-width readers users already have keep working. Rows are buffered and
 /// written by flush() (and on destruction), not one write per step.
 
 #include <string>

@@ -14,6 +14,7 @@ TimeSeries read_time_series(const std::string& path) {
   TimeSeries s;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
+    if (number == 2) s.second_line = line;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::istringstream ss(line);
     if (line.find('%') != std::string::npos) {

@@ -17,6 +17,7 @@ namespace wingbeat::post {
 struct TimeSeries {
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
+  std::string second_line;  ///< the file's second line as written (FLUSI counts columns on it)
 };
 
 /// Reads a `.t` file (header `% name ...`, then numbers). Throws std::runtime_error naming the

@@ -78,13 +78,22 @@ KeyComparison compare_keys(const KeyValues& present, const KeyValues& reference)
   return c;
 }
 
+std::size_t flusi_column_count(const std::string& line) {
+  const std::size_t end = line.find_last_not_of(' ') == std::string::npos ? 0 : line.find_last_not_of(' ') + 1;
+  std::size_t columns = 1;
+  for (std::size_t i = 1; i + 1 < end; ++i)
+    if (line[i] == ' ' && line[i + 1] != ' ') ++columns;
+  return columns;
+}
+
 SeriesComparison compare_series(const TimeSeries& present, const TimeSeries& reference) {
   SeriesComparison c;
   c.reference_rows = reference.rows.size();
   c.rows = std::min(present.rows.size(), reference.rows.size());
   const std::size_t columns = reference.rows.empty() ? reference.columns.size() : reference.rows.front().size();
   const std::size_t present_columns = present.rows.empty() ? present.columns.size() : present.rows.front().size();
-  c.same_columns = columns == present_columns;
+  c.same_columns = columns == present_columns &&
+                   flusi_column_count(present.second_line) == flusi_column_count(reference.second_line);
   if (!c.same_columns) return c;
   for (std::size_t i = 0; i < c.rows; ++i)
     for (std::size_t j = 0; j < columns; ++j) {

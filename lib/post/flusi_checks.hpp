@@ -37,8 +37,14 @@ struct KeyComparison {
 };
 KeyComparison compare_keys(const KeyValues& present, const KeyValues& reference);
 
+/// compare_timeseries.f90's column count of a data line: 1 + the number of places where a blank
+/// is followed by a non-blank, from the line's second character on. A line written as FLUSI
+/// writes it, `(N(es15.8,1x))`, gives N; one that starts with two blanks gives N + 1.
+std::size_t flusi_column_count(const std::string& line);
+
 /// compare_timeseries.f90 over the rows both files have: per value |a − r|/|r| where |r| > 1e-4
-/// and |a − r| > 1e-7, else 0; fails where any exceeds 1e-4, or the column counts differ. Also
+/// and |a − r| > 1e-7, else 0; fails where any exceeds 1e-4, or the column counts differ (by
+/// FLUSI's count on each file's second line, as FLUSI rejects them, and as read). Also
 /// names the worst value (row, column, both numbers), which FLUSI does not, and fails a present
 /// series with fewer rows than the reference (FLUSI compares the rows both have).
 struct SeriesComparison {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "operators/differential.hpp"
 #include "operators/spectral_loop.hpp"
 
 namespace wingbeat::solver {
@@ -45,6 +46,31 @@ void taylor_green_3d(const grid::Grid& g, fft::VectorField& u) {
     u[0].real()[p] = std::sin(X) * std::cos(Y) * std::cos(Z);
     u[1].real()[p] = -std::cos(X) * std::sin(Y) * std::cos(Z);
   });
+}
+
+void vortex_ring(const grid::Grid& g, const fft::Transform& fft, const VortexRing& ring, fft::VectorField& u) {
+  const double a = ring.core(), peak = ring.circulation / (std::numbers::pi * a * a);
+  const double dx = g.spacing(grid::X), dy = g.spacing(grid::Y), dz = g.spacing(grid::Z);
+  const auto& c = ring.centre;
+  const int z0 = g.z_begin();
+  fft::VectorField omega = fft::make_vector_field(g);
+  ops::for_each_point(g, [&](std::size_t p, int x, int y, int z) {
+    const double X = x * dx - c[0], Y = y * dy - c[1], Z = (z0 + z) * dz - c[2];
+    const double r = std::sqrt(Y * Y + Z * Z);
+    if (!(r > 1e-12)) return;  // on the axis the azimuthal direction is undefined (FLUSI: 0)
+    const double w = peak * std::exp(-(X * X + (r - ring.radius) * (r - ring.radius)) / (a * a));
+    omega[1].real()[p] = -w * Z / r;
+    omega[2].real()[p] = w * Y / r;
+  });
+  fft.forward(omega);
+  // û = i k × ω̂/|k|² = −i k × (∇⁻² ω)^: the curl of minus the inverse Laplacian; mean mode 0.
+  for (auto& f : omega) ops::inverse_laplacian(g, f);
+  ops::curl(g, omega, u);
+  for (auto& f : u) {
+    fft::Complex* v = f.spectral();
+    for (std::size_t q = 0; q < f.capacity(); ++q) v[q] = -v[q];
+  }
+  fft.backward(u);
 }
 
 double max_relative_difference(const grid::Grid& g, const fft::VectorField& a,

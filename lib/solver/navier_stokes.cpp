@@ -156,7 +156,7 @@ double NavierStokes::backward_vorticity() {
   return total;
 }
 
-void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic) {
+void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic, bool every_mode) {
   double t0 = MPI_Wtime();
   for_each_term([&](Term& term) { term.before_rhs(t); });
   timings.terms += MPI_Wtime() - t0;
@@ -215,8 +215,13 @@ void NavierStokes::evaluate_rhs(double t, StepTimings& timings, bool diagnostic)
   timings.terms += t1 - t0;
 
   // Normalized already through `scale`; the update discards what the 2/3 rule removes, so
-  // the modes outside the kept box need not be computed.
-  fft_.forward_truncated(rhs_, false);
+  // the modes outside the kept box need not be computed (the pressure's FLUSI definition reads
+  // them all; the box's modes are the same bits either way).
+  if (every_mode) {
+    for (auto& f : rhs_) fft_.forward_unnormalized(f);
+  } else {
+    fft_.forward_truncated(rhs_, false);
+  }
   t0 = MPI_Wtime();
   timings.fft += t0 - t1;
   for_each_term([&](Term& term) { term.add_spectral(uhat_, rhs_, t); });
@@ -231,14 +236,12 @@ void NavierStokes::prepare_rhs() {
 }
 
 void NavierStokes::pressure(fft::Field& out) {
-  // A right-hand side prepared for this time is the one needed; otherwise evaluate one in
-  // diagnostic mode (the terms' bookkeeping stays at the last step's).
+  // FLUSI's p (save_fields.f90): Π from the right-hand side before projection and before the
+  // 2/3 rule, every mode of it. So the right-hand side is evaluated once more, in diagnostic
+  // mode (the terms' bookkeeping stays at the last step's) with every mode transformed. Its box
+  // modes are bit for bit those a step uses, so a prepared right-hand side stays prepared.
   StepTimings ignored;
-  if (!rhs_fresh_) {
-    evaluate_rhs(clock_.time(), ignored, true);
-  } else if (lent_) {
-    velocity_now(0, u_[0]);  // the lent buffer holds whatever the loan left in it
-  }
+  evaluate_rhs(clock_.time(), ignored, true, true);
   // |u|²/2 first, into u_[2], so that `out` may be the lent u_[0] (each point is read before
   // it is written); u_[2] is refilled at the end.
   {
@@ -252,15 +255,19 @@ void NavierStokes::pressure(fft::Field& out) {
   const int nk = g_.nkx();
   const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
   fft::Complex* p = out.spectral();
+  // FLUSI's wavenumbers (cof_p3dfft.f90): the Nyquist modes keep theirs, +n/2 along x and
+  // −n/2 along y and z, where the derivatives elsewhere take 0; only they see N̂'s Nyquist modes.
+  const auto& kx2 = g_.k2(2);
+  const auto flusi = [](double k, double k2, double sign) { return k == 0.0 && k2 > 0.0 ? sign * std::sqrt(k2) : k; };
   ops::for_each_row(g_, [&](const ops::SpectralRow& r) {
+    const double ky = flusi(r.ky, r.ky2, -1.0), kz = flusi(r.kz, r.kz2, -1.0);
     for (int i = 0; i < nk; ++i) {
       const std::size_t j = r.offset + i;
-      const double kk = kx[i] * kx[i] + r.ky * r.ky + r.kz * r.kz;
-      p[j] = kk > 0.0 ? -I * (kx[i] * nx[j] + r.ky * ny[j] + r.kz * nz[j]) / kk : fft::Complex{0.0, 0.0};
+      const double kxi = flusi(kx[i], kx2[i], 1.0), kk = kx2[i] + r.ky2 + r.kz2;
+      p[j] = kk > 0.0 ? -I * (kxi * nx[j] + ky * ny[j] + kz * nz[j]) / kk : fft::Complex{0.0, 0.0};
     }
   });
-  dealias_.apply(out);
-  fft_.backward_truncated(out);
+  fft_.backward(out);  // every mode: FLUSI's p keeps the ones beyond the 2/3 rule
   const double* half_u2 = u_[2].real();
   double* pr = out.real();
   ops::for_each_point(g_, [&](std::size_t q, int, int, int) { pr[q] -= half_u2[q]; });

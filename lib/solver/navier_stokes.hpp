@@ -123,10 +123,11 @@ class NavierStokes {
   /// nothing to the peak memory). `out` may be a WorkLoan's field.
   void vorticity_magnitude(fft::Field& out);
   /// Pressure p = Π − |u|²/2 at the current time, Π̂ = −i k·N̂/|k|² from the right-hand side
-  /// before projection (MODEL.md §6.8). Without a prepared right-hand side, costs one extra
-  /// (terms evaluate in diagnostic mode: their bookkeeping does not advance); then one backward
-  /// FFT, and the physical-velocity buffer is refilled after holding |u|²/2 (2 more). `out`
-  /// may be a WorkLoan's field.
+  /// before projection and before the 2/3 rule, on every mode, as FLUSI saves it
+  /// (save_fields.f90). Costs one right-hand side with every mode transformed (terms evaluate in
+  /// diagnostic mode: their bookkeeping does not advance); then one backward FFT, and the
+  /// physical-velocity buffer is refilled after holding |u|²/2 (2 more). `out` may be a
+  /// WorkLoan's field.
   void pressure(fft::Field& out);
 
   /// Component x of the physical-velocity buffer lent as a work field for the outputs
@@ -161,7 +162,8 @@ class NavierStokes {
   const FluidParameters& parameters() const { return p_; }
 
  private:
-  void evaluate_rhs(double t, StepTimings& timings, bool diagnostic = false);  // rhs_ = N̂(û, t), u_, umax_
+  /// rhs_ = N̂(û, t), u_, umax_; every_mode: N̂ beyond the 2/3 rule's box too (the pressure).
+  void evaluate_rhs(double t, StepTimings& timings, bool diagnostic = false, bool every_mode = false);
   bool update(const time::Ab2Weights& w);             // the fused AB2 update; false if not finite
   bool update_etd(double dt1, double dt0);            // the same for the ETD2 scheme
 

@@ -13,7 +13,7 @@ run() { "$mpiexec" -np "$ranks" --oversubscribe "$exe" run "$@"; }
 mkdir -p "$work/good" "$work/bad"
 sed 's/^nt=20;/nt=4;/' "$here/restart_case.ini" > "$work/good/case.ini"
 (cd "$work/good" && run case.ini > log)
-good=$work/good/checkpoint_0.h5
+good=$work/good/runtime_backup0.h5
 head -c 100000 "$good" > "$work/bad/truncated.h5"
 cp "$work/good/case.ini" "$work/bad/text.h5"
 "$python" - "$good" "$work/bad" <<'PY'
@@ -64,13 +64,13 @@ expect no_time "no_time.h5: HDF5 error: attribute time (not a checkpoint this Wi
 # --restart auto with both names damaged: exit 2, each one named.
 mkdir -p "$work/auto"
 cp "$work/good/case.ini" "$work/auto/"
-cp "$work/bad/incomplete.h5" "$work/auto/checkpoint_0.h5"
-cp "$work/bad/text.h5" "$work/auto/checkpoint_1.h5"
+cp "$work/bad/incomplete.h5" "$work/auto/runtime_backup0.h5"
+cp "$work/bad/text.h5" "$work/auto/runtime_backup1.h5"
 set +e
 (cd "$work/auto" && run case.ini --restart auto > log 2>&1)
 code=$?
 set -e
-[ "$code" -eq 2 ] && grep -q "checkpoint_0.h5: not marked complete" "$work/auto/log" &&
-  grep -q "checkpoint_1.h5: not a readable HDF5 file" "$work/auto/log" && grep -q "no complete checkpoint" "$work/auto/log" ||
+[ "$code" -eq 2 ] && grep -q "runtime_backup0.h5: not marked complete" "$work/auto/log" &&
+  grep -q "runtime_backup1.h5: not a readable HDF5 file" "$work/auto/log" && grep -q "no complete checkpoint" "$work/auto/log" ||
   { echo "FAIL auto: exit $code"; cat "$work/auto/log"; exit 1; }
 echo "bad checkpoint test passed at $ranks rank(s)"

@@ -54,11 +54,11 @@ campaign_file kill
 setsid "$exe" campaign "$work/kill.ini" > "$work/kill_1.log" 2>&1 &
 group=$!
 for _ in $(seq 1 1200); do
-  [ -f "$work/kill/A_I033/r02/checkpoint_0.h5" ] && break
+  [ -f "$work/kill/A_I033/r02/runtime_backup0.h5" ] && break
   kill -0 "$group" 2>/dev/null || break
   sleep 0.05
 done
-[ -f "$work/kill/A_I033/r02/checkpoint_0.h5" ] || { cat "$work/kill_1.log"; fail "no checkpoint of A_I033/r02 to kill after"; }
+[ -f "$work/kill/A_I033/r02/runtime_backup0.h5" ] || { cat "$work/kill_1.log"; fail "no checkpoint of A_I033/r02 to kill after"; }
 kill -KILL -- "-$group"
 wait "$group" 2>/dev/null || true
 [ ! -f "$work/kill/A_I033/r02/campaign_done.txt" ] || fail "A_I033/r02 finished before the kill: the test killed nothing"

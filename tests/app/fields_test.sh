@@ -11,7 +11,7 @@ cp "$here/restart_case.ini" "$work/case.ini"
 for f in ekin.t energy.t dt.t divu.t timesteps_info.t params_used.ini; do
   [ -s "$work/$f" ] || { echo "FAIL: $f missing"; exit 1; }
 done
-head -1 "$work/energy.t" | grep -q '^% time E_fluid' || { echo "FAIL: energy.t header"; exit 1; }
+head -1 "$work/energy.t" | grep -Eq '^% +time +E_fluid ' || { echo "FAIL: energy.t header"; exit 1; }
 [ "$(awk 'NR > 1' "$work/energy.t" | head -1 | wc -w)" -eq 21 ] || { echo "FAIL: energy.t has not 21 columns"; exit 1; }
 grep -q '^step        0' "$work/log" || { echo "FAIL: no progress line at step 0"; exit 1; }
 grep -q 'throughput' "$work/log" || { echo "FAIL: no timer table"; exit 1; }

@@ -4,7 +4,7 @@
 # AB2's known start error: the Euler first step of length dt0 misses g dt0²/2 in z, which the
 # exact-for-linear-velocity AB2 steps that follow carry along unchanged; the velocity is exact,
 # and the attitude (no moment, Ω = 0) stays the initial quaternion. Every row of
-# rigidsolidsolver.t (one per step; 9 printed digits, so to 1e-8 relative) and the final STATE
+# rigidsolidsolver.t (one per step, FLUSI's labels; 9 printed digits, so to 1e-8 relative) and the final STATE
 # in the checkpoint (layers/free_flight, double precision, to 1e-13).
 # Usage: free_fall_test.sh WINGBEAT RANKS MPIEXEC PYTHON
 set -euo pipefail
@@ -15,7 +15,7 @@ trap 'rm -rf "$work"' EXIT
 (cd "$work" && "$mpiexec" -np "$ranks" --oversubscribe "$exe" run "$here/free_fall_case.ini" > log 2>&1) ||
   { cat "$work/log"; exit 1; }
 grep -q "fluid loads OFF" "$work/log"
-"$python" - "$work/rigidsolidsolver.t" "$work/checkpoint_0.h5" <<'PY'
+"$python" - "$work/rigidsolidsolver.t" "$work/runtime_backup0.h5" <<'PY'
 import sys
 import h5py
 import numpy as np
@@ -39,10 +39,12 @@ def errors(t, state):
             "quaternion": np.abs(state[:, 6:10] - s[0, 7:11]).max(), "omega": np.abs(state[:, 10:13]).max()}
 
 
-rows, last = errors(s[:, 0], s[:, 1:14]), errors(t_final, final[None, :])
+# FLUSI's labels: the row labelled t_n holds STATE(t_n+1), the next row's label (the last: t_final).
+state_time = np.append(s[1:, 0], t_final)
+rows, last = errors(state_time, s[:, 1:14]), errors(t_final, final[None, :])
 for k in rows:
     print(f"free fall {k:10s} max error: rows (9 digits) {rows[k]:.3e}, final STATE (double) {last[k]:.3e}")
-wrapped, steps = bool((s[:, 1] < 0.5).any()), len(s) - 1
+wrapped, steps = bool((s[:, 1] < 0.5).any()), len(s)
 print(f"{steps} steps to t = {t_final:.3f}, first dt {dt0:.3e} (Euler start offset {0.5 * dt0 * dt0:.3e}), "
       f"wrapped across x = 2: {wrapped}")
 # The final quaternion is judged against row 0's 9 printed digits; Ω = 0 exactly keeps it unchanged.

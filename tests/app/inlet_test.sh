@@ -77,8 +77,8 @@ PY
 # 3. Restart: 50 steps, then 50 more from the checkpoint.
 sed "s/^nt=100;/nt=50;/" "$case_ini" > "$work/split/case.ini"
 (cd "$work/split" && mpi run case.ini > log1 && cp "$case_ini" case.ini && mpi run case.ini --restart auto > log2)
-grep -q "restarting from checkpoint_.\.h5 at step 50" "$work/split/log2"
-final() { ls -t "$1"/checkpoint_?.h5 | head -n 1; }
+grep -q "restarting from runtime_backup.\.h5 at step 50" "$work/split/log2"
+final() { ls -t "$1"/runtime_backup?.h5 | head -n 1; }
 "$python" "$here/compare_runs.py" "$(final "$work/full")" "$(final "$work/split")" "$work/full" "$work/split"
 "$python" - "$(final "$work/full")" <<'PY'
 import sys

@@ -60,7 +60,7 @@ survive() {
   while :; do
     attempt=$((attempt + 1))
     local args=()
-    ls "$killed"/checkpoint_?.h5 > /dev/null 2>&1 && args=(--restart auto)
+    ls "$killed"/runtime_backup?.h5 > /dev/null 2>&1 && args=(--restart auto)
     local hook=0
     [ "$kills" -lt "$kills_wanted" ] && [ $((attempt % 3)) -eq 0 ] && hook=$((1 + RANDOM % 3))
     (cd "$killed" && exec setsid env WINGBEAT_TEST_KILL_IN_CHECKPOINT=$hook \
@@ -86,13 +86,13 @@ survive() {
     if [ "$hook" -ne 0 ] && [ "$code" -ne 0 ]; then  # died inside a checkpoint write, as meant
       kills=$((kills + 1)) in_write=$((in_write + 1))
       # The next start resumes (a checkpoint exists) and must name the leftover temporary file.
-      ls "$killed"/checkpoint_?.h5 > /dev/null 2>&1 && must_name=$((must_name + 1))
+      ls "$killed"/runtime_backup?.h5 > /dev/null 2>&1 && must_name=$((must_name + 1))
       continue
     fi
     [ "$code" -eq 0 ] || { echo "FAIL $name: attempt $attempt exited $code"; cat "$killed/log_$attempt"; exit 1; }
     grep -q "^done:" "$killed/log_$attempt" && break
   done
-  final() { ls -t "$1"/checkpoint_?.h5 | head -n 1; }
+  final() { ls -t "$1"/runtime_backup?.h5 | head -n 1; }
   "$python" "$here/compare_runs.py" "$(final "$full")" "$(final "$killed")" "$full" "$killed"
   if [ "$must_name" -gt 0 ] && ! grep -qh "an interrupted checkpoint write" "$killed"/log_*; then
     echo "FAIL $name: no resumed run named the interrupted write's temporary file"; exit 1

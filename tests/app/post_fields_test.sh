@@ -116,7 +116,7 @@ expect_bad() {  # expect_bad WHAT NEEDLE ARGS...
 }
 expect_bad "missing file" "missing_000000.h5" vorticity missing_000000.h5
 expect_bad "another grid" "small/ux_000000.h5" difference ux_000000.h5 small/ux_000000.h5 post/nothing.h5
-expect_bad "no single dataset" "checkpoint_0.h5" stats checkpoint_0.h5
+expect_bad "no single dataset" "runtime_backup0.h5" stats runtime_backup0.h5
 expect_bad "not HDF5" "bad/not_hdf5.h5" keyvalues bad/not_hdf5.h5
 expect_bad "missing key file" "missing.key" compare-keys missing.key post/ux_copy_000000.key
 echo "post field commands passed at $ranks rank(s)"

@@ -22,7 +22,7 @@ for d in tg tethered free; do (cd "$work/$d" && mpi run case.ini > run.log); don
 (cd "$work/tg" && mpi post pressure params_used.ini ux_000000.h5 --out post_p_000000.h5 > /dev/null &&
   last=$(ls ux_*.h5 | tail -n 1) && mpi post pressure params_used.ini "$last" --out "post_p_${last#ux_}" > /dev/null)
 (cd "$work/tethered" && mpi post pressure params_used.ini ux_000050.h5 --out post_p_000050.h5 > /dev/null)
-(cd "$work/free" && mpi post pressure params_used.ini --checkpoint checkpoint_0.h5 --out post_p_000010.h5 > /dev/null)
+(cd "$work/free" && mpi post pressure params_used.ini --checkpoint runtime_backup0.h5 --out post_p_000010.h5 > /dev/null)
 set +e
 (cd "$work/free" && mpi post pressure params_used.ini ux_000010.h5 > refused.log 2>&1)
 code=$?

@@ -21,20 +21,20 @@ cp "$here/restart_case.ini" "$work/full/case.ini"
 
 (cd "$work/split" && with_nt 10 > case.ini && run case.ini > log1 &&
  cp "$here/restart_case.ini" case.ini && run case.ini --restart auto > log2)
-grep -q "restarting from checkpoint_0.h5 at step 10" "$work/split/log2"
+grep -q "restarting from runtime_backup0.h5 at step 10" "$work/split/log2"
 
-# Checkpoints every 5 steps; the 2nd write (step 10) dies half-way: checkpoint_0 (step 5) stays.
+# Checkpoints every 5 steps; the 2nd write (step 10) dies half-way: runtime_backup0 (step 5) stays.
 set +e
 (cd "$work/killed" && with_nt 20 5 > case.ini && WINGBEAT_TEST_KILL_IN_CHECKPOINT=2 run case.ini > log1 2>&1)
 killed=$?
 set -e
 [ "$killed" -ne 0 ] || { echo "FAIL: the run with the kill hook did not die"; exit 1; }
-ls "$work/killed"/checkpoint_1.h5.tmp >/dev/null
+ls "$work/killed"/runtime_backup1.h5.tmp >/dev/null
 (cd "$work/killed" && run case.ini --restart auto > log2)
-grep -q "restarting from checkpoint_0.h5 at step 5" "$work/killed/log2"
+grep -q "restarting from runtime_backup0.h5 at step 5" "$work/killed/log2"
 
 # The final checkpoint of each continued run is its last write: compare with the full run's.
-final() { ls -t "$1"/checkpoint_?.h5 | head -n 1; }
+final() { ls -t "$1"/runtime_backup?.h5 | head -n 1; }
 "$python" "$here/compare_runs.py" "$(final "$work/full")" "$(final "$work/split")" "$work/full" "$work/split"
 "$python" "$here/compare_runs.py" "$(final "$work/full")" "$(final "$work/killed")" "$work/full" "$work/killed"
 
@@ -78,7 +78,7 @@ run = sys.argv[1]
 s = [np.loadtxt(f"{run}/rigidsolidsolver_insect{k}.t", comments="%") for k in (1, 2)]
 moved = [np.abs(x[-1, 1:] - x[0, 1:]).max() for x in s]
 print(f"two free bodies: largest change of STATE {moved[0]:.3e}, {moved[1]:.3e}")
-with h5py.File(f"{run}/checkpoint_0.h5") as f:
+with h5py.File(f"{run}/runtime_backup0.h5") as f:
     layers = sorted(f["layers"].attrs.keys())
 print("checkpoint layers:", layers)
 sys.exit(0 if min(moved) > 1e-8 and {"free_flight", "free_flight_insect2"} <= set(layers) else 1)

@@ -19,7 +19,7 @@ mkdir "$work/cfl" && sed 's/^CFL=0.3;/dt_fixed=1.0;/' "$here/restart_case.ini" >
 (cd "$work/cfl" && run case.ini > log 2>&1); code=$?
 [ "$code" -eq 3 ] && ok || fail "CFL > 1: exit code $code, expected 3"
 grep -q "error: CFL number above 1 at step 1, t = 0 " "$work/cfl/log" && ok || fail "CFL > 1: message: $(grep error "$work/cfl/log")"
-grep -q "checkpoint checkpoint_0.h5 (last good state before the failure) at step 0" "$work/cfl/log" && ok ||
+grep -q "checkpoint runtime_backup0.h5 (last good state before the failure) at step 0" "$work/cfl/log" && ok ||
   fail "CFL > 1: no checkpoint of the last good state"
 
 # (2) runtime_control=save_stop, present before the start: stops at the first poll.
@@ -43,7 +43,7 @@ stopped=$(sed -n 's/.*(stop requested: signal.*) at step \([0-9]*\),.*/\1/p' "$w
 target=$((${stopped:-0} + 5))
 sed -i "s/^nt=0;/nt=$target;/" "$work/signal/case.ini"
 (cd "$work/signal" && run case.ini --restart auto > log2 2>&1); code=$?
-[ "$code" -eq 0 ] && grep -q "restarting from checkpoint_0.h5 at step $stopped" "$work/signal/log2" &&
+[ "$code" -eq 0 ] && grep -q "restarting from runtime_backup0.h5 at step $stopped" "$work/signal/log2" &&
   grep -qE "^step +$target " "$work/signal/log2" && ok || fail "SIGUSR1: restart from step $stopped did not reach $target"
 
 # (4) wtimemax: a limit of 2e-4 hours (0.72 s) stops a run that would go on forever.
@@ -61,7 +61,7 @@ mkdir "$work/nan" "$work/clean" && cp "$here/restart_case.ini" "$work/nan/case.i
 (cd "$work/nan" && WINGBEAT_TEST_NAN_AT_STEP=7 run case.ini > log 2>&1); code=$?
 [ "$code" -eq 3 ] && ok || fail "NaN on one rank: exit code $code, expected 3"
 grep -q "error: non-finite velocity at step 8, t = " "$work/nan/log" && ok || fail "NaN: message: $(grep error "$work/nan/log")"
-grep -q "checkpoint checkpoint_0.h5 (last good state before the failure) at step 7" "$work/nan/log" && ok ||
+grep -q "checkpoint runtime_backup0.h5 (last good state before the failure) at step 7" "$work/nan/log" && ok ||
   fail "NaN: no checkpoint of the last good state"
 (cd "$work/nan" && run case.ini --restart auto > log2 2>&1) && ok || fail "NaN: the resumed run failed: $(tail -3 "$work/nan/log2")"
 last_energy() { awk '!/^%/ { e = $2 } END { print e }' "$1/ekin.t"; }

@@ -3,7 +3,7 @@
 #   1. a folder the run may not write: exit 1 at start-up, the folder named with the system's
 #      reason, nothing written;
 #   2. a folder that becomes read-only after the first checkpoint (step 200): the run stops at its
-#      next file (checkpoint_1.h5.tmp at step 400) with exit != 0 and a message naming it, the
+#      next file (runtime_backup1.h5.tmp at step 400) with exit != 0 and a message naming it, the
 #      checkpoint stays whole, and once the folder is writable again `--restart auto` ends bit for
 #      bit where an uninterrupted run ends;
 #   3. a second run started in the folder of a running one: exit 1 naming the folder, nothing
@@ -25,7 +25,7 @@ make_case() {
   sed -e 's/^it_checkpoint=0;/it_checkpoint=200;/' -e 's/^nt=20;/nt=100000;/' -e 's/^tsave=0.25;/tsave=1000;/' -e 's/^CFL=0.3;/CFL=0.05;/' \
     "$here/restart_case.ini" > "$1/case.ini"
 }
-final() { ls -t "$1"/checkpoint_?.h5 | head -n 1; }
+final() { ls -t "$1"/runtime_backup?.h5 | head -n 1; }
 # wait_for FILE PID WHAT: until FILE exists and is not empty, while PID runs; fails naming WHAT if
 # PID ends first or 600 s pass. No shorter deadline: under ctest -j2 a fixed 30 s wait once ran
 # out before the run's first checkpoint (step 200, 1 s into its time steps), and case 2 then
@@ -71,21 +71,21 @@ if [ "${unprivileged[0]:-}" != skip ]; then
   (cd "$work/becomes_closed" && "${unprivileged[@]}" "$mpiexec" -np "$ranks" --oversubscribe "$exe" run case.ini \
      > "$work/log2" 2>&1) &
   pid=$!
-  wait_for "$work/becomes_closed/checkpoint_0.h5" "$pid" 2 || { cat "$work/log2"; exit 1; }
+  wait_for "$work/becomes_closed/runtime_backup0.h5" "$pid" 2 || { cat "$work/log2"; exit 1; }
   chmod 555 "$work/becomes_closed"
   set +e
   wait "$pid"
   code=$?
   set -e
   chmod 777 "$work/becomes_closed"
-  [ "$code" -ne 0 ] && grep -q "checkpoint_1.h5.tmp.*Permission denied" "$work/log2" ||
+  [ "$code" -ne 0 ] && grep -q "runtime_backup1.h5.tmp.*Permission denied" "$work/log2" ||
     { echo "FAIL 2: exit $code"; cat "$work/log2"; exit 1; }
   (cd "$work/becomes_closed" && run case.ini --restart auto > log_resume)
-  grep -q "restarting from checkpoint_0.h5 at step 200" "$work/becomes_closed/log_resume" ||
-    { echo "FAIL 2: not resumed from checkpoint_0.h5 at step 200"; cat "$work/becomes_closed/log_resume"; exit 1; }
+  grep -q "restarting from runtime_backup0.h5 at step 200" "$work/becomes_closed/log_resume" ||
+    { echo "FAIL 2: not resumed from runtime_backup0.h5 at step 200"; cat "$work/becomes_closed/log_resume"; exit 1; }
   "$python" "$here/compare_runs.py" "$(final "$work/reference")" "$(final "$work/becomes_closed")" \
     "$work/reference" "$work/becomes_closed"
-  echo "case 2: a folder closed mid-run: stopped at checkpoint_1.h5.tmp, resumed bit for bit"
+  echo "case 2: a folder closed mid-run: stopped at runtime_backup1.h5.tmp, resumed bit for bit"
 fi
 
 # 3. Two runs in one folder.

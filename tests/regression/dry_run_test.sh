@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # `wingbeat run --dry-run` on FLUSI's own insects_mask_BB_tethered parameter file (read in place
 # from ../shared, unchanged), at RANKS ranks: the fields it writes, reduced to FLUSI's key values,
-# against FLUSI's .ref files at t = 0, and kinematics.t against FLUSI's at every time, with
-# FLUSI's 1e-4 rules. (At t > 0 FLUSI's tethered redraw loses the body points wings covered
+# against FLUSI's .ref files at t = 0, and kinematics.dry-run.t (FLUSI's name for a dry run's
+# series) against FLUSI's at every time, with FLUSI's 1e-4 rules. (At t > 0 FLUSI's tethered redraw loses the body points wings covered
 # before, which Wingbeat does not: test_flusi_mask checks both drawings.) Then the same with the
 # program's own FLUSI checks: `post keyvalues` (whose key files must equal the Python key values
 # above to the 9 digits of their es15.8 format, 1e-8), `post compare-keys` against each .ref and `post compare-timeseries` on
-# kinematics.t must pass. Exit 77: data absent.
+# kinematics.dry-run.t must pass. Exit 77: data absent.
 # Usage: dry_run_test.sh WINGBEAT RANKS MPIEXEC PYTHON SHARED_DIR
 set -euo pipefail
 exe=$1 ranks=$2 mpiexec=$3 python=$4 shared=$5
@@ -33,7 +33,7 @@ for name in ["mask", "usx", "usy", "usz"]:
         if err >= 1e-4:
             fails += 1
             print(f"FAIL {name}: {m} vs {r}")
-mine = np.loadtxt(f"{run}/kinematics.t", comments="%", ndmin=2)
+mine = np.loadtxt(f"{run}/kinematics.dry-run.t", comments="%", ndmin=2)
 ref = np.loadtxt(f"{ref_dir}/kinematics.t", comments="%", ndmin=2)
 if mine.shape != ref.shape:
     fails += 1
@@ -55,8 +55,8 @@ for name in mask usx usy usz; do
     { cat "$work/compare_$name.log"; echo "FAIL: wingbeat post compare-keys $name"; exit 1; }
   echo "post compare-keys $name vs FLUSI: $(tail -n 2 "$work/compare_$name.log" | head -n 1)"
 done
-post compare-timeseries "$work/kinematics.t" "$case_dir/kinematics.t" ||
-  { echo "FAIL: wingbeat post compare-timeseries kinematics.t"; exit 1; }
+post compare-timeseries "$work/kinematics.dry-run.t" "$case_dir/kinematics.dry-run.t" ||
+  { echo "FAIL: wingbeat post compare-timeseries kinematics.dry-run.t"; exit 1; }
 "$python" - "$work" "$(cd "$(dirname "$0")" && pwd)" <<'PY'
 import sys
 import numpy as np

@@ -5,12 +5,13 @@
 # rigidsolidsolver.t, insect_state.t, forces.t, forces_part1.t, ekin.t, energy.t, and the key
 # values of mask, usx, usy, usz, ux, uy, uz at t = 0, 0.2, ..., 2.
 #
-# Rows are matched by the time of the state they hold: FLUSI writes the body's STATE(t_n+1)
-# under the label t_n (rigid_solid_time_step writes after its update), so its label plus the
-# dt of its dt.t row is the time of Wingbeat's row; loads, energies and fields carry their own
-# time on both sides. Every FLUSI state and force row must find its Wingbeat row (both write one
-# per step), ekin.t and energy.t are compared where both have a row. FLUSI's forces_part2/3.t
-# (the coin has no wings) must be zero: Wingbeat writes no file for an absent colour.
+# Rows are matched by their labels: both write the body's STATE(t_n+1) under the label t_n in
+# rigidsolidsolver.t and insect_state.t (FLUSI's rigid_solid_time_step writes after its update;
+# Wingbeat follows that file convention); loads, energies and fields carry their own time on
+# both sides. Every FLUSI state and force row must find its Wingbeat row (both write one per
+# step), ekin.t (every step on both sides) and energy.t are compared where both have a row. FLUSI's forces_part2/3.t
+# (the coin has no wings) must be zero, and so must Wingbeat's (FLUSI's files, written for
+# a colour the coin lacks).
 # energy.t's penalization power (columns 18-21): FLUSI's AB2_rigid_solid computes the loads
 # after the fluid step from the old level and writes the last of them, so its row at t_n+1
 # holds the power at t_n; Wingbeat's row holds the power at its own time. A second run of the
@@ -55,7 +56,6 @@ GROUPS = {"rigidsolidsolver.t": STATE, "insect_state.t": STATE,
           "forces_part1.t": [[1, 2, 3], [4, 5, 6], [7, 8, 9], [10, 11, 12], [13], [14]],
           "ekin.t": [[1]], "energy.t": [[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [13, 14, 15, 16]]}
 ALL_ROWS = {"rigidsolidsolver.t", "insect_state.t", "forces.t", "forces_part1.t"}
-dt = load(f"{ref_dir}/dt.t")
 result, problems = {}, []
 for name, groups in GROUPS.items():
     mine, ref = load(f"{run}/{name}"), load(f"{ref_dir}/{name}")
@@ -63,9 +63,6 @@ for name, groups in GROUPS.items():
         problems.append(f"{name}: {mine.shape[1]} columns vs FLUSI's {ref.shape[1]}")
         continue
     times = ref[:, 0].copy()
-    if name in ("rigidsolidsolver.t", "insect_state.t"):
-        step_dt = {round(t, 9): h for t, h in dt[:, :2]}
-        times = np.array([t + step_dt[round(t, 9)] for t in times])
     row_of = {round(t, 9): i for i, t in enumerate(mine[:, 0])}
     pairs = [(row_of[round(t, 9)], i) for i, t in enumerate(times) if round(t, 9) in row_of]
     if name in ALL_ROWS and len(pairs) != len(times):
@@ -94,6 +91,9 @@ result["energy.t penal_power, FLUSI's one step later"] = series_errors(
 for name in ("forces_part2.t", "forces_part3.t"):
     if np.abs(load(f"{ref_dir}/{name}")[:, 1:]).max() != 0.0:
         problems.append(f"FLUSI's {name} is not zero: a wing colour the coin should not have")
+    mine = load(f"{run}/{name}")
+    if np.abs(mine[:, 1:]).max() != 0.0 or len(mine) != len(load(f"{run}/forces_part1.t")):
+        problems.append(f"Wingbeat's {name} is not zero on every row of forces_part1.t")
 saves = [f"{int(round(1000 * t)):06d}" for t in np.arange(0.0, 2.0001, 0.2)]
 for t in saves:
     for name in ["mask", "usx", "usy", "usz", "ux", "uy", "uz"]:

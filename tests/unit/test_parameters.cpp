@@ -95,10 +95,44 @@ TEST(Parameters, UnknownKeysWarnOrFailWhenStrict) {
 }
 
 TEST(Parameters, FlusiKeysNotSupportedYetAreListedOrRefused) {
-  const Parameters p = parse(std::string(kMinimal) + "[Insects]\nb_body=0.2;\n[Saving]\nsave_only_one_period=no;\n");
+  const Parameters p = parse(std::string(kMinimal) + "[Penalization]\niPenalization=1;\niMask=Insect;\n" +
+                             "[Insects]\nb_body=0.2;\n[Saving]\nsave_only_one_period=no;\n");
   EXPECT_EQ(p.not_supported_yet().size(), 2u);
   const std::string e = error_of(std::string(kMinimal) + "[Saving]\nsave_only_one_period=yes;\n");
   EXPECT_NE(e.find("not supported yet by Wingbeat"), std::string::npos) << e;
+}
+
+TEST(Parameters, SectionsOfSwitchedOffFeaturesAreNotReadAsInFlusi) {
+  // FLUSI's sphere files carry an [Insects] section FLUSI never reads (iMask is not Insect).
+  const std::string insects = "[Insects]\nBodyType=ellipsoid;\nBodyMotion=fixed;\nWingShape=TwoEllipses;\n";
+  const Parameters sphere = parse(std::string(kMinimal) + "[Penalization]\niPenalization=1;\niMask=sphere;\n" + insects);
+  ASSERT_EQ(sphere.not_read().size(), 1u);
+  EXPECT_EQ(sphere.not_read()[0], "[Insects]: 3 key(s) not used, as in FLUSI (iMask=sphere is not Insect)");
+  EXPECT_EQ(sphere.text("Insects", "BodyType"), "bumblebee");  // the default, unused
+  EXPECT_EQ(error_of(std::string(kMinimal) + insects), "");  // without iPenalization not read either
+  const std::string on = error_of(std::string(kMinimal) + "[Penalization]\niPenalization=1;\niMask=Insect;\n" + insects);
+  EXPECT_NE(on.find("BodyType = 'ellipsoid'"), std::string::npos) << on;  // read, and refused
+  // The passive scalar's keys count only with use_passive_scalar=1, which is refused.
+  const std::string scalar = "[PassiveScalar]\nn_scalars=1;\n[Scalar1]\nkappa=0.1;\n";
+  const Parameters off = parse(std::string(kMinimal) + scalar);
+  EXPECT_EQ(off.not_read().size(), 2u);
+  const std::string refused = error_of(std::string(kMinimal) + scalar + "[PassiveScalar]\nuse_passive_scalar=1;\n");
+  EXPECT_NE(refused.find("use_passive_scalar = '1': not supported yet"), std::string::npos) << refused;
+}
+
+TEST(Parameters, FlusisOlderMeanFlowSwitchAndDefaults) {
+  // params.f90: iMeanFlow=1 sets the three modes to fixed; ux, uy, uz default to 1.
+  const RunConfig c = RunConfig::from(parse(std::string(kMinimal) + "[MeanFlow]\niMeanFlow=1;\niMeanFlow_y=free;\nux=0.5;\n"));
+  EXPECT_EQ(c.physics.mean_flow_modes, (std::array<std::string, 3>{"fixed", "fixed", "fixed"}));
+  EXPECT_EQ(c.mean_flow, (std::array<double, 3>{0.5, 1.0, 1.0}));
+  const RunConfig zero = RunConfig::from(parse(std::string(kMinimal) + "[MeanFlow]\niMeanFlow=0;\n"));
+  EXPECT_EQ(zero.physics.mean_flow_modes, (std::array<std::string, 3>{"free", "free", "free"}));
+  // FLUSI's restart: backup::FILE continues from FILE, a bare backup from the newer of the two.
+  const RunConfig backup = RunConfig::from(parse(std::string(kMinimal) + "[InitialCondition]\ninicond=backup::run/b0.h5;\n"));
+  EXPECT_EQ(backup.backup, "run/b0.h5");
+  EXPECT_EQ(RunConfig::from(parse(std::string(kMinimal) + "[InitialCondition]\ninicond=backup;\n")).backup, "auto");
+  EXPECT_NE(error_of(std::string(kMinimal) + "[InitialCondition]\ninicond=backup::;\n").find("not one of the allowed"),
+            std::string::npos);  // no file named
 }
 
 TEST(Parameters, RunConfigChecksKeysTogether) {
@@ -114,7 +148,7 @@ TEST(Parameters, RunConfigChecksKeysTogether) {
 }
 
 TEST(Parameters, FurtherInsectSectionsTakeTheFirstInsectsKeysTheyDoNotGive) {
-  const std::string insects = std::string(kMinimal) +
+  const std::string insects = std::string(kMinimal) + "[Penalization]\niPenalization=1;\niMask=Insect;\n" +
                               "[Insects]\nx0=1 2 3;\nyawpitchroll_0=180 -24.5 0;\nLeftWing=no;\nRightWing=no;\n"
                               "[Insects2]\nx0=4 5 6;\n[Insects3]\nyawpitchroll_0=90 0 0;\nBodyType=coin;\n";
   const Parameters p = parse(insects);

@@ -26,7 +26,7 @@ std::string write_file(const std::string& name, const std::string& text) {
 TEST(CycleAverage, MeansOfALinearSignalOnUnevenRowsAreExact) {
   // f = 3 + 2t on rows at uneven times that do not fall on the beat boundaries: the trapezoidal
   // rule with interpolated ends is exact for linear data, the mean over [k, k+1] is 4 + 2k.
-  TimeSeries s{{"time", "f", "g"}, {}};
+  TimeSeries s{{"time", "f", "g"}, {}, ""};
   for (double t = 0.0; t < 2.95; t += 0.037 + 0.02 * std::sin(7 * t)) s.rows.push_back({t, 3 + 2 * t, -1.0});
   const auto c = cycle_means(s, 1.0);
   ASSERT_EQ(c.size(), 2u);  // [0,1], [1,2]; [2,3] is not complete if the last row is before 3
@@ -37,7 +37,7 @@ TEST(CycleAverage, MeansOfALinearSignalOnUnevenRowsAreExact) {
 }
 
 TEST(CycleAverage, SinusoidAveragesToItsMeanAndPeriodAndOffsetAreHonoured) {
-  TimeSeries s{{"time", "f"}, {}};
+  TimeSeries s{{"time", "f"}, {}, ""};
   const int n = 2000;
   for (int i = 0; i <= n; ++i) {
     const double t = 4.0 * i / n;

@@ -171,7 +171,7 @@ TEST(FlusiChecks, KeyLineReadsBackAndTheComparisonFollowsFlusisRule) {
 }
 
 TEST(FlusiChecks, SeriesComparisonFollowsFlusisRuleAndFailsASeriesCutShort) {
-  post::TimeSeries r{{"time", "a", "b"}, {{0.0, 1.0, 1e-5}, {0.5, 2.0, 2e-5}, {1.0, 3.0, 3e-5}}};
+  post::TimeSeries r{{"time", "a", "b"}, {{0.0, 1.0, 1e-5}, {0.5, 2.0, 2e-5}, {1.0, 3.0, 3e-5}}, ""};
   post::TimeSeries a = r;
   a.rows[1][2] = 9e-5;        // |reference| ≤ 1e-4: not judged
   a.rows[2][1] = 3.0 + 2e-4;  // relative 0.67e-4: passes
@@ -186,7 +186,22 @@ TEST(FlusiChecks, SeriesComparisonFollowsFlusisRuleAndFailsASeriesCutShort) {
   shorter.rows.pop_back();
   EXPECT_FALSE(post::compare_series(shorter, r).pass);
   EXPECT_TRUE(post::compare_series(r, shorter).pass);  // a longer present series passes, as in FLUSI
-  post::TimeSeries other{{"time", "a"}, {{0.0, 1.0}}};
+  post::TimeSeries other{{"time", "a"}, {{0.0, 1.0}}, ""};
   EXPECT_FALSE(post::compare_series(other, r).same_columns);
   EXPECT_FALSE(post::compare_series(other, r).pass);
+}
+
+TEST(FlusiChecks, ColumnsAreCountedAsFlusiCountsThemOnTheSecondLine) {
+  // FLUSI's (N(es15.8,1x)) line: one blank before a positive first value.
+  EXPECT_EQ(post::flusi_column_count(" 0.00000000E+00  1.50000000E+00 -2.00000000E-03 "), 3u);
+  EXPECT_EQ(post::flusi_column_count("-1.00000000E+00  1.50000000E+00"), 2u);
+  // Two leading blanks (Wingbeat's rows before they followed FLUSI) count one column more, which
+  // made FLUSI's compare-timeseries reject every Wingbeat file.
+  EXPECT_EQ(post::flusi_column_count("  0.00000000e+00  1.50000000e+00"), 3u);
+  post::TimeSeries r{{"time", "a"}, {{0.0, 1.0}}, " 0.00000000E+00  1.00000000E+00 "};
+  post::TimeSeries a = r;
+  EXPECT_TRUE(post::compare_series(a, r).pass);
+  a.second_line = "  0.00000000e+00  1.00000000e+00";  // same numbers, FLUSI counts 3 columns against 2
+  EXPECT_FALSE(post::compare_series(a, r).same_columns);
+  EXPECT_FALSE(post::compare_series(a, r).pass);
 }

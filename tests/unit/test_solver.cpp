@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <memory>
 
 #include "fft/transform.hpp"
 #include "operators/dealias.hpp"
+#include "operators/differential.hpp"
 #include "operators/diagnostics.hpp"
 #include "solver/initial_conditions.hpp"
 #include "solver/navier_stokes.hpp"
@@ -141,4 +144,47 @@ TEST(NavierStokes, ANonFiniteUpdateIsUndone) {
   EXPECT_EQ(ns.step_count(), 0);
   ns.velocity_now(after);
   EXPECT_LT(solver::max_relative_difference(g, after, before), 1e-14);
+}
+
+namespace {
+/// The x impulse ½∫(r × ω)_x dV of the vortex ring's velocity (ω = ∇ × u spectrally, r from the
+/// ring's centre), against the exact impulse of its Gaussian core, Γ√π/a · J with
+/// J = ∫₀^∞ r² exp(−(r − R)²/a²) dr = A0 (R² + a²/2) + (a²/2) R e^{−R²/a²},
+/// A0 = (a√π/2)(1 + erf(R/a)): (r × ω)_x = r ω_θ in the ring's cylinder coordinates.
+double vortex_ring_impulse_error(int n) {
+  const double L = 2.5;
+  grid::Grid g({{n, n, n}, {L, L, L}}, MPI_COMM_WORLD);
+  fft::Transform t(g);
+  solver::VortexRing ring;
+  ring.radius = 0.3125, ring.circulation = 12.0, ring.centre = {1.25, 1.25, 1.25};
+  auto u = fft::make_vector_field(g), w = fft::make_vector_field(g);
+  solver::vortex_ring(g, t, ring, u);
+  t.forward(u);
+  ops::curl(g, u, w);
+  t.backward(w);
+  const double d = L / n, dv = d * d * d;
+  double impulse = 0.0;
+  for (int z = 0; z < g.z_count(); ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const std::size_t p = g.physical_index(z, y, x);
+        const double Y = y * d - 1.25, Z = (g.z_begin() + z) * d - 1.25;
+        impulse += 0.5 * (Y * w[2].real()[p] - Z * w[1].real()[p]) * dv;
+      }
+  MPI_Allreduce(MPI_IN_PLACE, &impulse, 1, MPI_DOUBLE, MPI_SUM, g.comm());
+  const double R = ring.radius, a = ring.core(), E = std::exp(-R * R / (a * a));
+  const double A0 = 0.5 * a * std::sqrt(std::numbers::pi) * (1.0 + std::erf(R / a));
+  const double J = A0 * (R * R + 0.5 * a * a) + 0.5 * a * a * R * E;
+  const double exact = ring.circulation * std::sqrt(std::numbers::pi) / a * J;
+  return std::abs(impulse - exact) / exact;
+}
+}  // namespace
+
+TEST(InitialConditions, VortexRingCarriesTheImpulseOfItsGaussianCore) {
+  // FLUSI's ring (inicond=VortexRing) at the resolution of its test, and twice as fine: the
+  // sampled core (a = 0.82 R = 3.3 dx at 32³) resolves better.
+  const double coarse = vortex_ring_impulse_error(32), fine = vortex_ring_impulse_error(64);
+  std::printf("vortex ring impulse, relative error: 32^3 %.3e, 64^3 %.3e\n", coarse, fine);
+  EXPECT_LT(fine, coarse);
+  EXPECT_LT(fine, 1e-4);  // measured 8.7e-6 (32³: 6.5e-5); a wrong core, sign or inverse fails by O(1)
 }

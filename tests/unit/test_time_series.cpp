@@ -20,8 +20,11 @@ TEST(TimeSeriesFile, WritesFlusiHeaderAndEs158Columns) {
   std::string header, row;
   std::getline(in, header);
   std::getline(in, row);
-  EXPECT_EQ(header, "% time E");
-  EXPECT_EQ(row, "  5.00000000e-01 -1.25000000e-03");
+  // FLUSI's (N(es15.8,1x)): one blank before a positive first value, one after each value; the
+  // names right-aligned above their columns.
+  EXPECT_EQ(header, "%          time               E ");
+  EXPECT_EQ(row, " 5.00000000E-01 -1.25000000E-03 ");
+  EXPECT_EQ(header.size(), row.size());
   std::remove(path.c_str());
 }
 
@@ -49,5 +52,5 @@ TEST(TimeSeriesFile, ResumingKeepsWholeRowsUpToTheCheckpointOnly) {
   std::ifstream in(path);
   std::stringstream all;
   all << in.rdbuf();
-  EXPECT_EQ(all.str(), "% time E\n 1.0e+00 1\n 2.0e+00 2\n 3.0e+00 3\n  4.00000000e+00  6.00000000e+00\n");
+  EXPECT_EQ(all.str(), "% time E\n 1.0e+00 1\n 2.0e+00 2\n 3.0e+00 3\n 4.00000000E+00  6.00000000E+00 \n");
 }
