@@ -36,7 +36,9 @@ built=$SECONDS
 # halt_on_error/-fno-sanitize-recover: a report ends the process with an error, so the test fails.
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir "$build" -LE 'slow|verification|regression' -E '^app_.*_np1$|^app_kill_|^app_unwritable_|^app_render$|^app_bad_inputs$|^app_campaign$|^app_campaign_slurm$' -j "$jobs" --output-on-failure --timeout 1200
+# FLUSI's suite (label flusi_suite) is .ci/run's own step in an optimized build; its command
+# line, judges and file conventions are in the app tests run here (app_flusi_command_line_np2).
+ctest --test-dir "$build" -LE 'slow|verification|regression|flusi_suite' -E '^app_.*_np1$|^app_kill_|^app_unwritable_|^app_render$|^app_bad_inputs$|^app_campaign$|^app_campaign_slurm$' -j "$jobs" --output-on-failure --timeout 1200
 tested=$SECONDS
 # The threaded paths (OpenMP spectral loops, point loops, reductions) under the sanitizers: the
 # unit tests of the layers that have them, 2 threads, 1 rank (ctest pins OMP_NUM_THREADS=1).

@@ -266,8 +266,10 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
     if (!active) {
       p.not_yet_.push_back("[" + c.spec->section + "] " + c.spec->key + " = " + c.text + " (line " +
                            std::to_string(c.line) + ", inactive: " + c.spec->active_when + " is off)");
-      p.values_[id(c.spec->section, c.spec->key)] = parse_value(*c.spec, c.spec->default_value);
-      p.text_[id(c.spec->section, c.spec->key)] = c.spec->default_value;
+      if (!c.spec->default_value.empty()) {  // else absent, as an optional key not given
+        p.values_[id(c.spec->section, c.spec->key)] = parse_value(*c.spec, c.spec->default_value);
+        p.text_[id(c.spec->section, c.spec->key)] = c.spec->default_value;
+      }
     } else {
       errors.push_back(c.message);
     }

@@ -100,9 +100,19 @@ RunConfig RunConfig::from(const Parameters& p) {
   if (p.text("MeanFlow", "iMeanFlow") == "1") ph.mean_flow_modes = {"fixed", "fixed", "fixed"};
   ph.m_fluid = p.real("MeanFlow", "m_fluid");
   ph.sponge = p.boolean("Sponge", "iVorticitySponge");
-  ph.sponge_type = p.text("Sponge", "iSpongeType");
-  ph.c_sponge = p.real("Sponge", "eps_sponge");
-  ph.sponge_thickness = static_cast<int>(p.integer("Sponge", "sponge_thickness"));
+  if (ph.sponge) {
+    // FLUSI's defaults give no sponge (top_cover, 0 points) or divide by zero (eps_sponge = 0):
+    // with the sponge on, the file names all three.
+    for (const char* key : {"iSpongeType", "sponge_thickness", "eps_sponge"})
+      if (!p.given("Sponge", key))
+        throw InputError(p.file() + ": [Sponge] " + key + " is required with iVorticitySponge=yes (" +
+                         allowed_text(*find_spec("Sponge", key)) + "): FLUSI's default " +
+                         (std::string(key) == "iSpongeType" ? "top_cover is not supported yet"
+                                                             : "0 gives no sponge or divides by zero"));
+    ph.sponge_type = p.text("Sponge", "iSpongeType");
+    ph.c_sponge = p.real("Sponge", "eps_sponge");
+    ph.sponge_thickness = static_cast<int>(p.integer("Sponge", "sponge_thickness"));
+  }
   ph.laminar_inlet = p.boolean("TurbulentInlet", "laminar_inlet");
   ph.inlet_thickness = static_cast<int>(p.integer("TurbulentInlet", "inlet_thickness"));
   ph.inlet = read_inlet_config(p);
