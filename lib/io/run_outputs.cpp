@@ -186,9 +186,11 @@ void RunOutputs::write_solid_snapshot(double t, long number) {
 void RunOutputs::before_step(double t) {
   step_start_ = t;
   stepped_ = true;
+  // A tethered insect's row is a function of t alone, written from step_start_ when due; only a
+  // free body's state must be kept, and its files are written every step anyway.
   if (g_.rank() != 0) return;
   for (auto& f : insects_)
-    if (f.kinematics) f.step_start_kinematics = f.term->kinematics_row(t);
+    if (f.kinematics && f.term->body()) f.step_start_kinematics = f.term->kinematics_row(t);
 }
 
 void RunOutputs::write_kinetic_energy(const solver::NavierStokes& ns) {
@@ -202,7 +204,9 @@ void RunOutputs::write_loads(bool series_row) {
   const double t = penalization_->time();
   for (auto& f : insects_) {
     if (f.kinematics && series_row) {
-      std::vector<double> row = stepped_ ? f.step_start_kinematics : f.term->kinematics_row(t);
+      std::vector<double> row = !stepped_ ? f.term->kinematics_row(t)
+                                : f.term->body() ? f.step_start_kinematics
+                                                 : f.term->kinematics_row(step_start_);
       row[0] = t;
       f.kinematics->append(row);
     }

@@ -94,7 +94,7 @@ class RunOutputs {
     std::unique_ptr<TimeSeriesFile> forces;  // several insects only
     std::vector<std::unique_ptr<TimeSeriesFile>> parts;  // several insects only
     std::unique_ptr<TimeSeriesFile> kinematics;
-    std::vector<double> step_start_kinematics;  // the kinematics row at the start of the step
+    std::vector<double> step_start_kinematics;  // a free insect's kinematics row at the step's start
     std::unique_ptr<TimeSeriesFile> rigid_solid, insect_state, body;  // free flight
   };
   double step_start_ = 0.0;  // t_n of the step just taken
