@@ -247,6 +247,7 @@ int run(const RunOptions& o) {
     const double t1 = MPI_Wtime();
     out.before_step(ns.time());
     const solver::StepInfo info = ns.step(rule);
+    out.after_step(ns.last_stage_time());
     last_step_seconds = MPI_Wtime() - t1 + prepared_seconds;
     prepared_seconds = 0.0;
     if (info.status != solver::StepStatus::ok) {

@@ -14,7 +14,8 @@ wingbeat_layer(fft SOURCES fft/runtime.cpp fft/field.cpp fft/transform.cpp fft/p
 wingbeat_layer(operators SOURCES operators/differential.cpp operators/dealias.cpp
                operators/diagnostics.cpp DEPS wingbeat::fft)
 wingbeat_layer(time SOURCES time/integrating_factor.cpp time/dt_rule.cpp DEPS wingbeat::operators)
-wingbeat_layer(solver SOURCES solver/navier_stokes.cpp solver/initial_conditions.cpp
+wingbeat_layer(solver SOURCES solver/navier_stokes.cpp solver/initial_conditions.cpp solver/fluid_schemes.cpp
+               solver/scheme_ab2.cpp solver/scheme_ab2_etd.cpp solver/scheme_rk2.cpp solver/scheme_rk4.cpp
                DEPS wingbeat::time)
 
 # Everything, for programs that use the whole library.

@@ -12,7 +12,7 @@ wingbeat_add_gtest(NAME test_grid_fft MPI SOURCES unit/test_grid.cpp unit/test_f
 wingbeat_add_gtest(NAME test_pruned_transform MPI SOURCES unit/test_pruned_transform.cpp LIBS wingbeat::solver)
 wingbeat_add_gtest(NAME test_node_exchange MPI SOURCES unit/test_node_exchange.cpp LIBS wingbeat::fft)
 wingbeat_add_gtest(NAME test_operators MPI SOURCES unit/test_operators.cpp LIBS wingbeat::operators)
-wingbeat_add_gtest(NAME test_solver MPI SOURCES unit/test_solver.cpp LIBS wingbeat::solver)
+wingbeat_add_gtest(NAME test_solver MPI SOURCES unit/test_solver.cpp unit/test_time_schemes.cpp LIBS wingbeat::solver)
 wingbeat_add_gtest(NAME test_penalization MPI SOURCES unit/test_penalization.cpp LIBS wingbeat::sponge)
 wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wingbeat::rigidbody)
 wingbeat_add_gtest(NAME test_turbulence MPI SOURCES unit/test_turbulence.cpp LIBS wingbeat::turbulence)
@@ -136,10 +136,10 @@ set(flusi_suite_expectations
   "insects_flow_FF_freeflight|refused:BodyType"
   "insects_flow_BB_tethered_AB2|sad:energy.t,forces.t,forces_part1.t,forces_part2.t,forces_part3.t,mask_000250.key,vorabs_000250.key"
   "insects_flow_BB_tethered_AB2_periodic|sad:energy.t,forces.t,forces_part1.t,forces_part2.t,forces_part3.t,mask_000250.key,vorabs_000250.key"
-  "insects_flow_BB_tethered_RK4|refused:iTimeMethodFluid"
+  "insects_flow_BB_tethered_RK4|sad:energy.t,forces.t,forces_part1.t,forces_part2.t,forces_part3.t,mask_000250.key,vorabs_000250.key"
   "insects_flow_COIN_freeflight|sad:energy.t"
   "vortexring1_AB2|sad:p_000000.key,p_000300.key,p_000500.key,ux_000000.key,ux_000300.key,uy_000000.key,uy_000300.key,uz_000000.key,uz_000300.key,vorx_000000.key,vorx_000300.key,vorx_000500.key,vory_000000.key,vory_000300.key,vorz_000000.key,vorz_000300.key"
-  "vortexring2_RK2|refused:iTimeMethodFluid"
+  "vortexring2_RK2|sad:p_000000.key,ux_000000.key,uy_000000.key,uz_000000.key,vorx_000000.key,vory_000000.key,vorz_000000.key"
   "vortexring4_sponge|refused:iSpongeType"
   "sphere|sad:p_001001.key,p_002000.key"
   "sphere_restart|sad:p_002000.key"

@@ -12,8 +12,9 @@ target_compile_definitions(taylor_green PRIVATE WINGBEAT_TGV_REFERENCE="${WINGBE
 
 wingbeat_add_verification(NAME taylor_green_tg2d TARGET taylor_green RANKS 2 ARGS --case tg2d
   CHECKS "tg2d_max_rel_error<=1e-12" "tg2d_max_rel_error_np1<=1e-12" "tg2d_max_rel_error_np2<=1e-12")
-wingbeat_add_verification(NAME taylor_green_ab2 TARGET taylor_green RANKS 2 ARGS --case ab2
-  CHECKS "ab2_order=2.0+-0.1")
+# Every registered time scheme (solver::fluid_schemes()): a new scheme needs its row here.
+wingbeat_add_verification(NAME taylor_green_schemes TARGET taylor_green RANKS 2 ARGS --case schemes
+  CHECKS "ab2_order=2.0+-0.1" "ab2_etd_order=2.0+-0.1" "rk2_order=2.0+-0.1" "rk4_order=4.0+-0.2")
 wingbeat_add_verification(NAME taylor_green_ranks TARGET taylor_green RANKS 2 ARGS --case ranks
   CHECKS "rank_invariance<=1e-12")
 # Peak of the 512³ reference (REFERENCES.md §A1.2): eps 0.012858 at t = 8.97. The issue's targets

@@ -154,6 +154,8 @@ void InsectTerm::restore_state(const std::vector<double>& v) {
 
 void InsectTerm::add_spectral(const fft::VectorField&, fft::VectorField&, double t) {
   // The penalization has just measured the loads at t; the powers need the wings' motion at t.
+  // A later stage of a Runge–Kutta step measures nothing: the powers stay the step start's too.
+  if (penalization_.time() != t) return;
   const InsectState s = insect_.state(t);
   const auto& p = insect_.parameters();
   Mat3 J;

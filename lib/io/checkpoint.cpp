@@ -115,6 +115,9 @@ void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, c
     h5::write_attribute(root, "nxyz", std::vector<int>{g.n(grid::X), g.n(grid::Y), g.n(grid::Z)});
     h5::write_attribute(root, "domain_size", std::vector<double>{g.length(grid::X), g.length(grid::Y), g.length(grid::Z)});
     h5::write_attribute(root, "viscosity", std::vector<double>{ns.parameters().nu});
+    // Whether rhs_history holds AB2's N̂ⁿ⁻¹: a Runge–Kutta run keeps only its stages' scratch
+    // there, so an AB2 run resumed from its checkpoint starts with Euler, as from t = 0.
+    h5::write_attribute(root, "rhs_history", std::string(ns.scheme_uses_history() ? "previous_step" : "none"));
     h5::write_attribute(root, "spectral_order", std::string(g.order() == grid::SpectralOrder::transposed ? "transposed" : "natural"));
     h5::write_attribute(root, "format_version", std::vector<int>{kFormatVersion});
     h5::write_attribute(root, "params", c.params);
@@ -179,7 +182,9 @@ CheckpointContent read_checkpoint_checked(const std::string& path, solver::Navie
   }
   const double t = h5::read_double_attribute(root, "time")[0];
   const long step = static_cast<long>(h5::read_double_attribute(root, "step")[0]);
-  ns.restore(time::Ab2Clock(t, step, h5::read_double_attribute(root, "last_dt")[0]));
+  // Checkpoints before this attribute came from AB2 runs: their history is the previous step's.
+  const bool has_history = !h5::has_attribute(root, "rhs_history") || h5::read_string_attribute(root, "rhs_history") != "none";
+  ns.restore(time::Ab2Clock(t, step, has_history ? h5::read_double_attribute(root, "last_dt")[0] : 0.0));
   CheckpointContent c;
   c.schedule.next_snapshot = h5::read_double_attribute(root, "next_snapshot")[0];
   c.schedule.next_series = h5::read_double_attribute(root, "next_series")[0];

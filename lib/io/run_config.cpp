@@ -3,13 +3,15 @@
 #include <stdexcept>
 
 #include "io/insect_config.hpp"
+#include "solver/fluid_scheme.hpp"
 #include "solver/initial_conditions.hpp"
 
 namespace wingbeat::io {
 
 time::DtRule RunConfig::dt_rule() const {
   auto rule = dt_fixed > 0.0 ? time::DtRule::fixed(dt_fixed) : time::DtRule::cfl(cfl, dt_max);
-  rule.end_at(tmax);
+  // As FLUSI: its AB2 ends exactly at Tmax, its RK2/RK4 only with intelligent_dt.
+  if (solver::fluid_scheme(fluid.scheme).ends_at_tmax || intelligent_dt) rule.end_at(tmax);
   if (intelligent_dt) {
     rule.land_on(saving.tsave, saving.tsave_first);
     rule.land_on(saving.tintegral);
@@ -33,8 +35,9 @@ RunConfig RunConfig::from(const Parameters& p) {
   c.box.length = {p.real("Geometry", "xl"), p.real("Geometry", "yl"), p.real("Geometry", "zl")};
   c.fluid.nu = p.real("ReynoldsNumber", "nu");
   c.fluid.dealias = p.boolean("Dealiasing", "iDealias");
-  c.fluid.scheme = p.text("Time", "iTimeMethodFluid") == "AB2_ETD" ? solver::TimeScheme::etd
-                                                                   : solver::TimeScheme::integrating_factor;
+  // AB2_rigid_solid is FLUSI's AB2 with the free bodies coupled (their own AB2, in their term).
+  const std::string method = p.text("Time", "iTimeMethodFluid");
+  c.fluid.scheme = method == "AB2_rigid_solid" ? "AB2" : method;
   c.tmax = p.real("Time", "Tmax");
   c.nt = p.integer("Time", "nt");
   c.cfl = p.real("Time", "CFL");
@@ -128,7 +131,7 @@ RunConfig RunConfig::from(const Parameters& p) {
   if (coupled && !ph.free_flight())
     throw InputError(p.where("Time", "iTimeMethodFluid") +
                      "AB2_rigid_solid couples the fluid to a free-flying insect: needs iMask=Insect and "
-                     "BodyMotion=free_flight in [Insects] or an [InsectsK] (allowed here: AB2, AB2_ETD)");
+                     "BodyMotion=free_flight in [Insects] or an [InsectsK] (allowed here: AB2, AB2_ETD, RK2, RK4)");
   for (const auto& insect : ph.insects)
     if (insect.free_flight && !coupled)
       throw InputError(p.where(insect.section, "BodyMotion") +

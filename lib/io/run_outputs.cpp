@@ -184,9 +184,9 @@ void RunOutputs::write_solid_snapshot(double t, long number) {
 }
 
 void RunOutputs::before_step(double t) {
-  step_start_ = t;
+  step_start_ = kinematics_at_ = t;
   stepped_ = true;
-  // A tethered insect's row is a function of t alone, written from step_start_ when due; only a
+  // A tethered insect's row is a function of t alone, written from kinematics_at_ when due; only a
   // free body's state must be kept, and its files are written every step anyway.
   if (g_.rank() != 0) return;
   for (auto& f : insects_)
@@ -206,7 +206,7 @@ void RunOutputs::write_loads(bool series_row) {
     if (f.kinematics && series_row) {
       std::vector<double> row = !stepped_ ? f.term->kinematics_row(t)
                                 : f.term->body() ? f.step_start_kinematics
-                                                 : f.term->kinematics_row(step_start_);
+                                                 : f.term->kinematics_row(kinematics_at_);
       row[0] = t;
       f.kinematics->append(row);
     }

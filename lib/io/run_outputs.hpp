@@ -44,6 +44,9 @@ class RunOutputs {
   void write_loads(bool series_row);
   /// Before each step from time t: keeps what FLUSI's conventions above write after it.
   void before_step(double t);
+  /// After a step: the time of its last right-hand side (NavierStokes::last_stage_time()),
+  /// whose insect a tethered kinematics.t row shows, as in FLUSI.
+  void after_step(double last_stage_time) { kinematics_at_ = last_stage_time; }
   /// After each step: ekin.t's row, ½∫|u|² at the new time (FLUSI writes it every step).
   void write_kinetic_energy(const solver::NavierStokes& ns);
   /// With insects, their files. One insect keeps FLUSI's names: kinematics.t (FLUSI's 26
@@ -98,6 +101,7 @@ class RunOutputs {
     std::unique_ptr<TimeSeriesFile> rigid_solid, insect_state, body;  // free flight
   };
   double step_start_ = 0.0;  // t_n of the step just taken
+  double kinematics_at_ = 0.0;  // the time of its last right-hand side
   bool stepped_ = false;     // before_step has been called (not at the initial output)
   std::vector<InsectFiles> insects_;
   double u_inf_ = 0.0;  // |mean flow|, for body.t's |u_b|/u_inf

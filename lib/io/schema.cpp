@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "solver/fluid_scheme.hpp"
+
 namespace wingbeat::io {
 
 namespace {
@@ -60,6 +62,21 @@ KeySpec not_yet(std::string s, std::string k, std::vector<std::string> inactive,
   return spec;
 }
 
+/// The fluid's registered schemes (solver::fluid_schemes(), the one list), then FLUSI's coupled
+/// AB2 for free flight.
+std::vector<std::string> time_scheme_names() {
+  std::vector<std::string> names;
+  for (const auto& e : solver::fluid_schemes()) names.push_back(e.key);
+  names.push_back("AB2_rigid_solid");
+  return names;
+}
+
+std::string time_scheme_doc() {
+  std::string doc;
+  for (const auto& e : solver::fluid_schemes()) doc += e.key + ": " + e.summary + "; ";
+  return doc + "AB2_rigid_solid: AB2 coupled to free-flying insects (FLUSI; needs BodyMotion=free_flight in [Insects] or an [InsectsK])";
+}
+
 std::vector<KeySpec> build() {
   const std::string two_pi = "6.283185307179586";
   std::vector<KeySpec> t = {
@@ -71,10 +88,8 @@ std::vector<KeySpec> build() {
       real("Geometry", "zl", two_pi, "R", 0, true, inf, "box length in z"),
       real("Time", "Tmax", "", "1/f", 0, false, inf, "final time", true),
       integer("Time", "nt", "0", 0, 2e9, "maximum number of steps (0: no limit)"),
-      choice("Time", "iTimeMethodFluid", "AB2", {"AB2", "AB2_ETD", "AB2_rigid_solid"},
-             "AB2 with integrating factor (FLUSI), AB2_ETD: exponential AB2, exact steady states (Wingbeat), or "
-             "AB2_rigid_solid: AB2 coupled to free-flying insects (FLUSI; needs BodyMotion=free_flight in [Insects] or an [InsectsK])",
-             {"RK2", "RK4", "FSI_AB2_iteration", "FSI_AB2_staggered", "FSI_AB2_semiimplicit"}),
+      choice("Time", "iTimeMethodFluid", "AB2", time_scheme_names(), time_scheme_doc(),
+             {"FSI_AB2_iteration", "FSI_AB2_staggered", "FSI_AB2_semiimplicit"}),
       real("Time", "CFL", "0.1", "", 0, true, 1, "CFL number of the dt rule"),
       real("Time", "dt_fixed", "0", "1/f", 0, false, inf, "fixed time step (0: use the CFL rule)"),
       real("Time", "dt_max", "0", "1/f", 0, false, inf, "upper bound on dt (0: none)"),

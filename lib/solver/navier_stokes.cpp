@@ -14,14 +14,6 @@ namespace wingbeat::solver {
 
 namespace {
 constexpr fft::Complex I{0.0, 1.0};
-
-/// Leray projection of one mode, in place (kk = |k|²; the mean mode is left alone).
-inline void project_mode(double kx, double ky, double kz, double kk, fft::Complex& sx, fft::Complex& sy,
-                         fft::Complex& sz) {
-  if (kk <= 0.0) return;
-  const fft::Complex kdots = (kx * sx + ky * sy + kz * sz) / kk;
-  sx -= kx * kdots, sy -= ky * kdots, sz -= kz * kdots;
-}
 }  // namespace
 
 NavierStokes::NavierStokes(const grid::Grid& g, const fft::Transform& fft, const FluidParameters& p)
@@ -33,6 +25,7 @@ NavierStokes::NavierStokes(const grid::Grid& g, const fft::Transform& fft, const
       factor_now_(g, dealias_, p.nu),
       factor_prev_(g, dealias_, p.nu),
       uhat_(fft::make_vector_field(g)),
+      scheme_(fluid_scheme(p.scheme).make()),
       u_(fft::make_vector_field(g)),
       rhs_(fft::make_vector_field(g)) {
   // The truncated transforms may drop modes only where the 2/3 rule drops them.
@@ -57,8 +50,7 @@ void NavierStokes::set_velocity(fft::VectorField&& u_physical, double t) {
 }
 
 std::vector<std::string> NavierStokes::term_names() const {
-  std::vector<std::string> names{std::string("nonlinear u x omega (rotational form); time: ") +
-                                 (p_.scheme == TimeScheme::etd ? "exponential AB2 (ETD2)" : "AB2 with integrating factor")};
+  std::vector<std::string> names{"nonlinear u x omega (rotational form); time: " + scheme_->description()};
   for (const auto& t : terms_) names.push_back(t->name());
   return names;
 }
@@ -274,106 +266,6 @@ void NavierStokes::pressure(fft::Field& out) {
   velocity_now(2, u_[2]);  // u_z(t) again, as after vorticity_magnitude (x and y were only read)
 }
 
-bool NavierStokes::update(const time::Ab2Weights& w) {
-  // û ← (û + P[b10 N̂ⁿ + b11 E(dt0) N̂ⁿ⁻¹]) E(dt1) in one pass. The history is kept raw and
-  // projected/damped here on the fly (P and E are linear), which saves writing it back.
-  const auto& kx = g_.k(2);
-  const auto& qx = factor_now_.q_x();
-  const auto& ex_now = factor_now_.x_table();
-  const auto& ex_prev = factor_prev_.x_table();
-  // Modes outside the box are zero in û and stay zero (the 2/3 rule): pruned runs skip them.
-  const int nk = box_rows_.nk;
-  fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
-  const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
-  const fft::Complex *px = history_[0].data(), *py = history_[1].data(), *pz = history_[2].data();
-  const double b10 = w.current;
-  // The sum of |û|² of the result costs no memory traffic and turns NaN/Inf anywhere into a
-  // non-finite total, so a blow-up is caught in the step it happens.
-  const double local = ops::sum_over_rows(g_, box_rows_, [&](const ops::SpectralRow& r) {
-    double row_sum = 0.0;
-    const double e_row = factor_now_.row(r.a, r.b);
-    const double b11_row = w.previous * factor_prev_.row(r.a, r.b);
-    const double q_row = factor_now_.row_q(r.a, r.b);
-    const double kyz = r.ky * r.ky + r.kz * r.kz;
-    const std::size_t h0 = r.box * nk;
-    for (int i = 0; i < nk; ++i) {
-      const std::size_t j = r.offset + i, h = h0 + i;
-      const double e = ops::DealiasMask::keeps(q_row + qx[i]) ? e_row * ex_now[i] : 0.0;
-      const double b11 = b11_row * ex_prev[i];
-      fft::Complex sx = b10 * nx[j] + b11 * px[h];
-      fft::Complex sy = b10 * ny[j] + b11 * py[h];
-      fft::Complex sz = b10 * nz[j] + b11 * pz[h];
-      project_mode(kx[i], r.ky, r.kz, kx[i] * kx[i] + kyz, sx, sy, sz);
-      ux[j] = (ux[j] + sx) * e;
-      uy[j] = (uy[j] + sy) * e;
-      uz[j] = (uz[j] + sz) * e;
-      row_sum += std::norm(ux[j]) + std::norm(uy[j]) + std::norm(uz[j]);
-    }
-    return row_sum;
-  });
-  double total = local;
-  MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_DOUBLE, MPI_SUM, g_.comm());
-  return std::isfinite(total);
-}
-
-namespace {
-
-/// φ1(z) = (e^z − 1)/z and φ2(z) = (e^z − 1 − z)/z² from e^z, with Taylor series near 0 where
-/// the quotients cancel (|z| < 1e-2: error below 1e-12).
-inline void phi_functions(double z, double ez, double& phi1, double& phi2) {
-  if (std::abs(z) < 1e-2) {
-    phi1 = 1.0 + z * (0.5 + z * (1.0 / 6 + z * (1.0 / 24 + z / 120)));
-    phi2 = 0.5 + z * (1.0 / 6 + z * (1.0 / 24 + z * (1.0 / 120 + z / 720)));
-  } else {
-    phi1 = (ez - 1.0) / z;
-    phi2 = (ez - 1.0 - z) / (z * z);
-  }
-}
-
-}  // namespace
-
-bool NavierStokes::update_etd(double dt1, double dt0) {
-  // û ← E û + P[(h φ1 + (h²/h0) φ2) N̂ⁿ − (h²/h0) φ2 N̂ⁿ⁻¹], h = dt1, h0 = dt0 (ETD1 without
-  // history). E comes from the 1-D tables as in the integrating-factor update.
-  const auto& kx = g_.k(2);
-  const auto& kx2 = g_.k2(2);
-  const auto& qx = factor_now_.q_x();
-  const auto& ex = factor_now_.x_table();
-  const int nk = box_rows_.nk;  // as in update(): the modes outside the box stay zero
-  const double h = dt1, r = dt0 > 0.0 ? dt1 * dt1 / dt0 : 0.0, nu = p_.nu;
-  fft::Complex *ux = uhat_[0].spectral(), *uy = uhat_[1].spectral(), *uz = uhat_[2].spectral();
-  const fft::Complex *nx = rhs_[0].spectral(), *ny = rhs_[1].spectral(), *nz = rhs_[2].spectral();
-  const fft::Complex *px = history_[0].data(), *py = history_[1].data(), *pz = history_[2].data();
-  const double local = ops::sum_over_rows(g_, box_rows_, [&](const ops::SpectralRow& row) {
-    const double e_row = factor_now_.row(row.a, row.b), q_row = factor_now_.row_q(row.a, row.b);
-    const double kyz = row.ky * row.ky + row.kz * row.kz, kyz2 = row.ky2 + row.kz2;
-    double row_sum = 0.0;
-    for (int i = 0; i < nk; ++i) {
-      const std::size_t j = row.offset + i, hi = row.box * nk + i;
-      if (!ops::DealiasMask::keeps(q_row + qx[i])) {
-        ux[j] = uy[j] = uz[j] = 0.0;
-        continue;
-      }
-      const double e = e_row * ex[i], z = -nu * (kx2[i] + kyz2) * h;
-      double phi1, phi2;
-      phi_functions(z, e, phi1, phi2);
-      const double a_now = h * phi1 + r * phi2, a_prev = -r * phi2;
-      fft::Complex sx = a_now * nx[j] + a_prev * px[hi];
-      fft::Complex sy = a_now * ny[j] + a_prev * py[hi];
-      fft::Complex sz = a_now * nz[j] + a_prev * pz[hi];
-      project_mode(kx[i], row.ky, row.kz, kx[i] * kx[i] + kyz, sx, sy, sz);
-      ux[j] = e * ux[j] + sx;
-      uy[j] = e * uy[j] + sy;
-      uz[j] = e * uz[j] + sz;
-      row_sum += std::norm(ux[j]) + std::norm(uy[j]) + std::norm(uz[j]);
-    }
-    return row_sum;
-  });
-  double total = local;
-  MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_DOUBLE, MPI_SUM, g_.comm());
-  return std::isfinite(total);
-}
-
 StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
   if (lent_) throw std::logic_error("NavierStokes::step while its work buffer is lent (WorkLoan)");
   StepInfo info;
@@ -384,10 +276,12 @@ StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
     evaluate_rhs(t, info.timings);
   }
   rhs_fresh_ = false;
+  last_stage_time_ = t;
 
   double dt = rule.choose(umax_, g_.min_spacing());
   for (const auto& term : terms_)
     if (term->dt_limit() > 0.0) dt = std::min(dt, term->dt_limit());
+  if (const double limit = scheme_->dt_limit(g_, p_.nu); limit > 0.0) dt = std::min(dt, limit);
   dt = rule.land(t, dt);
   info.dt = dt, info.umax = umax_, info.cfl = dt * umax_ / g_.min_spacing();
   if (!std::isfinite(umax_)) {
@@ -400,24 +294,28 @@ StepInfo NavierStokes::step(const time::DtRule& rule, double max_cfl) {
   }
 
   const double t0 = MPI_Wtime();
-  factor_now_.set_dt(dt);
-  const bool finite = p_.scheme == TimeScheme::etd ? update_etd(dt, clock_.last_dt()) : update(clock_.weights(dt));
+  double stages = 0.0;  // seconds of the later stages' right-hand sides, counted in their phases
+  SchemeStep work{g_, box_rows_, p_.nu, t, dt, clock_.last_dt(), uhat_, rhs_, history_, factor_now_, factor_prev_,
+                  [&](double t_stage) {
+                    const double s0 = MPI_Wtime();
+                    evaluate_rhs(t_stage, info.timings, true);
+                    last_stage_time_ = t_stage;
+                    stages += MPI_Wtime() - s0;
+                  },
+                  [&] {
+                    // u_ still holds u(t) of this step's start: rebuild û from it.
+                    for (int c = 0; c < 3; ++c) {
+                      uhat_[c].copy_from(u_[c]);
+                      fft_.forward_truncated(uhat_[c]);  // dealiased below, as in set_velocity
+                    }
+                    dealias_.apply(uhat_);
+                  }};
+  const bool finite = scheme_->advance(work);
+  info.timings.update += MPI_Wtime() - t0 - stages;
   if (!finite) {
-    // u_ still holds u(t) of this step's start: rebuild û from it; the history is untouched.
-    for (int c = 0; c < 3; ++c) {
-      uhat_[c].copy_from(u_[c]);
-      fft_.forward_truncated(uhat_[c]);  // dealiased below, as in set_velocity
-    }
-    dealias_.apply(uhat_);
     info.status = StepStatus::non_finite;
-    info.timings.update += MPI_Wtime() - t0;
     return info;
   }
-
-  // The new right-hand side becomes the history; its factor is this step's factor.
-  for (int c = 0; c < 3; ++c) set_rhs_history(c, rhs_[c]);
-  info.timings.update += MPI_Wtime() - t0;
-  std::swap(factor_now_, factor_prev_);
   clock_.advance(dt);
   for (auto& term : terms_) term->after_step(uhat_, clock_.time());
   return info;

@@ -2,8 +2,9 @@
 /// \file navier_stokes.hpp
 /// The incompressible Navier–Stokes equations in rotational form on the periodic box,
 ///   ∂t u = u × ω − ∇Π + ν∇²u + (terms),  ∇·u = 0,
-/// Fourier pseudospectral in space, AB2 with the exact viscous integrating factor in time
-/// (MODEL.md §6). One step costs 9 FFTs: 6 backward (u, ω), 3 forward (N).
+/// Fourier pseudospectral in space; in time one of the schemes of fluid_scheme.hpp (AB2 with the
+/// exact viscous integrating factor by default, MODEL.md §6). One right-hand side costs 9 FFTs:
+/// 6 backward (u, ω), 3 forward (N); AB2 takes one per step, RK2 two, RK4 four.
 
 #include <mpi.h>
 
@@ -19,6 +20,7 @@
 #include "grid/grid.hpp"
 #include "operators/dealias.hpp"
 #include "operators/spectral_loop.hpp"
+#include "solver/fluid_scheme.hpp"
 #include "solver/term.hpp"
 #include "time/ab2.hpp"
 #include "time/dt_rule.hpp"
@@ -26,20 +28,11 @@
 
 namespace wingbeat::solver {
 
-/// How the viscous term and the rest are combined in the AB2 step.
-enum class TimeScheme {
-  /// FLUSI's AB2 with integrating factor: û⁺ = (û + b10 N̂ + b11 E(dt0) N̂⁻) E(dt1).
-  integrating_factor,
-  /// Exponential AB2 (ETD2, Cox & Matthews 2002, variable step): û⁺ = E û + h φ1 N̂ +
-  /// (h²/h0) φ2 (N̂ − N̂⁻). Same order and cost, and its steady states are exact, which the
-  /// integrating factor's are not (their error is O(ν|k|² dt)); for penalized steady flows.
-  etd,
-};
-
 struct FluidParameters {
   double nu = 1e-2;    ///< kinematic viscosity
   bool dealias = true; ///< 2/3 rule (FLUSI iDealias)
-  TimeScheme scheme = TimeScheme::integrating_factor;
+  /// The time scheme, by its [Time] iTimeMethodFluid name (fluid_schemes() lists them).
+  std::string scheme = "AB2";
 };
 
 enum class StepStatus {
@@ -82,9 +75,11 @@ class NavierStokes {
   /// per-term timers of the run.
   const std::vector<double>& term_seconds() const { return term_seconds_; }
 
-  /// Advances by one AB2 step (Euler on the first) with the dt the rule picks. A step whose
+  /// Advances by one step of the scheme (AB2: Euler on the first) with the dt the rule picks,
+  /// capped by every term's dt_limit() and the scheme's (RK4's explicit diffusion). A step whose
   /// CFL number would exceed max_cfl is not taken; one whose update is not finite is undone
-  /// (û is rebuilt from the physical u of the step's start, exact to round-off).
+  /// (û is put back to the step's start: AB2 rebuilds it from the physical u of its start,
+  /// exact to round-off; the Runge–Kutta schemes keep a copy).
   StepInfo step(const time::DtRule& rule, double max_cfl = 1.0);
 
   /// Evaluates the right-hand side at the current time now (the terms' loads, masks and
@@ -152,10 +147,15 @@ class NavierStokes {
     int exceptions_ = std::uncaught_exceptions();
   };
 
-  /// Bytes of the history stored on the box rows (the solver's fields are fft::Field
-  /// allocations and counted by fft::field_bytes_allocated(); this is not).
-  std::size_t history_bytes() const { return 3 * history_[0].size() * sizeof(fft::Complex); }
+  /// Bytes of the history and of the scheme's stage storage on the box rows (the solver's
+  /// fields are fft::Field allocations and counted by fft::field_bytes_allocated(); these are not).
+  std::size_t history_bytes() const { return 3 * history_[0].size() * sizeof(fft::Complex) + scheme_->bytes(); }
+  /// Whether the scheme reads the history (AB2): a checkpoint's history and last dt matter then.
+  bool scheme_uses_history() const { return scheme_->uses_history(); }
   const time::Ab2Clock& clock() const { return clock_; }
+  /// The time of the last right-hand side the last step evaluated: its start for AB2, t + dt
+  /// for RK2 and RK4 (FLUSI's kinematics.t row shows the insect as that evaluation drew it).
+  double last_stage_time() const { return last_stage_time_; }
   double time() const { return clock_.time(); }
   long step_count() const { return clock_.step(); }
   const grid::Grid& grid() const { return g_; }
@@ -164,8 +164,6 @@ class NavierStokes {
  private:
   /// rhs_ = N̂(û, t), u_, umax_; every_mode: N̂ beyond the 2/3 rule's box too (the pressure).
   void evaluate_rhs(double t, StepTimings& timings, bool diagnostic = false, bool every_mode = false);
-  bool update(const time::Ab2Weights& w);             // the fused AB2 update; false if not finite
-  bool update_etd(double dt1, double dt0);            // the same for the ETD2 scheme
 
   const grid::Grid& g_;
   const fft::Transform& fft_;
@@ -175,12 +173,15 @@ class NavierStokes {
   time::IntegratingFactor factor_now_, factor_prev_;
   time::Ab2Clock clock_;
   fft::VectorField uhat_;       // û, the state
-  // N̂^{n−1} on box_rows_ only ([row.box][i < nk]): the update reads nothing else, so a pruned
-  // run keeps 0.3 of a spectrum per component (a history in full fields cost 17 B per point).
-  std::array<std::vector<fft::Complex>, 3> history_;
+  std::unique_ptr<FluidScheme> scheme_;
+  // AB2's N̂^{n−1} (the Runge–Kutta schemes' scratch) on box_rows_ only ([row.box][i < nk]): the
+  // update reads nothing else, so a pruned run keeps 0.3 of a spectrum per component (a
+  // history in full fields cost 17 B per point).
+  BoxStorage history_;
   fft::VectorField u_;          // physical u (after the backward transforms)
   fft::VectorField rhs_;        // ω̂ -> ω -> N (physical) -> N̂
   double umax_ = 0.0;
+  double last_stage_time_ = 0.0;
   bool rhs_fresh_ = false;       // rhs_, u_, umax_ are those of û at the current time
   bool lent_ = false;            // u_[0] is a WorkLoan's field (it does not hold u_x)
   StepTimings fresh_timings_;    // what prepare_rhs() spent, reported by the step using it

@@ -500,7 +500,7 @@ class Kolmogorov : public solver::Term {
   const grid::Grid& g_;
 };
 
-double steady_error(solver::TimeScheme scheme) {
+double steady_error(const std::string& scheme) {
   grid::Grid g({{4, 16, 4}, {tau, tau, tau}}, MPI_COMM_WORLD);
   fft::Transform t(g);
   const double nu = 1.0;
@@ -515,6 +515,6 @@ double steady_error(solver::TimeScheme scheme) {
 }  // namespace
 
 TEST(TimeSchemes, ExponentialAb2HasExactSteadyStatesTheIntegratingFactorDoesNot) {
-  EXPECT_LT(steady_error(solver::TimeScheme::etd), 1e-12);
-  EXPECT_GT(steady_error(solver::TimeScheme::integrating_factor), 1e-3);  // O(ν|k|² dt) bias
+  EXPECT_LT(steady_error("AB2_ETD"), 1e-12);
+  EXPECT_GT(steady_error("AB2"), 1e-3);  // O(ν|k|² dt) bias
 }

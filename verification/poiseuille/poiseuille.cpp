@@ -56,7 +56,7 @@ struct Errors {
 /// exponential AB2 is used because its steady states are exact: with the integrating factor
 /// the steady state carries an O(ν|k|² dt) error, and dt ~ C_eta puts it at O(1) on the
 /// scale δ = sqrt(ν C_eta) of the penalization layer (reported by --study penalized).
-Errors run_channel(int ny, double c_eta, solver::TimeScheme scheme = solver::TimeScheme::etd) {
+Errors run_channel(int ny, double c_eta, const std::string& scheme = "AB2_ETD") {
   const grid::Box box{{4, ny, 4}, {1.0, 1.0, 1.0}};
   grid::Grid g(box, MPI_COMM_SELF);
   fft::Transform t(g);
@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
     }
     s.add("penalized_order", verification::fitted_order(h, err), "C_eta = 1e-2, ny = 32..512; target >= 1.8");
     s.add("penalized_error_512", err.back());
-    const Errors flusi = run_channel(128, c_eta, solver::TimeScheme::integrating_factor);
+    const Errors flusi = run_channel(128, c_eta, "AB2");
     s.add("penalized_error_128_integrating_factor", flusi.penalized,
           "FLUSI's AB2-IF steady state at ny = 128, dt = C_eta/2 (biased by dt)");
   }

@@ -1,6 +1,7 @@
 // Taylor–Green verification of the spectral Navier–Stokes core (REFERENCES.md §A1):
 //   tg2d     2-D Taylor–Green in the y–z plane, exact decay, at 1 and at all ranks
-//   ab2      3-D TGV Re = 100, fixed dt, dt/2, dt/4, dt/8 against dt/64: AB2 order
+//   schemes  3-D TGV Re = 100, fixed dt, dt/2, dt/4, dt/8 against RK4 at 0.1/64: the order of
+//            every registered time scheme (AB2, AB2_ETD, RK2, RK4)
 //   tgv1600  3-D TGV Re = 1600 at the requested sizes: ε(t) against the 512³ reference
 //   ranks    20 steps at 32³ on 1 rank and on all ranks: the difference
 // Usage: taylor_green --case NAME [--n 64,128] [--cfl 0.25] [--reference CSV] [--json FILE]
@@ -8,6 +9,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -25,6 +27,7 @@
 #include "operators/dealias.hpp"
 #include "operators/diagnostics.hpp"
 #include "solver/initial_conditions.hpp"
+#include "solver/fluid_scheme.hpp"
 #include "solver/navier_stokes.hpp"
 
 using namespace wingbeat;
@@ -69,10 +72,11 @@ void run_tg2d(Summary& s) {
   s.add("tg2d_max_rel_error", std::max(e1, en), "target <= 1e-12");
 }
 
-// ---- AB2 order --------------------------------------------------------------------------------
-void tgv_velocity_at(const grid::Grid& g, double nu, double dt, double tmax, fft::VectorField& out) {
+// ---- the order of every registered time scheme ----------------------------------------------
+void tgv_velocity_at(const grid::Grid& g, const std::string& scheme, double nu, double dt, double tmax,
+                     fft::VectorField& out) {
   fft::Transform t(g, fft::Planner::estimate, "", ops::dealias_box(g));  // the production path: pruned
-  solver::NavierStokes ns(g, t, {nu, true});
+  solver::NavierStokes ns(g, t, {nu, true, scheme});
   auto u = fft::make_vector_field(g);
   solver::taylor_green_3d(g, u);
   ns.set_velocity(std::move(u));
@@ -82,22 +86,36 @@ void tgv_velocity_at(const grid::Grid& g, double nu, double dt, double tmax, fft
   ns.velocity_now(out);
 }
 
-void run_ab2(Summary& s) {
+/// A key of the summary from a scheme's name: AB2_ETD -> ab2_etd.
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+void run_schemes(Summary& s) {
   const int n = 32;
-  const double nu = 0.01, tmax = 1.0, dt0 = 0.02;
+  const double nu = 0.01, tmax = 1.0;
   grid::Grid g(cube(n), MPI_COMM_WORLD);
+  // One reference for all: RK4 at dt = 0.1/64 (its error, ~C dt⁴, is far below every other
+  // scheme's smallest). The spatial discretization is the same, so each scheme converges to it.
   auto reference = fft::make_vector_field(g), u = fft::make_vector_field(g);
-  tgv_velocity_at(g, nu, dt0 / 64, tmax, reference);
-  std::vector<double> dts, errors;
-  for (int level = 0; level < 4; ++level) {
-    const double dt = dt0 / (1 << level);
-    tgv_velocity_at(g, nu, dt, tmax, u);
-    const double e = solver::max_relative_difference(g, u, reference);
-    say("  ab2: dt = %-10.6g max rel error vs dt/64 = %.6e\n", dt, e);
-    dts.push_back(dt), errors.push_back(e);
-    s.add("ab2_error_dt" + std::to_string(level), e);
+  tgv_velocity_at(g, "RK4", nu, 0.1 / 64, tmax, reference);
+  for (const auto& scheme : solver::fluid_schemes()) {
+    // Steps whose errors lie well above round-off and inside the asymptotic range.
+    const double dt0 = scheme.order >= 4 ? 0.1 : 0.02;
+    std::vector<double> dts, errors;
+    const std::string key = lower(scheme.key);
+    for (int level = 0; level < 4; ++level) {
+      const double dt = dt0 / (1 << level);
+      tgv_velocity_at(g, scheme.key, nu, dt, tmax, u);
+      const double e = solver::max_relative_difference(g, u, reference);
+      say("  %-8s dt = %-10.6g max rel error vs RK4 at dt = 0.1/64: %.6e\n", scheme.key.c_str(), dt, e);
+      dts.push_back(dt), errors.push_back(e);
+      s.add(key + "_error_dt" + std::to_string(level), e);
+    }
+    s.add(key + "_order", verification::fitted_order(dts, errors),
+          "3-D TGV Re=100, 32^3, t=1; target " + std::to_string(scheme.order) + " (" + scheme.summary + ")");
   }
-  s.add("ab2_order", verification::fitted_order(dts, errors), "3-D TGV Re=100, 32^3, t=1; target 2.0 +- 0.1");
 }
 
 // ---- TGV Re = 1600 ----------------------------------------------------------------------------
@@ -288,15 +306,19 @@ int main(int argc, char** argv) {
     else if (a == "--reference") reference = value();
     else if (a == "--cfl") cfl = std::stod(value());
     else {
-      say("unknown option '%s'\nusage: taylor_green --case all|tg2d|ab2|tgv1600|ranks "
+      say("unknown option '%s'\nusage: taylor_green --case all|tg2d|schemes|tgv1600|ranks "
           "[--n 64,128] [--cfl 0.25] [--reference CSV] [--json FILE]\n", a.c_str());
       return 2;
     }
   }
+  if (which != "all" && which != "tg2d" && which != "schemes" && which != "tgv1600" && which != "ranks") {
+    say("unknown case '%s' (allowed: all, tg2d, schemes, tgv1600, ranks)\n", which.c_str());
+    return 2;
+  }
   Summary summary("taylor_green");
   const bool all = which == "all";
   if (all || which == "tg2d") run_tg2d(summary);
-  if (all || which == "ab2") run_ab2(summary);
+  if (all || which == "schemes") run_schemes(summary);
   if (all || which == "tgv1600") {
     std::vector<ReferenceRow> rows;
     try {  // before any run: a bad reference must not cost minutes of solver time first

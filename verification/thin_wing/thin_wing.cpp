@@ -63,7 +63,7 @@ GridRun run_grid(int n, const insect::FourierKinematics& kinematics, const Optio
   r.n = n;
   grid::Grid g({{n, n, n}, {kBox, kBox, kBox}}, MPI_COMM_WORLD);
   fft::Transform fft(g, fft::Planner::estimate, "", ops::dealias_box(g));  // the production path: pruned
-  solver::NavierStokes ns(g, fft, {kNu, true, solver::TimeScheme::integrating_factor});
+  solver::NavierStokes ns(g, fft, {kNu, true, "AB2"});
   r.dx = g.spacing(grid::X);
   r.c_eta = std::pow(kKEta * r.dx, 2) / kNu;
 
