@@ -237,7 +237,7 @@ void NavierStokes::prepare_rhs() {
 
 void NavierStokes::pressure(fft::Field& out) {
   // FLUSI's p (save_fields.f90): Π from the right-hand side before projection and before the
-  // 2/3 rule, every mode of it. So the right-hand side is evaluated once more, in diagnostic
+  // 2/3 rule, every mode FLUSI holds (see below). So the right-hand side is evaluated once more, in diagnostic
   // mode (the terms' bookkeeping stays at the last step's) with every mode transformed. Its box
   // modes are bit for bit those a step uses, so a prepared right-hand side stays prepared.
   StepTimings ignored;
@@ -259,12 +259,18 @@ void NavierStokes::pressure(fft::Field& out) {
   // −n/2 along y and z, where the derivatives elsewhere take 0; only they see N̂'s Nyquist modes.
   const auto& kx2 = g_.k2(2);
   const auto flusi = [](double k, double k2, double sign) { return k == 0.0 && k2 > 0.0 ? sign * std::sqrt(k2) : k; };
+  // FLUSI's transforms are pruned along x when it dealiases (cof_p3dfft.f90: P3DFFT set up with
+  // nx_cut = ⌈3 nx/4⌉, unless that is below 2): its spectral arrays hold the x modes
+  // 0..nx_cut/2 only, so its N̂, and Π̂ with it, has none beyond (for nx = 32: kx ≤ 12 of 16).
+  // The 2/3 rule keeps fewer, so the step is the same; only the pressure sees the difference.
+  const int n_x = g_.n(grid::X), cut = (3 * n_x + 3) / 4;
+  const int kept_x = p_.dealias ? std::min(nk, (cut < 2 ? n_x : cut) / 2 + 1) : nk;
   ops::for_each_row(g_, [&](const ops::SpectralRow& r) {
     const double ky = flusi(r.ky, r.ky2, -1.0), kz = flusi(r.kz, r.kz2, -1.0);
     for (int i = 0; i < nk; ++i) {
       const std::size_t j = r.offset + i;
       const double kxi = flusi(kx[i], kx2[i], 1.0), kk = kx2[i] + r.ky2 + r.kz2;
-      p[j] = kk > 0.0 ? -I * (kxi * nx[j] + ky * ny[j] + kz * nz[j]) / kk : fft::Complex{0.0, 0.0};
+      p[j] = kk > 0.0 && i < kept_x ? -I * (kxi * nx[j] + ky * ny[j] + kz * nz[j]) / kk : fft::Complex{0.0, 0.0};
     }
   });
   fft_.backward(out);  // every mode: FLUSI's p keeps the ones beyond the 2/3 rule

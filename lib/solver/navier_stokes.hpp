@@ -123,9 +123,10 @@ class NavierStokes {
   /// nothing to the peak memory). `out` may be a WorkLoan's field.
   void vorticity_magnitude(fft::Field& out);
   /// Pressure p = Π − |u|²/2 at the current time, Π̂ = −i k·N̂/|k|² from the right-hand side
-  /// before projection and before the 2/3 rule, on every mode, as FLUSI saves it
-  /// (save_fields.f90). Costs one right-hand side with every mode transformed (terms evaluate in
-  /// diagnostic mode: their bookkeeping does not advance); then one backward FFT, and the
+  /// before projection and before the 2/3 rule, on every mode FLUSI holds (with dealiasing its
+  /// transforms are pruned along x: kx up to ⌈3 nx/4⌉/2), as FLUSI saves it (save_fields.f90).
+  /// Costs one right-hand side with every mode transformed (terms evaluate in diagnostic mode:
+  /// their bookkeeping does not advance); then one backward FFT, and the
   /// physical-velocity buffer is refilled after holding |u|²/2 (2 more). `out` may be a
   /// WorkLoan's field.
   void pressure(fft::Field& out);

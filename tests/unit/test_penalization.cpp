@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -481,6 +482,29 @@ TEST(Pressure, OfTheTaylorGreenVortexIsExact) {
   EXPECT_LT(test_fields::max_error(g, p, [&](double, double y, double z) {
               return 0.25 * (std::cos(2 * y) + std::cos(2 * z)) + mean_p;
             }), 1e-13);
+}
+
+TEST(Pressure, KeepsTheXModesOfFlusisPrunedTransforms) {
+  // The shear flow u = (0, 0, sin ax) has N = u × ω = ∇(sin²(ax)/2), so Π = sin²(ax)/2 − 1/4
+  // (modes kx = 0 and 2a) and p = Π − |u|²/2 = −1/4. FLUSI's transforms, pruned along x when
+  // it dealiases, hold the x modes up to ⌈3·32/4⌉/2 = 12 for nx = 32: a = 5 keeps its Π
+  // (kx = 10), a = 7 loses it (kx = 14), so p = −sin²(7x)/2 there. Without the 2/3 rule
+  // FLUSI prunes nothing. Both a are inside the 2/3 rule (|kx| < 10).
+  grid::Grid g({{32, 8, 8}, {tau, tau, tau}}, MPI_COMM_WORLD);
+  fft::Transform t(g);
+  const auto error = [&](int a, bool dealias, const std::function<double(double)>& expected) {
+    solver::NavierStokes ns(g, t, {0.1, dealias});
+    auto u = fft::make_vector_field(g);
+    test_fields::fill(g, u[2], [&](double x, double, double) { return std::sin(a * x); });
+    ns.set_velocity(std::move(u));
+    fft::Field p(g);
+    ns.pressure(p);
+    return test_fields::max_error(g, p, [&](double x, double, double) { return expected(x); });
+  };
+  const auto constant = [](double) { return -0.25; };
+  EXPECT_LT(error(5, true, constant), 1e-13);
+  EXPECT_LT(error(7, true, [](double x) { return -0.5 * std::sin(7 * x) * std::sin(7 * x); }), 1e-13);
+  EXPECT_LT(error(7, false, constant), 1e-13);
 }
 
 namespace {
