@@ -30,26 +30,6 @@ std::array<double, 3> spacing_of(const grid::Grid& g) { return {g.spacing(grid::
 
 }  // namespace
 
-void check_insect_layout(const io::RunConfig& c, const grid::Grid& g) {
-  const auto& insects = c.physics.insects;
-  std::vector<insect::Insect> placed;
-  for (const auto& ic : insects) placed.emplace_back(on_grid(ic, g), box_of(g));
-  for (std::size_t k = 1; k < placed.size(); ++k)
-    for (std::size_t j = 0; j < k; ++j) {
-      const auto a = placed[k].index_box(spacing_of(g)), b = placed[j].index_box(spacing_of(g));
-      if (!penal::periodic_boxes_overlap(a[0], a[1], b[0], b[1], {g.n(grid::X), g.n(grid::Y), g.n(grid::Z)})) continue;
-      char why[320];
-      std::snprintf(why, sizeof why, "the mask regions of this insect and of [%s] overlap: each is a box of %d x %d x %d "
-                    "points about x0 (reach %.4g R plus the smoothing on this grid); place insects at least %.4g R apart "
-                    "along some axis (periodically)", insects[j].section.c_str(), a[1][0], a[1][1], a[1][2],
-                    placed[k].reach(), a[1][0] * g.spacing(grid::X));
-      const auto& x = insects[k].parameters.centre;
-      char at[120];
-      std::snprintf(at, sizeof at, ": [%s] x0 = '%.6g %.6g %.6g': ", insects[k].section.c_str(), x[0], x[1], x[2]);
-      throw io::InputError(c.source + at + why);
-    }
-}
-
 Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Transform& fft,
                     solver::NavierStokes& ns) {
   const auto& p = c.physics;
@@ -76,20 +56,16 @@ Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Tran
     penal::Penalization& penalization = *term;
     physics.penalization = term.get();
     ns.add_term(std::move(term));
-    check_insect_layout(c, g);
     for (int k = 0; k < insects; ++k) {
       const io::InsectConfig& ic = p.insects[static_cast<std::size_t>(k)];
       auto& insect = *physics.insects.emplace_back(std::make_unique<insect::Insect>(on_grid(ic, g), box_of(g)));
       const auto index_box = insect.index_box(spacing_of(g));
       const std::string name = insects == 1 ? "insect" : "insect" + std::to_string(k + 1);
-      penal::MaskRegion* region = nullptr;
-      try {
-        const penal::RegionBall ball = insect.region_ball(spacing_of(g));
-        region = &physics.mask->add_region(name, index_box[0], index_box[1], &ball);
-      } catch (const std::invalid_argument& e) {  // another solid (the inlet layer, a wall) is in the way
-        throw io::InputError(c.source + ": [" + ic.section + "] x0: " + e.what());
-      }
-      auto it = std::make_unique<insect::InsectTerm>(insect, *region, penalization, ic.wing_inertia, ic.body_redraw,
+      // Its region may overlap the inlet's, a wall's or another insect's: FLUSI's max rule decides
+      // at the points they share (MaskStore).
+      const penal::RegionBall ball = insect.region_ball(spacing_of(g));
+      penal::MaskRegion& region = physics.mask->add_region(name, index_box[0], index_box[1], &ball);
+      auto it = std::make_unique<insect::InsectTerm>(insect, region, penalization, ic.wing_inertia, ic.body_redraw,
                                                      ic.free_flight, spacing_of(g));
       physics.insect_terms.push_back(it.get());
       ns.add_term(std::move(it));

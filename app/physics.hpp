@@ -21,11 +21,6 @@ struct Physics {
   std::vector<insect::InsectTerm*> insect_terms;          ///< one per insect, owned by the solver
 };
 
-/// Checks that the insects' mask regions (boxes about their centres, Insect::index_box) keep
-/// clear of one another on this grid; an InputError names the section, x0 and the distance
-/// needed. Cheap (nothing is drawn): `wingbeat check` runs it too.
-void check_insect_layout(const io::RunConfig& c, const grid::Grid& g);
-
 Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Transform& fft,
                     solver::NavierStokes& ns);
 

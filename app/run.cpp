@@ -85,7 +85,6 @@ int check(const RunOptions& o) {
   const io::RunConfig c = io::RunConfig::from(p);
   const grid::Grid g = io::make_grid(c, p, MPI_COMM_WORLD);
   io::check_initial_condition(c, p, g);
-  check_insect_layout(c, g);
   for (const auto& w : p.warnings()) say("warning: " + w);
   for (const auto& k : p.not_supported_yet()) say("not supported yet (no effect): " + k);
   for (const auto& n : p.not_read()) say(n);
@@ -143,10 +142,19 @@ int run(const RunOptions& o) {
     double held[2] = {0.0, static_cast<double>(physics.mask->bytes())};
     for (const auto& r : physics.mask->regions()) held[0] += static_cast<double>(r.size());
     MPI_Allreduce(MPI_IN_PLACE, held, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    char b[200];
+    char b[300];
     std::snprintf(b, sizeof b, "mask store: %zu region(s), %.0f points, %.2f MB (full chi + u_s arrays: %.2f MB)",
                   physics.mask->regions().size(), held[0], held[1] / 1e6, 4.0 * 8.0 * static_cast<double>(g.points()) / 1e6);
     say(b);
+    // Regions that meet (an insect over the inlet layer, insects close together): FLUSI's max rule
+    // decides at the points both fill (counted as drawn at start-up).
+    for (penal::RegionOverlap o : physics.mask->overlaps()) {
+      long n[2] = {o.shared, o.solid_in_both};
+      MPI_Allreduce(MPI_IN_PLACE, n, 2, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+      std::snprintf(b, sizeof b, "mask regions '%s' and '%s' share %ld points, %ld with chi > 0 in both (the larger chi "
+                    "takes them: FLUSI's max rule)", o.first.c_str(), o.second.c_str(), n[0], n[1]);
+      say(b);
+    }
   }
 
   io::RunOutputs out(c, p.effective_ini(), g, fft, !restart.empty(), ns.time(), physics.mask.get(),

@@ -13,7 +13,8 @@ wingbeat_add_gtest(NAME test_pruned_transform MPI SOURCES unit/test_pruned_trans
 wingbeat_add_gtest(NAME test_node_exchange MPI SOURCES unit/test_node_exchange.cpp LIBS wingbeat::fft)
 wingbeat_add_gtest(NAME test_operators MPI SOURCES unit/test_operators.cpp LIBS wingbeat::operators)
 wingbeat_add_gtest(NAME test_solver MPI SOURCES unit/test_solver.cpp LIBS wingbeat::solver)
-wingbeat_add_gtest(NAME test_penalization MPI SOURCES unit/test_penalization.cpp LIBS wingbeat::sponge)
+wingbeat_add_gtest(NAME test_penalization MPI SOURCES unit/test_penalization.cpp unit/test_mask_overlap.cpp
+                   LIBS wingbeat::sponge)
 wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wingbeat::rigidbody)
 wingbeat_add_gtest(NAME test_turbulence MPI SOURCES unit/test_turbulence.cpp LIBS wingbeat::turbulence)
 wingbeat_add_gtest(NAME test_inflow MPI SOURCES unit/test_inflow.cpp LIBS wingbeat::inflow wingbeat::turbulence)
@@ -36,7 +37,7 @@ endif()
 set(WINGBEAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and h5py (Debian's)")
 foreach(ranks 1 2)
   foreach(script restart fields stop penalization free_fall free_symmetry four_bees inlet disk_full unwritable kill
-                 bad_checkpoint post_fields post_pressure body_frame flusi_command_line)
+                 bad_checkpoint post_fields post_pressure body_frame flusi_command_line mask_overlap)
     set(args $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE})
     if(NOT script MATCHES "^(stop|flusi_command_line)$")
       list(APPEND args ${WINGBEAT_PYTHON})

@@ -67,16 +67,8 @@ void InsectTerm::draw_free(double t) {
   const BodyPose pose = pose_of(body_->state());
   insect_.set_pose(pose);
   region_.move_to(insect_.index_box(spacing_)[0]);
-  // Regions hold one object each and never overlap (the max rule does not act across them):
-  // a free insect that reaches another's region ends the run rather than overwrite it.
-  const std::string other = penalization_.store().overlapping(region_);
-  if (!other.empty()) {
-    char b[300];
-    std::snprintf(b, sizeof b, "free flight: at t = %.9g the mask region '%s' (centre %.6g %.6g %.6g) reached region '%s'; "
-                  "insects that come this close would have to share one region (not supported)", t,
-                  region_.name().c_str(), pose.centre[0], pose.centre[1], pose.centre[2], other.c_str());
-    throw std::runtime_error(b);
-  }
+  // The region may now share points with another insect's or the inlet's: the store lists them
+  // anew when the box moves, and the max rule decides there (MaskStore).
   insect_.draw(region_, t);
 }
 

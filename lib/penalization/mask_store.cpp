@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 namespace wingbeat::penal {
@@ -53,7 +54,9 @@ MaskRegion::MaskRegion(const grid::Grid& g, std::string name, std::array<int, 3>
 void MaskRegion::move_to(std::array<int, 3> start) {
   std::array<int, 3> wrapped{};
   for (int a = 0; a < 3; ++a) wrapped[a] = wrap(start[a], g_.n(grid::Axis(a)));
-  if (wrapped != start_) locate(start);
+  if (wrapped == start_) return;
+  locate(start);
+  if (store_) store_->find_shared(*this);  // its local points, so the other regions' lists, changed
 }
 
 void MaskRegion::locate(std::array<int, 3> start) {
@@ -109,6 +112,13 @@ long MaskRegion::local_point(int i, int j, int k) const {
   const std::size_t plane = static_cast<std::size_t>(plane_of_z_[zl]);
   const Span s = spans_[static_cast<std::size_t>(plane_dz(plane)) * extent_[1] + dy];
   return static_cast<long>(row_k0_[plane * extent_[1] + dy]) + dx - s.begin;
+}
+
+bool MaskRegion::wins(std::size_t k) const {
+  const auto first = std::lower_bound(shared_.begin(), shared_.end(), k, [](const Shared& s, std::size_t key) { return s.k < key; });
+  for (auto s = first; s != shared_.end() && s->k == k; ++s)
+    if (beaten(*s, k)) return false;
+  return true;
 }
 
 void MaskRegion::clear() {
@@ -202,34 +212,73 @@ bool boxes_overlap(const MaskRegion& a, const MaskRegion& b, const grid::Grid& g
 }  // namespace
 
 MaskRegion& MaskStore::add_region(const std::string& name, std::array<int, 3> start, std::array<int, 3> extent,
-                                  const RegionBall* ball) {
-  MaskRegion r(g_, name, start, extent, ball);
-  for (const auto& other : regions_)
-    if (boxes_overlap(r, other, g_))
-      throw std::invalid_argument("mask region '" + name + "' overlaps region '" + other.name() +
-                                  "': objects that touch must be drawn into one region");
-  regions_.push_back(std::move(r));
-  return regions_.back();
+                                  const RegionBall* ball, DrawOrder order) {
+  MaskRegion& r = regions_.emplace_back(g_, name, start, extent, ball);
+  r.precedence_ = {static_cast<int>(order), static_cast<int>(regions_.size())};
+  r.store_ = this;
+  find_shared(r);
+  return r;
 }
 
-std::string MaskStore::overlapping(const MaskRegion& r) const {
-  for (const auto& other : regions_)
-    if (&other != &r && boxes_overlap(r, other, g_)) return other.name();
-  return "";
+void MaskStore::find_shared(MaskRegion& r) {
+  for (auto& other : regions_) {
+    auto& list = other.shared_;
+    list.erase(std::remove_if(list.begin(), list.end(), [&](const MaskRegion::Shared& s) { return s.other == &r; }),
+               list.end());
+  }
+  r.shared_.clear();
+  for (auto& other : regions_) {
+    if (&other == &r || !boxes_overlap(r, other, g_)) continue;
+    // Walk the smaller region's local points, asking the other whether it holds each.
+    MaskRegion& walk = r.size() <= other.size() ? r : other;
+    MaskRegion& ask = &walk == &r ? other : r;
+    const std::size_t before = ask.shared_.size();
+    walk.for_each_point([&](std::size_t k, std::size_t, int i, int j, int kz) {
+      const long q = ask.local_point(i, j, kz);
+      if (q < 0) return;
+      walk.shared_.push_back({k, &ask, static_cast<std::size_t>(q)});
+      ask.shared_.push_back({static_cast<std::size_t>(q), &walk, k});
+    });
+    // walk's entries came in order of k; ask's in the order of walk's points.
+    if (ask.shared_.size() != before) {
+      auto by_k = [](const MaskRegion::Shared& a, const MaskRegion::Shared& b) { return a.k < b.k; };
+      std::stable_sort(ask.shared_.begin(), ask.shared_.end(), by_k);
+      std::stable_sort(walk.shared_.begin(), walk.shared_.end(), by_k);
+    }
+  }
+}
+
+std::vector<RegionOverlap> MaskStore::overlaps() const {
+  std::vector<RegionOverlap> list;
+  for (auto a = regions_.begin(); a != regions_.end(); ++a)
+    for (auto b = std::next(a); b != regions_.end(); ++b) {
+      if (!boxes_overlap(*a, *b, g_)) continue;
+      RegionOverlap o{a->name(), b->name()};
+      for (const auto& s : a->shared_) {
+        if (s.other != &*b) continue;
+        ++o.shared;
+        o.solid_in_both += a->chi(s.k) > 0.0 && b->chi(s.k_other) > 0.0;
+      }
+      list.push_back(o);
+    }
+  return list;
 }
 
 double MaskStore::chi_at(int i, int j, int k) const {
+  double chi = 0.0;
   for (const auto& r : regions_) {
     const long p = r.local_point(i, j, k);
-    if (p >= 0) return r.chi(static_cast<std::size_t>(p));
+    if (p >= 0) chi = std::max(chi, r.chi(static_cast<std::size_t>(p)));
   }
-  return 0.0;
+  return chi;
 }
 
 void MaskStore::fill_mask(fft::Field& chi) const {
   chi.fill_zero();
   for (const auto& r : regions_)
-    r.for_each_point([&](std::size_t k, std::size_t p, int, int, int) { chi.real()[p] = r.chi(k); });
+    r.for_each_point([&](std::size_t k, std::size_t p, int, int, int) {
+      if (r.wins(k)) chi.real()[p] = r.chi(k);
+    });
 }
 
 void MaskStore::fill_solid_velocity(fft::VectorField& us) const {
@@ -239,12 +288,14 @@ void MaskStore::fill_solid_velocity(fft::VectorField& us) const {
 void MaskStore::fill_solid_velocity(int c, fft::Field& us) const {
   us.fill_zero();
   for (const auto& r : regions_)
-    r.for_each_point([&](std::size_t k, std::size_t p, int, int, int) { us.real()[p] = r.us(c, k); });
+    r.for_each_point([&](std::size_t k, std::size_t p, int, int, int) {
+      if (r.wins(k)) us.real()[p] = r.us(c, k);
+    });
 }
 
 std::size_t MaskStore::bytes() const {
   std::size_t b = 0;
-  for (const auto& r : regions_) b += r.size() * (4 * sizeof(double) + 2);
+  for (const auto& r : regions_) b += r.size() * (4 * sizeof(double) + 2) + r.shared_points() * sizeof(MaskRegion::Shared);
   return b;
 }
 

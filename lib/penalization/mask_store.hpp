@@ -7,12 +7,21 @@
 /// arrays. Colours: 0 walls/inlet (excluded from insect forces); then a block of five per
 /// insect, FLUSI's numbers shifted by 5 (k − 1) for insect k: 1 body, 2 .. 5 wings (2 and 3
 /// the bee's left and right), 6 the second insect's body, 7 and 8 its wings, and so on.
+///
+/// Regions may overlap (an insect's box over the inlet layer, two insects close together):
+/// FLUSI draws every object into one mask, each over what is there, with the max rule. A point
+/// two regions share is penalized once, by the region whose χ is larger there — its χ, u_s,
+/// colour (so the loads) — FLUSI's drawing order breaking a tie (DrawOrder; the later wins).
+/// The store lists the shared points when a region is placed or moves; the penalization's
+/// loops skip a region's point where another wins, so regions whose χ > 0 points do not meet
+/// give what each gives alone, bit for bit.
 
 #include <array>
 #include <cstdint>
 #include <deque>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fft/field.hpp"
@@ -33,6 +42,14 @@ constexpr bool is_wing_colour(int colour) { return colour > 0 && (colour - 1) % 
 /// wrapped into [0, n), extents at most n): they do when they overlap along every axis.
 bool periodic_boxes_overlap(std::array<int, 3> start_a, std::array<int, 3> extent_a, std::array<int, 3> start_b,
                             std::array<int, 3> extent_b, std::array<int, 3> n);
+
+/// FLUSI's drawing order (create_mask_fsi): its object — the insects, in their order, or the
+/// sphere — first, then the channel walls, then the inlet, each drawn over what is there. The
+/// later region wins a point where two regions' χ are equal (the inlet's χ = 1 takes its
+/// whole layer, as FLUSI's turbulent_inlet overwrites it).
+enum class DrawOrder : int { object = 0, wall = 1, inlet = 2 };
+
+class MaskStore;
 
 /// What a drawer returns for one point.
 struct SolidPoint {
@@ -76,8 +93,7 @@ class MaskRegion {
   void clear();
   /// Moves the box to a new start (a free-flying insect's region follows its centre); the
   /// extent and the ball's cut stay. If the start changes, the points are located anew and
-  /// cleared (the caller redraws). The store's no-overlap check is not repeated: a moving solid
-  /// must keep clear of the other regions itself.
+  /// cleared (the caller redraws), and the store lists anew the points it shares.
   void move_to(std::array<int, 3> start);
   /// Resets the points of colour >= first_colour (χ, u_s and colour to 0).
   void erase_colours_from(int first_colour);
@@ -115,15 +131,18 @@ class MaskRegion {
       }
     });
   }
-  /// The same for the points with χ > 0 only (the penalization's loops): a row's χ is scanned
-  /// in a tight loop and f is called for the solid points alone.
+  /// The same for the points with χ > 0 that are this region's (wins(k)): the penalization's
+  /// loops. A row's χ is scanned in a tight loop and f is called for the solid points alone.
   template <class F>
   void for_each_solid_point(F&& f) const {
     const int nx = g_.n(grid::X);
     const double* chi = chi_.data();
+    const Shared* shared = shared_.data();  // a cursor: the points come in order of k
+    const Shared* const shared_end = shared + shared_.size();
     for_each_row([&](std::size_t k0, std::size_t row, int j, int kz, Span s) {
       for (int n = 0; n < s.count; ++n) {
         if (chi[k0 + n] <= 0.0) continue;
+        if (shared != shared_end && !wins_from(k0 + n, shared, shared_end)) continue;
         int i = start_[0] + s.begin + n;
         if (i >= nx) i -= nx;
         f(k0 + n, row + static_cast<std::size_t>(i), i, j, kz);
@@ -144,8 +163,23 @@ class MaskRegion {
   bool cut_to_ball() const { return ball_; }
   /// The local point of global indices (i, j, k), or -1 if it is not a local point of the region.
   long local_point(int i, int j, int k) const;
+  /// Whether local point k is this region's: no other region that shares it holds a larger χ
+  /// there, or an equal χ and comes later in FLUSI's drawing order. True at every point a
+  /// region shares with none.
+  bool wins(std::size_t k) const;
+  /// How many of the local points another region shares (each pair of regions counted once per
+  /// point and partner).
+  std::size_t shared_points() const { return shared_.size(); }
 
  private:
+  friend class MaskStore;
+  /// A local point another region covers too, and that region's local point there.
+  struct Shared {
+    std::size_t k;
+    const MaskRegion* other;
+    std::size_t k_other;
+  };
+
   const grid::Grid& g_;
   std::string name_;
   std::array<int, 3> start_, extent_;
@@ -163,7 +197,22 @@ class MaskRegion {
   std::vector<double> chi_;
   std::array<std::vector<double>, 3> us_;
   std::vector<std::int8_t> colour_, partner_;
+  std::vector<Shared> shared_;             // sorted by k; empty unless boxes overlap
+  std::pair<int, int> precedence_{0, 0};   // (DrawOrder, place in the store): the later wins a tie
+  MaskStore* store_ = nullptr;             // told when the region moves (null: not in a store)
 
+  /// Whether the other region of s beats this one at local point k.
+  bool beaten(const Shared& s, std::size_t k) const {
+    const double other = s.other->chi_[s.k_other];
+    return other > chi_[k] || (other == chi_[k] && s.other->precedence_ > precedence_);
+  }
+  /// wins(k) with a cursor into shared_ that only moves forward (k increasing between calls).
+  bool wins_from(std::size_t k, const Shared*& cursor, const Shared* end) const {
+    while (cursor != end && cursor->k < k) ++cursor;
+    for (const Shared* s = cursor; s != end && s->k == k; ++s)
+      if (beaten(*s, k)) return false;
+    return true;
+  }
   void draw_point(std::size_t p, int i, int j, int k, const Drawer& drawer, bool ties_win);
   /// The box-relative z offset of a region plane.
   int plane_dz(std::size_t plane) const {
@@ -190,26 +239,38 @@ class MaskRegion {
   void locate(std::array<int, 3> start);  // lists the local points of the box at start
 };
 
+/// Two regions whose boxes overlap, and what they share on this rank.
+struct RegionOverlap {
+  std::string first, second;  ///< in the store's order
+  long shared = 0;            ///< local points both regions hold
+  long solid_in_both = 0;     ///< of those, the points where both χ > 0 (the max rule decides)
+};
+
 class MaskStore {
  public:
   explicit MaskStore(const grid::Grid& g) : g_(g) {}
 
+  MaskStore(const MaskStore&) = delete;  // regions point at one another and at the store
+  MaskStore& operator=(const MaskStore&) = delete;
+
   /// A new region; start may be negative or beyond n (it wraps), extent is clamped to n; with a
-  /// ball, only the points it reaches (MaskRegion's constructor).
-  /// Throws std::invalid_argument if it overlaps an existing region's box (the whole box, ball
-  /// or not): objects that touch must be drawn into one region, so that the max rule applies.
+  /// ball, only the points it reaches (MaskRegion's constructor). order: its place in FLUSI's
+  /// drawing order, which breaks ties of χ where it overlaps other regions (the header's rule).
   /// The reference stays valid while the store lives (later regions do not move it).
   MaskRegion& add_region(const std::string& name, std::array<int, 3> start, std::array<int, 3> extent,
-                         const RegionBall* ball = nullptr);
+                         const RegionBall* ball = nullptr, DrawOrder order = DrawOrder::object);
   std::deque<MaskRegion>& regions() { return regions_; }
   const std::deque<MaskRegion>& regions() const { return regions_; }
-  /// The name of another region whose box overlaps r's ("" if none): a region that moved (a
-  /// free-flying insect) checks that it keeps clear of the others.
-  std::string overlapping(const MaskRegion& r) const;
 
-  /// χ at a local physical point given by its global indices (0 outside every region).
+  /// Every pair of regions whose boxes overlap, the same list on every rank (the counts are
+  /// this rank's: sum them over the ranks).
+  std::vector<RegionOverlap> overlaps() const;
+
+  /// χ at a local physical point given by its global indices: the largest of the regions'
+  /// there (0 outside every region).
   double chi_at(int i, int j, int k) const;
-  /// Full fields for output: χ, u_s (zero outside the regions).
+  /// Full fields for output: χ, u_s of the region each point is (wins), zero outside the
+  /// regions.
   void fill_mask(fft::Field& chi) const;
   void fill_solid_velocity(fft::VectorField& us) const;
   /// Component c of u_s alone.
@@ -219,8 +280,13 @@ class MaskStore {
   const grid::Grid& grid() const { return g_; }
 
  private:
+  friend class MaskRegion;
   const grid::Grid& g_;
   std::deque<MaskRegion> regions_;  // a deque: add_region's references stay valid
+
+  /// Lists anew the local points r shares with every other region (both sides' lists): when r
+  /// is placed or moves. Walks the smaller region of each pair whose boxes overlap.
+  void find_shared(MaskRegion& r);
 };
 
 }  // namespace wingbeat::penal

@@ -49,7 +49,7 @@ void add_channel_wall(MaskStore& store, grid::Axis axis, double position, double
   std::array<int, 3> start{0, 0, 0}, extent{g.n(grid::X), g.n(grid::Y), g.n(grid::Z)};
   const double half = 0.5 * thickness, L = g.length(axis);
   index_range(g, axis, position - half - h, position + half + h, start[axis], extent[axis]);
-  store.add_region(std::string("channel wall ") + "xyz"[axis], start, extent).draw([=](double, double y, double z) {
+  store.add_region(std::string("channel wall ") + "xyz"[axis], start, extent, nullptr, DrawOrder::wall).draw([=](double, double y, double z) {
     const double s = axis == grid::Y ? y : z;
     return SolidPoint{smooth_step(std::abs(periodic_offset(s, position, L)), half, h), {0, 0, 0}, 0};
   });
@@ -57,7 +57,7 @@ void add_channel_wall(MaskStore& store, grid::Axis axis, double position, double
 
 MaskRegion& add_inlet_layer(MaskStore& store, int columns, std::array<double, 3> target) {
   const grid::Grid& g = store.grid();
-  MaskRegion& r = store.add_region("inlet", {0, 0, 0}, {columns, g.n(grid::Y), g.n(grid::Z)});
+  MaskRegion& r = store.add_region("inlet", {0, 0, 0}, {columns, g.n(grid::Y), g.n(grid::Z)}, nullptr, DrawOrder::inlet);
   r.draw([=](double, double, double) { return SolidPoint{1.0, target, 0}; });
   return r;
 }

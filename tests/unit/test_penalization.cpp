@@ -49,7 +49,6 @@ TEST(InletLayer, CoversExactlyTheFirstColumns) {
   }
   EXPECT_EQ(store.chi_at(2, 5, g.z_begin()), 1.0);
   EXPECT_EQ(store.chi_at(3, 5, g.z_begin()), 0.0);
-  EXPECT_THROW(store.add_region("overlapping", {2, 0, 0}, {4, 8, 8}), std::invalid_argument);
 }
 
 TEST(MaskRegion, WingsThatTieShareThePointAndAWingTakesOverTheBody) {
@@ -245,20 +244,11 @@ TEST(PenaltyTerm, ASharedPointGivesHalfItsLoadToEachWing) {
   EXPECT_NEAR(term.total().force[1], f, 1e-12 * f);
 }
 
-TEST(MaskStore, ColoursComeInBlocksOfFivePerInsectAndMovedRegionsAreChecked) {
+TEST(MaskStore, ColoursComeInBlocksOfFivePerInsect) {
   static_assert(penal::colour_count(1) == 6 && penal::colour_count(4) == 21);
   static_assert(penal::body_colour(0) == 1 && penal::body_colour(3) == 16);
   static_assert(!penal::is_wing_colour(0) && !penal::is_wing_colour(1) && penal::is_wing_colour(2) &&
                 penal::is_wing_colour(5) && !penal::is_wing_colour(6) && penal::is_wing_colour(8));
-  grid::Grid g({{16, 16, 16}, {1, 1, 1}}, MPI_COMM_WORLD);
-  penal::MaskStore store(g);
-  auto& a = store.add_region("insect1", {0, 0, 0}, {6, 6, 6});
-  auto& b = store.add_region("insect2", {8, 0, 0}, {6, 6, 6});
-  EXPECT_THROW(store.add_region("insect3", {13, 0, 0}, {4, 4, 4}), std::invalid_argument);  // wraps onto insect1
-  EXPECT_EQ(store.overlapping(a), "");
-  b.move_to({4, 2, 2});  // a free insect that came too close
-  EXPECT_EQ(store.overlapping(b), "insect1");
-  EXPECT_EQ(&store.regions().front(), &a);  // references stay valid as regions are added
 }
 
 TEST(PenaltyTerm, UniformFlowInAKnownVolumeGivesVuOverCeta) {
