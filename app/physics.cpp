@@ -103,6 +103,8 @@ Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Tran
   }
   if (any) ns.add_term(std::make_unique<penal::MeanFlow>(g, modes, c.mean_flow, p.m_fluid, physics.penalization));
   if (c.turbulence.forcing) ns.add_term(std::make_unique<turbulence::HitForcing>(g, *c.turbulence.forcing));
+  // After every term that draws the mask: the sponge's before_rhs finds the solid's points in
+  // its layer in the mask they drew for this right-hand side (FLUSI's mask < 1e-12 test).
   if (p.sponge)
     ns.add_term(std::make_unique<sponge::VorticitySponge>(g, fft, physics.mask.get(),
                                                           sponge::parse_sponge_type(p.sponge_type),

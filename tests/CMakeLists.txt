@@ -14,6 +14,7 @@ wingbeat_add_gtest(NAME test_node_exchange MPI SOURCES unit/test_node_exchange.c
 wingbeat_add_gtest(NAME test_operators MPI SOURCES unit/test_operators.cpp LIBS wingbeat::operators)
 wingbeat_add_gtest(NAME test_solver MPI SOURCES unit/test_solver.cpp LIBS wingbeat::solver)
 wingbeat_add_gtest(NAME test_penalization MPI SOURCES unit/test_penalization.cpp LIBS wingbeat::sponge)
+wingbeat_add_gtest(NAME test_sponge MPI SOURCES unit/test_sponge.cpp LIBS wingbeat::sponge)
 wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wingbeat::rigidbody)
 wingbeat_add_gtest(NAME test_turbulence MPI SOURCES unit/test_turbulence.cpp LIBS wingbeat::turbulence)
 wingbeat_add_gtest(NAME test_inflow MPI SOURCES unit/test_inflow.cpp LIBS wingbeat::inflow wingbeat::turbulence)
@@ -140,7 +141,7 @@ set(flusi_suite_expectations
   "insects_flow_COIN_freeflight|sad:energy.t"
   "vortexring1_AB2|sad:p_000000.key,p_000300.key,p_000500.key,ux_000000.key,ux_000300.key,uy_000000.key,uy_000300.key,uz_000000.key,uz_000300.key,vorx_000000.key,vorx_000300.key,vorx_000500.key,vory_000000.key,vory_000300.key,vorz_000000.key,vorz_000300.key"
   "vortexring2_RK2|refused:iTimeMethodFluid"
-  "vortexring4_sponge|refused:iSpongeType"
+  "vortexring4_sponge|sad:p_000000.key,p_000500.key,ux_000000.key,uy_000000.key,uy_000500.key,uz_000000.key,uz_000500.key,vorx_000000.key,vory_000000.key,vorz_000000.key"
   "sphere|sad:p_001001.key,p_002000.key"
   "sphere_restart|sad:p_002000.key"
   "sphere_sponge_RK2|refused:iTimeMethodFluid"
