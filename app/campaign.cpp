@@ -12,6 +12,7 @@
 #include "campaign/campaign_plan.hpp"
 #include "campaign_process.hpp"
 #include "campaign_task.hpp"
+#include "commands.hpp"
 #include "io/ini_file.hpp"
 
 namespace wingbeat::app {
@@ -22,13 +23,6 @@ using campaign::CampaignPlan;
 using campaign::Task;
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: wingbeat campaign CAMPAIGN.ini [--dry-run] [--task ID | --stats]\n"
-    "  Runs every unfinished task of the campaign (HIT precursors, realizations, the laminar reference) with\n"
-    "  the launcher of its [Launcher] section, then its statistics and figures (docs/campaigns.md).\n"
-    "  --dry-run  print the plan, what is finished, and the estimated core-hours; start nothing\n"
-    "  --task ID  run one task (what the launchers start); --stats  only the statistics and figures\n";
 
 std::string kind_name(const Task& t) {
   switch (t.kind) {
@@ -121,19 +115,21 @@ int run_local(const CampaignConfig& c, const CampaignPlan& plan) {
 
 }  // namespace
 
-int campaign_command(int argc, char** argv) {
+int campaign_command(const std::vector<std::string>& args) {
   std::string file, task;
   bool dry_run = false, stats_only = false;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--dry-run") dry_run = true;
-    else if (a == "--stats") stats_only = true;
-    else if (a == "--task" && i + 1 < argc) task = argv[++i];
-    else if (a == "--help" || a == "-h") return std::printf("%s", kUsage), 0;
-    else if (!a.empty() && a[0] != '-' && file.empty()) file = a;
-    else return std::fprintf(stderr, "wingbeat campaign: unexpected argument '%s'\n%s", a.c_str(), kUsage), 2;
+  try {
+    const Options o = parse(args, find_command("campaign")->options);
+    if (o.positional.size() > 1) throw std::invalid_argument("unexpected argument '" + o.positional[1] + "'");
+    if (o.positional.empty()) throw std::invalid_argument("no campaign file given");
+    file = o.positional[0];
+    task = o.text("--task", "");
+    dry_run = o.has("--dry-run");
+    stats_only = o.has("--stats");
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "wingbeat campaign: %s\n%s", e.what(), command_usage_hint("campaign").c_str());
+    return 2;
   }
-  if (file.empty()) return std::fprintf(stderr, "wingbeat campaign: no campaign file given\n%s", kUsage), 2;
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines in order with the children's
   (void)self_executable();                    // the program's path, before anything can replace it
   // Every mpirun a campaign starts loads hwloc, whose GL plugin opens the X displays :0 to :9 to

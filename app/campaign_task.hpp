@@ -6,6 +6,7 @@
 /// A finished task is never run again.
 
 #include <string>
+#include <vector>
 
 #include "campaign/campaign_plan.hpp"
 
@@ -29,7 +30,8 @@ int execute_stats(const campaign::CampaignConfig& c);
 /// a job array per task kind and a statistics job that waits for them all.
 int submit_slurm(const campaign::CampaignConfig& c, const campaign::CampaignPlan& plan, bool dry_run);
 
-/// `wingbeat campaign ...` (before MPI starts: the campaign's own process starts the runs).
-int campaign_command(int argc, char** argv);
+/// `wingbeat campaign ...`, args[0] = "campaign" (before MPI starts: the campaign's own process
+/// starts the runs). Its options are its row of the command table (main.cpp).
+int campaign_command(const std::vector<std::string>& args);
 
 }  // namespace wingbeat::app

@@ -1,6 +1,6 @@
 // wingbeat: flapping-insect flow solver (Fourier pseudospectral, penalization, MPI).
-// One table names every command, Wingbeat's and FLUSI's forms alike: its usage text and its
-// dispatch come from it.
+// One table names every command, Wingbeat's and FLUSI's forms alike: its help, its usage
+// errors, its options and its dispatch come from it (post's commands: post_commands.cpp).
 #include <mpi.h>
 
 #include <csignal>
@@ -17,20 +17,14 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "flusi_command_line.hpp"
-#include "post.hpp"
-#include "post_campaign.hpp"
-#include "post_fields.hpp"
-#include "post_run.hpp"
-#include "post_turbulence.hpp"
 #include "run.hpp"
+#include "version.hpp"
 
 namespace wingbeat::app {
 
 namespace {
 
-using Args = std::vector<std::string>;
-
-int usage_error(const std::string& why);
+std::string usage_text();
 
 int print_schema(const Args&) {
   if (root()) std::printf("%s", io::schema_markdown().c_str());
@@ -38,63 +32,55 @@ int print_schema(const Args&) {
 }
 
 int print_version(const Args&) {
-  if (root()) std::printf("wingbeat %s\n", WINGBEAT_VERSION);
+  if (first_rank_by_environment()) std::printf("%s\n", version_text().c_str());
   return 0;
 }
 
-int print_usage(const Args&);
-
-struct Command {
-  std::vector<std::string> names;  ///< what argv[1] is; "PARAMS.ini" stands for any *.ini
-  const char* usage;
-  int (*handler)(const Args& args);  ///< args: argv[1..]
-};
+int print_help(const Args& args);
 
 int flusi_form(const Args& args) { return flusi_command(args); }
 int post_form(const Args& args) { return post_command(Args(args.begin() + 1, args.end())); }
 
+}  // namespace
+
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
-      {{"run"}, "run PARAMS.ini [--strict] [--restart FILE|auto] [--dry-run]   a case (mpirun -np N ...)", run_command},
-      {{"check"}, "check PARAMS.ini [--strict]     validate and print the effective parameters", run_command},
-      {{"schema"}, "schema                          the parameter table (Markdown)", print_schema},
-      {{"post"},
-       "post cycle-average FILE.t [--period T] [--t0 T] [--out OUT.t]   per-wing-beat means of forces.t\n"
-       "       wingbeat post bee-units [--rho KG_M3]    the bee's mass, inertia, gravity as FLUSI keys\n"
-       "       wingbeat post hit-plan | turbulence | upsample ...   the turbulence chain (docs/usage.md)\n"
-       "       wingbeat post pressure PARAMS.ini UX.h5 | --checkpoint FILE   p with the run's right-hand side\n"
-       "       wingbeat post to-body-frame PARAMS.ini FIELD.h5 [--checkpoint FILE]   a field in the body frame\n"
-       "       wingbeat post campaign-stats DIR [--beats FIRST LAST]   ensemble statistics (docs/campaigns.md)\n"
-       "       wingbeat post vorticity | vorabs | q-criterion | divergence | stats | difference | time-average |\n"
-       "                     spectrum | keyvalues | compare-keys | compare-timeseries ...   fields (docs/usage.md)",
-       post_form},
-      {{"campaign"}, "campaign CAMPAIGN.ini [--dry-run]   ensembles: precursors, realizations, statistics", nullptr},
-      {{"--help", "-h"}, "--help | --version", print_usage},
-      {{"--version"}, nullptr, print_version},
+      {{"run"}, "run PARAMS.ini [--strict] [--restart FILE|auto] [--dry-run]",
+       "a case: mpirun -np N wingbeat run PARAMS.ini",
+       "  Writes its outputs in the current folder (FLUSI's file names), params_used.ini first.\n"
+       "  --strict         refuse keys Wingbeat does not read (else each is a warning)\n"
+       "  --restart FILE   resume from a checkpoint; auto: the newest complete one in this folder\n"
+       "  --dry-run        draw the solids (masks) at the tsave times only, as FLUSI's --dry-run\n",
+       {{"--strict", 0}, {"--restart", 1}, {"--dry-run", 0}}, run_command, true, false},
+      {{"check"}, "check PARAMS.ini [--strict]", "validate a parameter file and print the effective parameters",
+       "  Every key with its value and where it came from (the file or the default); exit 2 on bad input.\n"
+       "  --strict   refuse keys Wingbeat does not read\n",
+       {{"--strict", 0}}, run_command, true, false},
+      {{"schema"}, "schema", "the parameter table (Markdown; docs/usage.md holds it)", "", {}, print_schema, true, false},
+      {{"post"}, "post COMMAND [ARGS...]", "post-processing of a run's files (wingbeat post --help lists them)", "",
+       {}, post_form, true, false},
+      {{"campaign"}, "campaign CAMPAIGN.ini [--dry-run] [--task ID | --stats]",
+       "ensembles: HIT precursors, realizations, the laminar reference, statistics",
+       "  Runs every unfinished task of the campaign with the launcher of its [Launcher] section, then its\n"
+       "  statistics and figures (docs/campaigns.md).\n"
+       "  --dry-run  print the plan, what is finished, and the estimated core-hours; start nothing\n"
+       "  --task ID  run one task (what the launchers start)\n"
+       "  --stats    only the statistics and figures\n",
+       {{"--dry-run", 0}, {"--task", 1}, {"--stats", 0}}, campaign_command, false, false},
+      {{"help", "--help", "-h"}, "help [COMMAND [POST_COMMAND]]", "this list, or a command's usage", "", {},
+       print_help, false, false},
+      {{"--version"}, "--version", "the version and the git commit it was built from", "", {}, print_version, false,
+       false},
       // FLUSI's forms (docs/flusi.md): a `flusi` link to wingbeat runs FLUSI's scripts unchanged.
-      {{"PARAMS.ini"}, "PARAMS.ini                      FLUSI's form of run (writes FLUSI's 'return' file)", flusi_form},
-      {{"--dry-run"}, "--dry-run PARAMS.ini            FLUSI's form of run --dry-run", flusi_form},
-      {{"--postprocess", "-p"},
-       "--postprocess --keyvalues F.h5 | --compare-keys A B | --compare-timeseries A B   FLUSI's judges", flusi_form},
+      {{"PARAMS.ini"}, "PARAMS.ini", "FLUSI's form of run (writes FLUSI's 'return' file)",
+       "  Any first argument with \".ini\" in it, alone, as flusi PARAMS.ini.\n", {}, flusi_form, true, true},
+      {{"--dry-run"}, "--dry-run PARAMS.ini", "FLUSI's form of run --dry-run (writes FLUSI's 'return' file)", "", {},
+       flusi_form, true, true},
+      {{"--postprocess", "-p"}, "--postprocess --keyvalues F.h5 | --compare-keys A B | --compare-timeseries A B",
+       "FLUSI's judges (writes FLUSI's 'return' file)",
+       "  As wingbeat post keyvalues, compare-keys and compare-timeseries.\n", {}, flusi_form, true, true},
   };
   return table;
-}
-
-std::string usage_text() {
-  std::string u;
-  for (const auto& c : commands())
-    if (c.usage) u += std::string(u.empty() ? "usage: " : "       ") + "wingbeat " + c.usage + "\n";
-  return u + "Run with MPI as: mpirun -np N wingbeat run PARAMS.ini\n";
-}
-
-int print_usage(const Args&) {
-  if (root()) std::printf("%s", usage_text().c_str());
-  return 0;
-}
-
-int usage_error(const std::string& why) {
-  if (root()) std::fprintf(stderr, "wingbeat: %s\n%s", why.c_str(), usage_text().c_str());
-  return 2;
 }
 
 const Command* find_command(const std::string& first) {
@@ -104,31 +90,105 @@ const Command* find_command(const std::string& first) {
   return nullptr;
 }
 
-}  // namespace
-
-int post_command(const Args& post_args) {
-  if (is_turbulence_post(post_args)) return post_turbulence(post_args);
-  if (is_field_post(post_args)) return post_fields(post_args);
-  if (is_run_post(post_args)) return post_run(post_args);
-  const bool campaign = !post_args.empty() && post_args[0] == "campaign-stats";
-  int code = 0;
-  if (root()) code = campaign ? post_campaign(post_args) : post(post_args);
-  MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  return code;
+std::string command_help(const Command& c) {
+  std::string s = std::string("usage: wingbeat ") + c.synopsis + "\n" + c.summary + "\n" + c.details;
+  if (c.names.front() == "post") s.append("\n").append(post_list_help());
+  return s;
 }
+
+std::string command_usage_hint(const std::string& name) {
+  const Command* c = find_command(name);
+  return std::string("usage: wingbeat ") + c->synopsis + "\n(wingbeat help " + c->names.front() + ": its usage)\n";
+}
+
+namespace {
+
+std::string usage_text() {
+  std::string s = "usage: wingbeat COMMAND [ARGS...]   (in MPI: mpirun -np N wingbeat run PARAMS.ini)\n"
+                  "Flapping-insect flow solver: Fourier pseudospectral, penalization, MPI.\n"
+                  "commands:\n";
+  char line[320];
+  bool flusi = false;
+  for (const auto& c : commands()) {
+    if (c.flusi && !flusi) s += "FLUSI's forms (docs/flusi.md):\n", flusi = true;
+    std::snprintf(line, sizeof line, "  %-14s %s\n", c.names.front().c_str(), c.summary);
+    s += line;
+  }
+  return s + "wingbeat help COMMAND (or wingbeat COMMAND --help): a command's usage; wingbeat post --help: post's commands\n";
+}
+
+std::vector<std::string> command_names() {
+  std::vector<std::string> names;
+  for (const auto& c : commands())
+    if (c.names.front() != "PARAMS.ini") names.insert(names.end(), c.names.begin(), c.names.end());
+  return names;
+}
+
+/// Before MPI starts: the message, and the list of commands, on stderr; exit 2.
+int usage_error(const std::string& why) {
+  if (first_rank_by_environment()) std::fprintf(stderr, "wingbeat: %s\n%s", why.c_str(), usage_text().c_str());
+  return 2;
+}
+
+int print_help(const Args& args) {
+  if (args.size() < 2) {
+    if (first_rank_by_environment()) std::printf("%s", usage_text().c_str());
+    return 0;
+  }
+  if (args.size() > 3) return usage_error("help takes a command, and for post a post command");
+  const Command* c = find_command(args[1]);
+  if (c == nullptr) return usage_error("unknown command '" + args[1] + "'" + did_you_mean(args[1], command_names()));
+  if (args.size() == 3) {
+    if (c->names.front() != "post") return usage_error("help " + args[1] + " takes no further command");
+    return post_front_door({args[2], "--help"});
+  }
+  if (first_rank_by_environment()) std::printf("%s", command_help(*c).c_str());
+  return 0;
+}
+
+bool asks_help(const Args& args) {
+  for (std::size_t i = 1; i < args.size(); ++i)
+    if (args[i] == "--help" || args[i] == "-h") return true;
+  return false;
+}
+
+/// What is answered before MPI starts: help, a misspelt command or option. The exit code, or -1
+/// where the command is to run.
+int front_door(const Args& args, const Command& c) {
+  if (c.names.front() == "post") return post_front_door(Args(args.begin() + 1, args.end()));
+  if (c.handler == print_help || c.handler == print_version) return -1;
+  if (asks_help(args)) {
+    if (first_rank_by_environment()) std::printf("%s", command_help(c).c_str());
+    return 0;
+  }
+  if (c.flusi) return -1;  // FLUSI's rules for its arguments, in flusi_command_line.cpp
+  const std::string bad = unknown_option(args, c.options);
+  if (bad.empty()) return -1;
+  std::vector<std::string> names;
+  for (const auto& o : c.options) names.emplace_back(o.name);
+  if (first_rank_by_environment())
+    std::fprintf(stderr, "wingbeat %s: unknown option '%s'%s\n%s", args[0].c_str(), bad.c_str(),
+                 did_you_mean(bad, names).c_str(), command_usage_hint(args[0]).c_str());
+  return 2;
+}
+
+}  // namespace
 
 int run_command(const Args& args) {
   const std::string& command = args.at(0);
   RunOptions options;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--strict") options.strict = true;
-    else if (a == "--dry-run" && command == "run") options.dry_run = true;
-    else if (a == "--restart" && command == "run" && i + 1 < args.size()) options.restart = args[++i];
-    else if (!a.empty() && a[0] != '-' && options.params.empty()) options.params = a;
-    else return usage_error("unexpected argument '" + a + "'");
+  try {
+    const Options o = parse(args, find_command(command)->options);
+    if (o.positional.size() > 1) throw std::invalid_argument("unexpected argument '" + o.positional[1] + "'");
+    if (o.positional.empty()) throw std::invalid_argument("no parameter file given");
+    options.params = o.positional[0];
+    options.strict = o.has("--strict");
+    options.dry_run = o.has("--dry-run");
+    options.restart = o.text("--restart", "");
+  } catch (const std::invalid_argument& e) {
+    if (root()) std::fprintf(stderr, "wingbeat %s: %s\n%s", command.c_str(), e.what(), command_usage_hint(command).c_str());
+    return 2;
   }
-  if (options.params.empty()) return usage_error("no parameter file given");
 
   try {
     return command == "run" ? run(options) : check(options);
@@ -149,17 +209,19 @@ int run_command(const Args& args) {
 }  // namespace wingbeat::app
 
 int main(int argc, char** argv) {
+  using namespace wingbeat::app;
   // Past a file-size limit (ulimit -f, a quota-like limit) a write then fails with EFBIG, which
   // the I/O code reports with the file's name, instead of SIGXFSZ killing the run without a word.
   std::signal(SIGXFSZ, SIG_IGN);
-  // A campaign starts runs with mpirun; it must not be an MPI process itself (a singleton's
-  // environment would leak into its children's mpirun).
-  if (argc >= 2 && std::string(argv[1]) == "campaign") return wingbeat::app::campaign_command(argc, argv);
-  wingbeat::fft::Runtime runtime(&argc, &argv);
-  if (argc < 2) return wingbeat::app::usage_error("no command given");
+  if (argc < 2) return usage_error("no command given");
   const std::vector<std::string> args(argv + 1, argv + argc);
-  const auto* command = wingbeat::app::find_command(args[0]);
-  if (command == nullptr || command->handler == nullptr)
-    return wingbeat::app::usage_error("unknown command '" + args[0] + "'");
+  const Command* command = find_command(args[0]);
+  if (command == nullptr) return usage_error("unknown command '" + args[0] + "'" + did_you_mean(args[0], command_names()));
+  // Help and a misspelt option are answered before MPI starts; so is a campaign, which starts
+  // runs with mpirun and must not be an MPI process itself (a singleton's environment would
+  // leak into its children's mpirun).
+  if (const int code = front_door(args, *command); code >= 0) return code;
+  if (!command->mpi) return command->handler(args);
+  wingbeat::fft::Runtime runtime(&argc, &argv);
   return command->handler(args);
 }

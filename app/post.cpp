@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "command_line.hpp"
+#include "commands.hpp"
 #include "io/time_series.hpp"
 #include "insect/bee_units.hpp"
 #include "post/cycle_average.hpp"
@@ -17,30 +18,16 @@
 
 namespace wingbeat::app {
 
-namespace {
-
-constexpr const char* kPostUsage =
-    "usage: wingbeat post cycle-average FILE.t [--period T] [--t0 T] [--out OUT.t]\n"
-    "  per-beat means (trapezoidal, beats [t0 + kT, t0 + (k+1)T], default T = 1, t0 = 0) of every column;\n"
-    "  for forces.t / forces_partN.t also (F + F_unst)/mg, (M + M_unst)/(mgR) and powers in W/kg.\n"
-    "  Writes OUT.t (default FILE_cycles.t).\n"
-    "       wingbeat post bee-units [--rho KG_M3] [--mass-mg M] [--R-mm R] [--f-hz F]\n"
-    "  the bumblebee's mass, inertia and gravity as FLUSI's [Insects] keys (default: the paper's bee, rho 1.225).\n";
-
 /// `post bee-units`: the [Insects] lines of a free-flight case file for the bee (MODEL.md §5.6).
-int bee_units(const std::vector<std::string>& args) {
+int post_bee_units(const std::vector<std::string>& args) {
   insect::PhysicalBee bee;
   try {
-    for (std::size_t i = 1; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
-      const double v = number(a, args[++i]);
-      if (a == "--rho") bee.air_density = v;
-      else if (a == "--mass-mg") bee.mass_kg = v * 1e-6;
-      else if (a == "--R-mm") bee.wing_length_m = v * 1e-3;
-      else if (a == "--f-hz") bee.frequency_hz = v;
-      else throw std::invalid_argument("unknown option '" + a + "'");
-    }
+    const Options o = parse(args, post_command_named("bee-units").options);
+    if (!o.positional.empty()) throw std::invalid_argument("unexpected argument '" + o.positional.front() + "'");
+    bee.air_density = o.real("--rho", bee.air_density);
+    if (o.has("--mass-mg")) bee.mass_kg = o.real("--mass-mg") * 1e-6;
+    if (o.has("--R-mm")) bee.wing_length_m = o.real("--R-mm") * 1e-3;
+    bee.frequency_hz = o.real("--f-hz", bee.frequency_hz);
     const insect::FreeFlightUnits u = bee.free_flight_units();
     std::printf("; bee: m = %.6g mg, J_roll J_pitch J_yaw = %.6g %.6g %.6g kg m^2, R = %.6g mm, f = %.6g Hz,\n"
                 "; g = %.6g m/s^2, air density rho = %.6g kg/m^3 (units rho R^3, rho R^5, R f^2)\n",
@@ -51,32 +38,19 @@ int bee_units(const std::vector<std::string>& args) {
     std::printf("; weight m g = %.6g rho R^4 f^2\n", bee.weight());
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "wingbeat post bee-units: %s\n%s", e.what(), kPostUsage);
+    std::fprintf(stderr, "wingbeat post bee-units: %s\n%s", e.what(), post_usage_hint("bee-units").c_str());
     return 2;
   }
 }
 
-}  // namespace
-
-int post(const std::vector<std::string>& args) {
-  if (!args.empty() && args[0] == "bee-units") return bee_units(args);
-  if (args.empty() || args[0] != "cycle-average") {
-    std::fprintf(stderr, "wingbeat post: %s\n%s", args.empty() ? "no post command given" : ("unknown post command '" + args[0] + "'").c_str(), kPostUsage);
-    return 2;
-  }
-  std::string file, out;
-  double period = 1.0, t0 = 0.0;
+int post_cycle_average(const std::vector<std::string>& args) {
   try {
-    for (std::size_t i = 1; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      const bool has_value = i + 1 < args.size();
-      if (a == "--period" && has_value) period = number(a, args[++i]);
-      else if (a == "--t0" && has_value) t0 = number(a, args[++i]);
-      else if (a == "--out" && has_value) out = args[++i];
-      else if (!a.empty() && a[0] != '-' && file.empty()) file = a;
-      else throw std::invalid_argument("unexpected argument '" + a + "'");
-    }
-    if (file.empty()) throw std::invalid_argument("no .t file given");
+    const Options o = parse(args, post_command_named("cycle-average").options);
+    if (o.positional.size() > 1) throw std::invalid_argument("unexpected argument '" + o.positional[1] + "'");
+    if (o.positional.empty()) throw std::invalid_argument("no .t file given");
+    const std::string file = o.positional[0];
+    const double period = o.real("--period", 1.0), t0 = o.real("--t0", 0.0);
+    std::string out = o.text("--out", "");
     if (!(period > 0.0)) throw std::invalid_argument("--period " + std::to_string(period) + ": must be > 0");
     if (out.empty()) out = (file.size() > 2 && file.substr(file.size() - 2) == ".t" ? file.substr(0, file.size() - 2) : file) + "_cycles.t";
 
@@ -124,7 +98,7 @@ int post(const std::vector<std::string>& args) {
     std::printf("wrote %s\n", out.c_str());
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "wingbeat post cycle-average: %s\n%s", e.what(), kPostUsage);
+    std::fprintf(stderr, "wingbeat post cycle-average: %s\n%s", e.what(), post_usage_hint("cycle-average").c_str());
     return 2;
   }
 }

@@ -9,8 +9,10 @@
 #include <fstream>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 #include "command_line.hpp"
+#include "commands.hpp"
 #include "io/ini_file.hpp"
 #include "post/cycle_average.hpp"
 #include "post/ensemble.hpp"
@@ -21,15 +23,6 @@ namespace wingbeat::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: wingbeat post campaign-stats DIR [--beats FIRST LAST] [--last-cycles FIRST LAST] [--period T] [--out OUT_DIR]\n"
-    "  DIR/laminar/forces.t (the reference) and DIR/STATE/state.ini + DIR/STATE/RUN/forces.t (one folder per\n"
-    "  state, one per realization; docs/campaigns.md). Per realization and beat FIRST..LAST (default 3 6, the\n"
-    "  paper's) the cycle means of Fx Fy Fz (mg), Mx My Mz (mgR), P_aero (W/kg); per state their box-plot\n"
-    "  statistics. Writes OUT_DIR (default DIR/stats): beats.csv, states.csv, states.md. Free flight (runs with a\n"
-    "  body.t): |Omega_b|(t) ensemble mean +- std, the means over beats --last-cycles (default 7 8) per component,\n"
-    "  |u_b|/u_inf and the body angles at the end: free_flight_*.csv, free_flight.md.\n";
 
 struct State {
   std::string name, series;  ///< folder name; A (intensity series), B (integral-scale series) or -
@@ -115,27 +108,18 @@ void write_tables(const std::vector<State>& states, const fs::path& out, int fir
 }
 
 int campaign_stats(const std::vector<std::string>& args) {
-  std::string dir, out;
-  int first = 3, last = 6, last_first = 7, last_last = 8;
-  double period = 1.0;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--beats" && i + 2 < args.size()) {
-      first = static_cast<int>(number(a, args[i + 1])), last = static_cast<int>(number(a, args[i + 2]));
-      i += 2;
-    } else if (a == "--last-cycles" && i + 2 < args.size()) {
-      last_first = static_cast<int>(number(a, args[i + 1])), last_last = static_cast<int>(number(a, args[i + 2]));
-      i += 2;
-    } else if (a == "--period" && i + 1 < args.size()) {
-      period = number(a, args[++i]);
-    } else if (a == "--out" && i + 1 < args.size()) {
-      out = args[++i];
-    } else if (!a.empty() && a[0] != '-' && dir.empty()) {
-      dir = a;
-    } else {
-      throw std::invalid_argument("unexpected argument '" + a + "'");
-    }
-  }
+  const Options o = parse(args, post_command_named("campaign-stats").options);
+  if (o.positional.size() > 1) throw std::invalid_argument("unexpected argument '" + o.positional[1] + "'");
+  const std::string dir = o.positional.empty() ? "" : o.positional[0];
+  std::string out = o.text("--out", "");
+  const auto pair = [&](const char* key, int a, int b) {
+    if (!o.has(key)) return std::make_pair(a, b);
+    const auto& v = o.values.at(key);
+    return std::make_pair(static_cast<int>(number(key, v[0])), static_cast<int>(number(key, v[1])));
+  };
+  const auto [first, last] = pair("--beats", 3, 6);
+  const auto [last_first, last_last] = pair("--last-cycles", 7, 8);
+  const double period = o.real("--period", 1.0);
   if (dir.empty()) throw std::invalid_argument("no campaign folder given");
   if (first < 1 || last < first) throw std::invalid_argument("--beats FIRST LAST: allowed 1 <= FIRST <= LAST");
   if (last_first < 1 || last_last < last_first)
@@ -200,7 +184,7 @@ int post_campaign(const std::vector<std::string>& args) {
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "wingbeat post campaign-stats: error in input:\n%s\n", e.what());
   } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "wingbeat post campaign-stats: %s\n%s", e.what(), kUsage);
+    std::fprintf(stderr, "wingbeat post campaign-stats: %s\n%s", e.what(), post_usage_hint("campaign-stats").c_str());
   } catch (const std::exception& e) {  // a table that cannot be written
     std::fprintf(stderr, "wingbeat post campaign-stats: %s\n", e.what());
     return 1;

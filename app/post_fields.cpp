@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "command_line.hpp"
+#include "commands.hpp"
 #include "io/field_file.hpp"
 #include "io/ini_file.hpp"
 #include "io/time_series.hpp"
@@ -22,18 +23,6 @@
 namespace wingbeat::app {
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: wingbeat post vorticity | vorabs | q-criterion | divergence UX.h5 [--out FILE.h5]\n"
-    "  from the velocity (uy, uz beside the ux file): vorx/vory/vorz, |omega| (vorabs), Q (Q) or div u (divu)\n"
-    "  files beside it with the ux file's number (vorticity: --out names vorx's file), each with an .xmf\n"
-    "       wingbeat post stats FILE.h5...              mean, std, min, max of each field\n"
-    "       wingbeat post difference A.h5 B.h5 OUT.h5   OUT = A - B (e.g. p_turb - p_lam)\n"
-    "       wingbeat post time-average FILE.h5... --out OUT.h5   the mean of a series of one field\n"
-    "       wingbeat post spectrum UX.h5 [--out FILE.t]  E(k) per shell (default spectrum_NNNNNN.t)\n"
-    "       wingbeat post keyvalues FILE.h5              FLUSI's key values, written to FILE.key\n"
-    "       wingbeat post compare-keys PRESENT.key REFERENCE.ref      FLUSI's rule; exit 1 if they differ\n"
-    "       wingbeat post compare-timeseries PRESENT.t REFERENCE.t   FLUSI's rule; exit 1 if they differ\n";
 
 /// One field file's grid and attributes; the file named in every error.
 struct FieldInput {
@@ -56,7 +45,7 @@ struct VelocityInput {
   fft::Transform fft;
   fft::VectorField uhat;
   explicit VelocityInput(const std::vector<std::string>& args)
-      : options(parse(args, {{"--out", 1}})), ux(the_ux_file(options)), in(field_input(ux)), g(in.box, MPI_COMM_WORLD),
+      : options(parse(args, post_command_named(args[0]).options)), ux(the_ux_file(options)), in(field_input(ux)), g(in.box, MPI_COMM_WORLD),
         fft(g), uhat(fft::make_vector_field(g)) {
     read_velocity_hat(g, fft, ux, uhat);
   }
@@ -66,7 +55,9 @@ struct VelocityInput {
   }
 };
 
-int velocity_derived(const std::vector<std::string>& args) {
+}  // namespace
+
+int post_velocity_derived(const std::vector<std::string>& args) {
   VelocityInput v(args);
   const Options& o = v.options;
   const std::string& ux = v.ux;
@@ -107,8 +98,8 @@ int velocity_derived(const std::vector<std::string>& args) {
   return 0;
 }
 
-int stats(const std::vector<std::string>& args) {
-  const Options o = parse(args, {});
+int post_stats(const std::vector<std::string>& args) {
+  const Options o = parse(args, post_command_named(args[0]).options);
   if (o.positional.empty()) throw std::invalid_argument("needs at least one field file");
   if (root()) std::printf("%-40s %-8s %14s %14s %14s %14s %14s\n", "file", "dataset", "time", "mean", "std", "min", "max");
   for (const std::string& path : o.positional) {
@@ -124,8 +115,8 @@ int stats(const std::vector<std::string>& args) {
   return 0;
 }
 
-int difference(const std::vector<std::string>& args) {
-  const Options o = parse(args, {});
+int post_difference(const std::vector<std::string>& args) {
+  const Options o = parse(args, post_command_named(args[0]).options);
   if (o.positional.size() != 3) throw std::invalid_argument("needs A.h5 B.h5 OUT.h5");
   const std::string &a_path = o.positional[0], &b_path = o.positional[1];
   const FieldInput in = field_input(a_path);
@@ -140,8 +131,8 @@ int difference(const std::vector<std::string>& args) {
   return 0;
 }
 
-int time_average(const std::vector<std::string>& args) {
-  const Options o = parse(args, {{"--out", 1}});
+int post_time_average(const std::vector<std::string>& args) {
+  const Options o = parse(args, post_command_named(args[0]).options);
   if (o.positional.empty() || !o.has("--out")) throw std::invalid_argument("needs field files and --out OUT.h5");
   const FieldInput in = field_input(o.positional.front());
   const grid::Grid g(in.box, MPI_COMM_WORLD);
@@ -158,7 +149,7 @@ int time_average(const std::vector<std::string>& args) {
   return 0;
 }
 
-int spectrum(const std::vector<std::string>& args) {
+int post_spectrum(const std::vector<std::string>& args) {
   const VelocityInput v(args);
   const std::vector<double> e = turbulence::shell_spectrum(v.g, v.uhat);  // collective
   const double dk = turbulence::shell_width(v.g);
@@ -176,8 +167,8 @@ int spectrum(const std::vector<std::string>& args) {
   return 0;
 }
 
-int keyvalues(const std::vector<std::string>& args) {
-  const Options o = parse(args, {});
+int post_keyvalues(const std::vector<std::string>& args) {
+  const Options o = parse(args, post_command_named(args[0]).options);
   if (o.positional.size() != 1) throw std::invalid_argument("needs one field file");
   const std::string& path = o.positional[0];
   const FieldInput in = field_input(path);
@@ -198,11 +189,13 @@ int keyvalues(const std::vector<std::string>& args) {
   return 0;
 }
 
+namespace {
+
 /// The present and the reference file of a comparison, read by `read`; a file that cannot be
 /// read is bad input (exit 2), not a failed comparison.
 template <class Read>
 auto read_present_and_reference(const std::vector<std::string>& args, const char* needs, Read read) {
-  const Options o = parse(args, {});
+  const Options o = parse(args, post_command_named(args[0]).options);
   if (o.positional.size() != 2) throw std::invalid_argument(needs);
   try {
     return std::make_tuple(o.positional, read(o.positional[0]), read(o.positional[1]));
@@ -211,7 +204,9 @@ auto read_present_and_reference(const std::vector<std::string>& args, const char
   }
 }
 
-int compare_keys(const std::vector<std::string>& args) {
+}  // namespace
+
+int post_compare_keys(const std::vector<std::string>& args) {
   const auto [files, a, r] = read_present_and_reference(args, "needs PRESENT.key REFERENCE.key", post::read_key_file);
   const post::KeyComparison c = post::compare_keys(a, r);
   if (root()) {
@@ -225,7 +220,7 @@ int compare_keys(const std::vector<std::string>& args) {
   return c.pass ? 0 : 1;
 }
 
-int compare_timeseries(const std::vector<std::string>& args) {
+int post_compare_timeseries(const std::vector<std::string>& args) {
   const auto [files, a, r] = read_present_and_reference(args, "needs PRESENT.t REFERENCE.t", post::read_time_series);
   const post::SeriesComparison c = post::compare_series(a, r);
   if (root()) {
@@ -242,30 +237,6 @@ int compare_timeseries(const std::vector<std::string>& args) {
     }
   }
   return c.pass ? 0 : 1;
-}
-
-}  // namespace
-
-bool is_field_post(const std::vector<std::string>& args) {
-  if (args.empty()) return false;
-  for (const char* c : {"vorticity", "vorabs", "q-criterion", "divergence", "stats", "difference", "time-average",
-                        "spectrum", "keyvalues", "compare-keys", "compare-timeseries"})
-    if (args[0] == c) return true;
-  return false;
-}
-
-int post_fields(const std::vector<std::string>& args) {
-  return run_collective(args[0], kUsage, [&] {
-    const std::string& c = args[0];
-    if (c == "stats") return stats(args);
-    if (c == "difference") return difference(args);
-    if (c == "time-average") return time_average(args);
-    if (c == "spectrum") return spectrum(args);
-    if (c == "keyvalues") return keyvalues(args);
-    if (c == "compare-keys") return compare_keys(args);
-    if (c == "compare-timeseries") return compare_timeseries(args);
-    return velocity_derived(args);
-  });
 }
 
 }  // namespace wingbeat::app

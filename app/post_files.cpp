@@ -7,30 +7,11 @@
 #include <stdexcept>
 
 #include "command_line.hpp"
+#include "commands.hpp"
 #include "io/ini_file.hpp"
 #include "io/xdmf.hpp"
 
 namespace wingbeat::app {
-
-double Options::real(const std::string& k) const {
-  if (!has(k)) throw std::invalid_argument("missing option " + k);
-  return number(k, values.at(k).front());
-}
-
-Options parse(const std::vector<std::string>& args, const std::map<std::string, int>& counts) {
-  Options o;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a.rfind("--", 0) != 0) { o.positional.push_back(a); continue; }
-    const auto it = counts.find(a);
-    if (it == counts.end()) throw std::invalid_argument("unknown option '" + a + "'");
-    if (i + it->second >= args.size())
-      throw std::invalid_argument("option " + a + " needs " + std::to_string(it->second) + " value(s)");
-    auto& v = o.values[a];
-    for (int k = 0; k < it->second; ++k) v.push_back(args[++i]);
-  }
-  return o;
-}
 
 std::string component_file(const std::string& ux, int c) {
   if (c == 0) return ux;
@@ -83,14 +64,14 @@ void write_derived(const grid::Grid& g, const fft::Field& f, const std::string& 
   if (root()) std::printf("wrote %s (and %s)\n", path.c_str(), xmf.c_str());
 }
 
-int run_collective(const std::string& command, const char* usage, const std::function<int()>& body) {
+int run_collective(const std::string& command, const std::function<int()>& body) {
   try {
     return body();
   } catch (const io::InputError& e) {
     if (root()) std::fprintf(stderr, "wingbeat post %s: error in input:\n%s\n", command.c_str(), e.what());
     return 2;
   } catch (const std::invalid_argument& e) {
-    if (root()) std::fprintf(stderr, "wingbeat post %s: %s\n%s", command.c_str(), e.what(), usage);
+    if (root()) std::fprintf(stderr, "wingbeat post %s: %s\n%s", command.c_str(), e.what(), post_usage_hint(command).c_str());
     return 2;
   } catch (const std::exception& e) {  // a write that failed on some rank: the others must not wait
     std::fprintf(stderr, "wingbeat post %s: %s\n", command.c_str(), e.what());

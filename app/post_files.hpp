@@ -1,13 +1,13 @@
 #pragma once
 /// \file post_files.hpp
-/// What the collective post commands share: `--key value` options, the velocity components
-/// beside an ux file, a field file's grid, and the error handling that turns bad input into
+/// What the collective post commands share: the velocity components beside an ux file, a field file's grid, and the error handling that turns bad input into
 /// exit 2 with a message naming the file.
 
 #include <functional>
-#include <map>
 #include <string>
 #include <vector>
+
+#include "command_line.hpp"
 
 #include "fft/field.hpp"
 #include "fft/transform.hpp"
@@ -15,21 +15,6 @@
 #include "io/field_file.hpp"
 
 namespace wingbeat::app {
-
-/// Options of the form --key value (after the command) and the positional arguments.
-struct Options {
-  std::map<std::string, std::vector<std::string>> values;
-  std::vector<std::string> positional;
-  bool has(const std::string& k) const { return values.count(k) != 0; }
-  double real(const std::string& k) const;
-  double real(const std::string& k, double fallback) const { return has(k) ? real(k) : fallback; }
-  std::string text(const std::string& k, const std::string& fallback) const {
-    return has(k) ? values.at(k).front() : fallback;
-  }
-};
-
-/// counts: how many values each option takes (an option not listed is std::invalid_argument).
-Options parse(const std::vector<std::string>& args, const std::map<std::string, int>& counts);
 
 /// The file of component c (0, 1, 2) beside an ux file: its last "ux" replaced by uy or uz.
 std::string component_file(const std::string& ux, int c);
@@ -49,7 +34,8 @@ void write_derived(const grid::Grid& g, const fft::Field& f, const std::string& 
                    const io::FieldShape& from, const std::string& how);
 
 /// Runs a post command on every rank: InputError and std::invalid_argument become exit 2 with
-/// the message (and `usage` for the latter), any other failure aborts every rank with exit 1.
-int run_collective(const std::string& command, const char* usage, const std::function<int()>& body);
+/// the message (and the command's usage for the latter), any other failure aborts every rank
+/// with exit 1.
+int run_collective(const std::string& command, const std::function<int()>& body);
 
 }  // namespace wingbeat::app

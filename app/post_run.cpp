@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "command_line.hpp"
+#include "commands.hpp"
 #include "fft/transform.hpp"
 #include "io/checkpoint.hpp"
 #include "io/field_file.hpp"
@@ -27,19 +28,6 @@
 namespace wingbeat::app {
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: wingbeat post pressure PARAMS.ini UX.h5 [--out P.h5]\n"
-    "       wingbeat post pressure PARAMS.ini --checkpoint CHECKPOINT.h5 [--out P.h5]\n"
-    "  p = Pi - |u|^2/2 of the saved velocity (uy, uz beside the ux file) or of a checkpoint's state, with the\n"
-    "  right-hand side of the run PARAMS.ini describes (its params_used.ini): solids drawn at the field's time.\n"
-    "  Default output p_NNNNNN.h5 (NNNNNN = 1000 t).\n"
-    "       wingbeat post to-body-frame PARAMS.ini FIELD.h5 [--checkpoint CHECKPOINT.h5] [--insect K]\n"
-    "                     [--n NX NY NZ] [--L LX LY LZ] [--out OUT.h5]\n"
-    "  the scalar field resampled (trilinear, periodic) on a box of the insect's body frame at the field's\n"
-    "  time, centred on its body centre (default: the field's n and L); default output NAME_body_NNNNNN.h5.\n"
-    "  Both work from field files where the time is all the terms need (no free flight, no turbulent inlet);\n"
-    "  a checkpoint holds every term's state and serves any case.\n";
 
 /// The solver and its terms as `wingbeat run` builds them from a parameter file.
 struct RebuiltRun {
@@ -71,8 +59,10 @@ struct RebuiltRun {
   }
 };
 
-int pressure(const std::vector<std::string>& args) {
-  const Options o = parse(args, {{"--checkpoint", 1}, {"--out", 1}});
+}  // namespace
+
+int post_pressure(const std::vector<std::string>& args) {
+  const Options o = parse(args, post_command_named(args[0]).options);
   const bool from_checkpoint = o.has("--checkpoint");
   if (o.positional.size() != (from_checkpoint ? 1u : 2u))
     throw std::invalid_argument("needs PARAMS.ini and either UX.h5 or --checkpoint FILE");
@@ -101,8 +91,8 @@ int pressure(const std::vector<std::string>& args) {
   return 0;
 }
 
-int to_body_frame(const std::vector<std::string>& args) {
-  const Options o = parse(args, {{"--checkpoint", 1}, {"--out", 1}, {"--insect", 1}, {"--n", 3}, {"--L", 3}});
+int post_to_body_frame(const std::vector<std::string>& args) {
+  const Options o = parse(args, post_command_named(args[0]).options);
   if (o.positional.size() != 2) throw std::invalid_argument("needs PARAMS.ini and FIELD.h5");
   const std::string &params = o.positional[0], &field = o.positional[1];
   RebuiltRun run(params);
@@ -144,16 +134,6 @@ int to_body_frame(const std::vector<std::string>& args) {
                 t, pose.centre[0], pose.centre[1], pose.centre[2], to.length[0], to.length[1], to.length[2], to.n[0], to.n[1],
                 to.n[2]);
   return 0;
-}
-
-}  // namespace
-
-bool is_run_post(const std::vector<std::string>& args) {
-  return !args.empty() && (args[0] == "pressure" || args[0] == "to-body-frame");
-}
-
-int post_run(const std::vector<std::string>& args) {
-  return run_collective(args[0], kUsage, [&] { return args[0] == "pressure" ? pressure(args) : to_body_frame(args); });
 }
 
 }  // namespace wingbeat::app

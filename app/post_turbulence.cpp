@@ -3,6 +3,7 @@
 #include "post_turbulence.hpp"
 
 #include "command_line.hpp"
+#include "commands.hpp"
 #include "post_files.hpp"
 
 #include <mpi.h>
@@ -24,18 +25,6 @@ namespace wingbeat::app {
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: wingbeat post hit-plan --I I --Lambda L --u-inf U --nu NU --n N --L BOX [--saves K] [--out FILE.ini]\n"
-    "  plans a HIT precursor whose field, rescaled to insect units (box BOX = the tunnel's lateral size),\n"
-    "  has intensity I, integral scale L (R) and the tunnel's Re_lambda; writes FILE.ini (default\n"
-    "  hit_precursor.ini, K = 3 fields 10 T0 apart) and prints the Table-I row it expects.\n"
-    "       wingbeat post turbulence UX.h5... [--u-inf U --nu NU --L BOX --rescale S]\n"
-    "  the Table-I statistics of saved velocity fields (uy, uz beside each ux file), in the field's units\n"
-    "  and, given u-inf and nu (and L, S), in insect units; a mean over the files.\n"
-    "       wingbeat post upsample UX_IN.h5 UX_OUT.h5 --n NX NY NZ [--rescale S]\n"
-    "  spectral zero padding (or truncation) of the velocity (uy, uz beside ux) to the new grid, times S;\n"
-    "  e.g. `post upsample ux_000039.h5 ux_turb.h5 --n 256 256 256` writes ux_turb.h5, uy_turb.h5, uz_turb.h5.\n";
-
 void print_row(const char* label, const turbulence::HitStatistics& s, double u_inf) {
   std::printf("%-26s", label);
   if (u_inf > 0) std::printf(" %7.3f", s.u_rms / u_inf);
@@ -49,9 +38,10 @@ void print_header(bool with_i) {
               "Re_lambda", "kmax*eta");
 }
 
-int hit_plan(const std::vector<std::string>& args) {
-  const Options o = parse(args, {{"--I", 1}, {"--Lambda", 1}, {"--u-inf", 1}, {"--nu", 1}, {"--n", 1}, {"--L", 1},
-                                 {"--saves", 1}, {"--out", 1}});
+}  // namespace
+
+int post_hit_plan(const std::vector<std::string>& args) {
+  const Options o = parse(args, post_command_named(args[0]).options);
   if (!o.positional.empty()) throw std::invalid_argument("unexpected argument '" + o.positional.front() + "'");
   turbulence::InflowTarget t;
   t.intensity = o.real("--I");
@@ -86,8 +76,8 @@ int hit_plan(const std::vector<std::string>& args) {
   return 0;
 }
 
-int turbulence_stats(const std::vector<std::string>& args) {
-  const Options o = parse(args, {{"--u-inf", 1}, {"--nu", 1}, {"--L", 1}, {"--rescale", 1}, {"--nu-field", 1}});
+int post_turbulence_stats(const std::vector<std::string>& args) {
+  const Options o = parse(args, post_command_named(args[0]).options);
   if (o.positional.empty()) throw std::invalid_argument("no ux field file given");
   const bool insect = o.has("--u-inf") || o.has("--nu");
   if (insect && !(o.has("--u-inf") && o.has("--nu"))) throw std::invalid_argument("insect units need both --u-inf and --nu");
@@ -121,8 +111,8 @@ int turbulence_stats(const std::vector<std::string>& args) {
   return 0;
 }
 
-int upsample(const std::vector<std::string>& args) {
-  const Options o = parse(args, {{"--n", 3}, {"--rescale", 1}});
+int post_upsample(const std::vector<std::string>& args) {
+  const Options o = parse(args, post_command_named(args[0]).options);
   if (o.positional.size() != 2) throw std::invalid_argument("needs the input and the output ux file");
   if (!o.has("--n")) throw std::invalid_argument("missing option --n NX NY NZ");
   const std::string& in = o.positional[0];
@@ -163,20 +153,6 @@ int upsample(const std::vector<std::string>& args) {
                   "      (FLUSI's rule), so it would stretch this one in x by %.6g\n", dx, dy, dy / dx);
   }
   return 0;
-}
-
-}  // namespace
-
-bool is_turbulence_post(const std::vector<std::string>& args) {
-  return !args.empty() && (args[0] == "hit-plan" || args[0] == "turbulence" || args[0] == "upsample");
-}
-
-int post_turbulence(const std::vector<std::string>& args) {
-  return run_collective(args[0], kUsage, [&] {
-    if (args[0] == "hit-plan") return hit_plan(args);
-    if (args[0] == "turbulence") return turbulence_stats(args);
-    return upsample(args);
-  });
 }
 
 }  // namespace wingbeat::app

@@ -80,6 +80,13 @@ set_tests_properties(app_post PROPERTIES LABELS "app")
 add_test(NAME app_docs_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/docs_schema_test.sh
          $<TARGET_FILE:wingbeat> ${PROJECT_SOURCE_DIR}/docs/usage.md)
 set_tests_properties(app_docs_schema PROPERTIES LABELS "app")
+# The front door: every command's and post command's --help, misspelt names, --version, the
+# plot scripts' --help; and docs/reference/commands.md must be what the program's help prints.
+add_test(NAME app_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/help_test.sh $<TARGET_FILE:wingbeat>
+         ${PROJECT_SOURCE_DIR} ${WINGBEAT_PYTHON})
+add_test(NAME app_docs_commands COMMAND ${WINGBEAT_PYTHON} ${PROJECT_SOURCE_DIR}/app/scripts/command_reference.py
+         $<TARGET_FILE:wingbeat> ${PROJECT_SOURCE_DIR}/docs/reference/commands.md --check)
+set_tests_properties(app_help app_docs_commands PROPERTIES LABELS "app")
 
 # FLUSI regression (label regression): reads FLUSI's references in ../shared in place.
 add_executable(test_flusi_regression regression/test_flusi_kinematics.cpp)

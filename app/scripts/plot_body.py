@@ -2,9 +2,15 @@
 """Plots a free flight from its body.t (Wingbeat's columns: time, yaw, pitch, roll in degrees,
 the body-frame angular velocity Omega_b about the roll, pitch and yaw axes and |Omega_b| in
 deg/s, |u_b|, |u_b|/u_inf): |Omega_b| and its components with the paper's laminar peak of about
-470 deg/s (Engels et al. 2019, 1152 x 768 x 768), and the body angles.
-Usage: plot_body.py RUN_DIR OUT.png [TITLE]"""
-import sys
+470 deg/s (Engels et al. 2019, 1152 x 768 x 768), and the body angles."""
+import argparse
+
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("run", metavar="RUN_DIR", help="a free-flight run folder (its body.t)")
+parser.add_argument("png", metavar="OUT.png", help="the figure to write")
+parser.add_argument("title", metavar="TITLE", nargs="?", default="Free-flying bumblebee, laminar inflow",
+                    help="the figure's title (default: %(default)s)")
+cli = parser.parse_args()
 
 import matplotlib
 
@@ -12,8 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-run, png = sys.argv[1], sys.argv[2]
-title = sys.argv[3] if len(sys.argv) > 3 else "Free-flying bumblebee, laminar inflow"
+run, png, title = cli.run, cli.png, cli.title
 d = np.loadtxt(f"{run}/body.t", comments="%", ndmin=2)
 t = d[:, 0]
 fig, (ax_w, ax_a) = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)

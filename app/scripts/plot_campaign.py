@@ -9,10 +9,15 @@ In free flight (free_flight_*.csv present), also as the paper's Fig. 9: |Omega_b
 the realizations as thin grey lines, the ensemble mean thick, +-std shaded and the laminar run dashed
 (free_flight_omega.png), and the last cycles' mean Omega_b components as box plots against I
 (free_flight_last_cycles.png).
-Usage: plot_campaign.py STATS_DIR   (writes STATS_DIR/campaign_A.png and/or campaign_B.png, ...)"""
+Writes STATS_DIR/campaign_A.png and/or campaign_B.png (and the free-flight figures)."""
+import argparse
 import csv
 import os
 import sys
+
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("folder", metavar="STATS_DIR", help="the statistics folder of `wingbeat post campaign-stats`")
+cli = parser.parse_args()
 
 import matplotlib
 
@@ -22,9 +27,7 @@ import matplotlib.pyplot as plt
 QUANTITIES = ["Fx/mg", "Fy/mg", "Fz/mg", "Mx/mgR", "My/mgR", "Mz/mgR", "P_aero_W/kg"]
 LABELS = ["$F_x$ [mg]", "$F_y$ [mg]", "$F_z$ [mg]", "$M_x$ [mgR]", "$M_y$ [mgR]", "$M_z$ [mgR]", "$P_{aero}$ [W/kg]"]
 
-if len(sys.argv) != 2:
-    sys.exit(__doc__)
-folder = sys.argv[1]
+folder = cli.folder
 rows = list(csv.DictReader(open(os.path.join(folder, "states.csv"))))
 if not rows:
     sys.exit(f"plot_campaign: {folder}/states.csv holds no state")

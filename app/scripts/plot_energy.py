@@ -2,8 +2,16 @@
 """Plots kinetic energy and dissipation of a run from its energy.t (FLUSI columns: time,
 E_fluid, ..., diss_fluid at column 6, integrals over the box, divided here by the box volume
 from the run's params_used.ini to give means), with −dE/dt from the energy, and the 512³ Taylor–Green
-reference dissipation when its CSV is given. Usage: plot_energy.py RUN_DIR OUT.png [REF.csv]"""
+reference dissipation when its CSV is given."""
+import argparse
 import sys
+
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("run", metavar="RUN_DIR", help="a run folder (its energy.t and params_used.ini)")
+parser.add_argument("png", metavar="OUT.png", help="the figure to write")
+parser.add_argument("reference", metavar="REF.csv", nargs="?",
+                    help="a reference dissipation, e.g. verification/reference/taylor_green_re1600.csv")
+cli = parser.parse_args()
 
 import matplotlib
 
@@ -11,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-run, png = sys.argv[1], sys.argv[2]
+run, png = cli.run, cli.png
 
 
 def box_volume(params):
@@ -40,8 +48,8 @@ ax_e.set_ylabel("E = ½⟨|u|²⟩")
 ax_e.set_title("kinetic energy")
 ax_d.plot(t, diss, label="2ν Σ|k|²E_k (energy.t)")
 ax_d.plot(t[1:-1], -(energy[2:] - energy[:-2]) / (t[2:] - t[:-2]), "--", label="−dE/dt")
-if len(sys.argv) > 3:  # e.g. verification/reference/taylor_green_re1600.csv; a bad path is an error
-    ref = np.genfromtxt([r for r in open(sys.argv[3]) if r.strip() and r[0] != "#"], delimiter=",", names=True)
+if cli.reference:  # a bad path is an error
+    ref = np.genfromtxt([r for r in open(cli.reference) if r.strip() and r[0] != "#"], delimiter=",", names=True)
     ax_d.plot(ref["t"], ref["eps"], "ko", label="512³ reference (TGV Re=1600)")
 ax_d.set_xlim(0, t[-1] * 1.02)
 ax_d.set_xlabel("t")

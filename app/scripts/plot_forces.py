@@ -7,8 +7,14 @@ W/kg; forces include the unsteady corrections when the run computed them. Where 
 forces_cycles.t (`wingbeat post cycle-average forces.t`), each beat's mean is drawn as a bar
 across the beat with a marker at its middle. Several runs (e.g.
 turbulent and laminar inflow) share the axes; a label may follow the folder after '='.
-Usage: plot_forces.py RUN_DIR[=LABEL] [RUN_DIR[=LABEL] ...] OUT.png [--title TITLE]"""
-import sys
+"""
+import argparse
+
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("runs", metavar="RUN_DIR[=LABEL]", nargs="+", help="a run folder (its forces.t), with a label")
+parser.add_argument("png", metavar="OUT.png", help="the figure to write")
+parser.add_argument("--title", default="Tethered bumblebee", help="the figure's title (default: %(default)s)")
+cli = parser.parse_intermixed_args()
 
 import matplotlib
 
@@ -16,15 +22,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-args = sys.argv[1:]
-title = "Tethered bumblebee"
-if "--title" in args:
-    i = args.index("--title")
-    title = args[i + 1]
-    del args[i:i + 2]
-if len(args) < 2:
-    sys.exit(__doc__)
-runs, png = args[:-1], args[-1]
+runs, png, title = cli.runs, cli.png, cli.title
 mass, R, f, rho, g = 175e-6, 13.2e-3, 152.0, 1.225, 9.81
 mg = mass * g / (rho * R**4 * f**2)  # in ρ R⁴ f²
 w_per_kg = rho * R**5 * f**3 / mass  # 1 ρ R⁵ f³ of power, in W/kg

@@ -2,11 +2,18 @@
 """Plots energy spectra (spectrum_NNNNNN.t: k, E(k) as a density, shell; written by a turbulence
 run or by `wingbeat post spectrum`) on log axes with a k^(-5/3) line, and, where the folder has a
 turbulence.t, marks the wavenumbers 1/Lambda, 1/lambda and 1/eta of its last row (integral,
-Taylor and Kolmogorov scales; docs/turbulence.md).
-Usage: plot_spectrum.py RUN_DIR|SPECTRUM.t OUT.png [TITLE]"""
+Taylor and Kolmogorov scales; docs/turbulence.md)."""
+import argparse
 import glob
 import os
 import sys
+
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("run", metavar="RUN_DIR|SPECTRUM.t", help="a run folder (its spectrum_*.t) or one spectrum file")
+parser.add_argument("png", metavar="OUT.png", help="the figure to write")
+parser.add_argument("title", metavar="TITLE", nargs="?", default="Energy spectra",
+                    help="the figure's title (default: %(default)s)")
+cli = parser.parse_args()
 
 import matplotlib
 
@@ -14,8 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-run, png = sys.argv[1], sys.argv[2]
-title = sys.argv[3] if len(sys.argv) > 3 else "Energy spectra"
+run, png, title = cli.run, cli.png, cli.title
 files = [run] if os.path.isfile(run) else sorted(glob.glob(f"{run}/spectrum_*.t"))
 if not files:
     sys.exit(f"no spectrum_*.t in {run}")
