@@ -5,6 +5,9 @@
 /// forms among them) and post's sub-commands (post_commands.cpp). Help, usage errors, the
 /// nearest name for a misspelt one, docs/reference/commands.md and the dispatch all come from
 /// them; each command parses its arguments against its own row's options.
+/// Parsed by hand (command_line.hpp), not with a library such as CLI11: FLUSI's forms take any
+/// argument holding ".ini" as the command and `--postprocess --MODE ARGS` with FLUSI's own
+/// rules, and the options keep their spellings (`--n NX NY NZ`, `--beats FIRST LAST`).
 #include <string>
 #include <vector>
 
