@@ -91,9 +91,8 @@ const Command* find_command(const std::string& first) {
 }
 
 std::string command_help(const Command& c) {
-  std::string s = std::string("usage: wingbeat ") + c.synopsis + "\n" + c.summary + "\n" + c.details;
-  if (c.names.front() == "post") s.append("\n").append(post_list_help());
-  return s;
+  if (c.names.front() == "post") return post_list_help();  // its usage line and every post command
+  return std::string("usage: wingbeat ") + c.synopsis + "\n" + c.summary + "\n" + c.details;
 }
 
 std::string command_usage_hint(const std::string& name) {

@@ -45,8 +45,8 @@ struct VelocityInput {
   fft::Transform fft;
   fft::VectorField uhat;
   explicit VelocityInput(const std::vector<std::string>& args)
-      : options(parse(args, post_command_named(args[0]).options)), ux(the_ux_file(options)), in(field_input(ux)), g(in.box, MPI_COMM_WORLD),
-        fft(g), uhat(fft::make_vector_field(g)) {
+      : options(parse(args, post_command_named(args[0]).options)), ux(the_ux_file(options)), in(field_input(ux)),
+        g(in.box, MPI_COMM_WORLD), fft(g), uhat(fft::make_vector_field(g)) {
     read_velocity_hat(g, fft, ux, uhat);
   }
   static std::string the_ux_file(const Options& o) {

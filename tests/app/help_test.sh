@@ -92,11 +92,13 @@ expect_refusal "(did you mean 'run'?)" help rnu
 expect_refusal "no post command given" post
 
 version=$("$exe" --version)
-[[ "$version" =~ ^wingbeat\ [0-9]+\.[0-9]+\.[0-9]+\ \(commit\ ([0-9a-f]{12}) ]] ||
-  fail "--version printed '$version', not 'wingbeat X.Y.Z (commit HASH...)'"
 if git -C "$src" rev-parse --git-dir > /dev/null 2>&1; then
+  [[ "$version" =~ ^wingbeat\ [0-9]+\.[0-9]+\.[0-9]+\ \(commit\ ([0-9a-f]{12})(\)|\ \+\ uncommitted\ changes\))$ ]] ||
+    fail "--version printed '$version', not 'wingbeat X.Y.Z (commit HASH[ + uncommitted changes])'"
   git -C "$src" cat-file -e "${BASH_REMATCH[1]}^{commit}" 2> /dev/null ||
     fail "--version names commit ${BASH_REMATCH[1]}, which this repository does not hold"
+else  # built from a copy without git: the program must say so, not invent a commit
+  [[ "$version" =~ ^wingbeat\ [0-9]+\.[0-9]+\.[0-9]+\ \(commit\ unknown\)$ ]] || fail "--version printed '$version'"
 fi
 checked=$((checked + 1))
 
