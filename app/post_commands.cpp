@@ -16,12 +16,6 @@
 
 namespace wingbeat::app {
 
-namespace {
-
-constexpr const char* kVelocityFiles = "  uy and uz are read beside the ux file (its last \"ux\" replaced); each output gets an .xmf.\n";
-
-}  // namespace
-
 const std::vector<PostCommand>& post_commands() {
   static const std::vector<PostCommand> table = {
       {"cycle-average", "cycle-average FILE.t [--period T] [--t0 T] [--out OUT.t]",
@@ -78,15 +72,19 @@ const std::vector<PostCommand>& post_commands() {
        {{"--beats", 2}, {"--last-cycles", 2}, {"--period", 1}, {"--out", 1}}, post_campaign, false},
       {"vorticity", "vorticity UX.h5 [--out VORX.h5]", "the vorticity vorx, vory, vorz of a saved velocity",
        "  Files beside the ux file with its number (vorx_NNNNNN.h5, ...); --out names vorx's file, vory's and\n"
-       "  vorz's beside it.\n",
+       "  vorz's beside it.\n"
+       "  uy and uz are read beside the ux file (its last \"ux\" replaced); each output gets an .xmf.\n",
        {{"--out", 1}}, post_velocity_derived, true},
       {"vorabs", "vorabs UX.h5 [--out FILE.h5]", "the vorticity's magnitude |omega| of a saved velocity",
-       "  Default output vorabs_NNNNNN.h5 beside the ux file.\n", {{"--out", 1}}, post_velocity_derived, true},
+       "  Default output vorabs_NNNNNN.h5 beside the ux file.\n"
+       "  uy and uz are read beside the ux file (its last \"ux\" replaced); each output gets an .xmf.\n", {{"--out", 1}}, post_velocity_derived, true},
       {"q-criterion", "q-criterion UX.h5 [--out FILE.h5]", "the Q criterion of a saved velocity",
-       "  Default output Q_NNNNNN.h5 beside the ux file; prints Q's mean, std, min and max.\n", {{"--out", 1}},
+       "  Default output Q_NNNNNN.h5 beside the ux file; prints Q's mean, std, min and max.\n"
+       "  uy and uz are read beside the ux file (its last \"ux\" replaced); each output gets an .xmf.\n", {{"--out", 1}},
        post_velocity_derived, true},
       {"divergence", "divergence UX.h5 [--out FILE.h5]", "the divergence div u of a saved velocity",
-       "  Default output divu_NNNNNN.h5 beside the ux file.\n", {{"--out", 1}}, post_velocity_derived, true},
+       "  Default output divu_NNNNNN.h5 beside the ux file.\n"
+       "  uy and uz are read beside the ux file (its last \"ux\" replaced); each output gets an .xmf.\n", {{"--out", 1}}, post_velocity_derived, true},
       {"stats", "stats FILE.h5...", "mean, std, min and max of each field file", "", {}, post_stats, true},
       {"difference", "difference A.h5 B.h5 OUT.h5", "the difference of two fields, OUT = A - B (e.g. p_turb - p_lam)",
        "", {}, post_difference, true},
