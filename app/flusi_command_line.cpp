@@ -7,6 +7,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "flusi_post_fields.hpp"
 
 namespace wingbeat::app {
 
@@ -23,14 +24,21 @@ int with_return_file(int code) {
   return code;
 }
 
+void list_modes() {
+  for (const auto& m : flusi_post_modes()) std::fprintf(stderr, "  %-22s %s\n", m.flusi, m.arguments);
+  for (const auto& m : flusi_field_modes()) std::fprintf(stderr, "  %-22s %s\n", m.flusi, m.arguments);
+}
+
 int postprocess(const std::vector<std::string>& args) {
   if (args.size() < 2) {
     if (root()) {
       std::fprintf(stderr, "wingbeat --postprocess: no mode given; FLUSI's modes that Wingbeat answers:\n");
-      for (const auto& m : flusi_post_modes()) std::fprintf(stderr, "  %-22s %s\n", m.flusi, m.arguments);
+      list_modes();
     }
     return 2;
   }
+  for (const auto& m : flusi_field_modes())
+    if (args[1] == m.flusi) return run_flusi_field_mode(m, {args.begin() + 1, args.end()});
   for (const auto& m : flusi_post_modes())
     if (args[1] == m.flusi) {
       std::vector<std::string> post_args{m.wingbeat};
@@ -40,7 +48,7 @@ int postprocess(const std::vector<std::string>& args) {
   if (root()) {
     std::fprintf(stderr, "wingbeat --postprocess: FLUSI's mode '%s' is not provided by Wingbeat (docs/flusi.md); its "
                  "modes here:\n", args[1].c_str());
-    for (const auto& m : flusi_post_modes()) std::fprintf(stderr, "  %-22s %s\n", m.flusi, m.arguments);
+    list_modes();
     std::fprintf(stderr, "Wingbeat's own post-processing: wingbeat post (wingbeat --help)\n");
   }
   return 2;

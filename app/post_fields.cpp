@@ -221,7 +221,8 @@ int post_compare_keys(const std::vector<std::string>& args) {
 }
 
 int post_compare_timeseries(const std::vector<std::string>& args) {
-  const auto [files, a, r] = read_present_and_reference(args, "needs PRESENT.t REFERENCE.t", post::read_time_series);
+  const auto [files, a, r] = read_present_and_reference(args, "needs PRESENT.t REFERENCE.t",
+                                                          [](const std::string& f) { return post::read_time_series(f, true); });
   const post::SeriesComparison c = post::compare_series(a, r);
   if (root()) {
     if (!c.same_columns) {

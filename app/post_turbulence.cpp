@@ -8,6 +8,7 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -123,11 +124,19 @@ int post_upsample(const std::vector<std::string>& args) {
   for (int a = 0; a < 3; ++a) target.n[a] = static_cast<int>(number("--n", o.values.at("--n")[a]));
   const grid::Grid from(box_of_file(shape, in), MPI_COMM_WORLD), to(target, MPI_COMM_WORLD);
   const fft::Transform fft_from(from), fft_to(to);
+  // Every name and every input first: a bad output name (without 'ux') or a missing uz must
+  // not leave a half-written set of files behind.
+  std::array<std::string, 3> sources, targets;
+  std::array<io::FieldShape, 3> shapes;
+  for (int c = 0; c < 3; ++c) {
+    sources[c] = component_file(in, c), targets[c] = component_file(out, c);
+    shapes[c] = io::field_shape(sources[c], "", MPI_COMM_WORLD);
+  }
   fft::Field f(from), t(to);
   double energy_in = 0, energy_out = 0, nyquist = 0;
   for (int c = 0; c < 3; ++c) {
-    const std::string src = component_file(in, c), dst = component_file(out, c);
-    const io::FieldShape s = io::field_shape(src, "", MPI_COMM_WORLD);
+    const std::string &src = sources[c], &dst = targets[c];
+    const io::FieldShape& s = shapes[c];
     io::read_field(from, src, "", f);
     fft_from.forward(f);
     nyquist += inflow::resample_spectrum(from, f, to, t);

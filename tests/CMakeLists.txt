@@ -148,11 +148,11 @@ set(flusi_suite_expectations
   "insects_flow_BB_tethered_RK4|sad:energy.t,forces.t,forces_part1.t,forces_part2.t,forces_part3.t,mask_000250.key,vorabs_000250.key"
   "insects_flow_COIN_freeflight|sad:energy.t"
   "vortexring1_AB2|sad:p_000000.key,p_000300.key,ux_000000.key,ux_000300.key,uy_000000.key,uy_000300.key,uz_000000.key,uz_000300.key,vorx_000000.key,vorx_000300.key,vorx_000500.key,vory_000000.key,vory_000300.key,vorz_000000.key,vorz_000300.key"
-  "vortexring2_RK2|sad:p_000000.key,ux_000000.key,uy_000000.key,uz_000000.key,vorx_000000.key,vory_000000.key,vorz_000000.key"
-  "vortexring4_sponge|sad:p_000000.key,p_000500.key,ux_000000.key,uy_000000.key,uy_000500.key,uz_000000.key,uz_000500.key,vorx_000000.key,vory_000000.key,vorz_000000.key"
+  "vortexring2_RK2|sad:missing,missing,missing,missing,missing,missing,missing,p_000000.key,ux_000000.key,uy_000000.key,uz_000000.key,vorx_000000.key,vory_000000.key,vorz_000000.key"
+  "vortexring4_sponge|sad:p_000000.key,ux_000000.key,uy_000000.key,uy_000500.key,uz_000000.key,uz_000500.key,vorx_000000.key,vory_000000.key,vorz_000000.key"
   "sphere|pass"
   "sphere_restart|pass"
-  "sphere_sponge_RK2|refused:iTimeMethodFluid"
+  "sphere_sponge_RK2|sad:forces.t,p_002010.key,p_003010.key,ux_002010.key,ux_003010.key,uy_002010.key,uy_003010.key,uz_002010.key,uz_003010.key,vorx_002010.key,vorx_003010.key,vory_002010.key,vory_003010.key,vorz_002010.key,vorz_003010.key"
   "striding|refused:striding"
   "scalar|refused:use_passive_scalar")
 foreach(entry ${flusi_suite_expectations})

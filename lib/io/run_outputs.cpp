@@ -20,16 +20,20 @@ std::unique_ptr<TimeSeriesFile> open_series(const std::string& path, std::vector
   return std::make_unique<TimeSeriesFile>(path, std::move(columns));
 }
 
-const std::vector<std::string>& load_columns() {
-  static const std::vector<std::string> columns{"time", "Fx", "Fy", "Fz", "Fx_unst", "Fy_unst", "Fz_unst", "Mx", "My",
-                                                "Mz", "Mx_unst", "My_unst", "Mz_unst", "Aero_Power", "Inert_power"};
+/// FLUSI's forces.t (drag.f90): 15 columns for an insect, whose powers are the last two; 13
+/// for any other solid, which has none.
+std::vector<std::string> load_columns(bool with_powers) {
+  std::vector<std::string> columns{"time", "Fx", "Fy", "Fz", "Fx_unst", "Fy_unst", "Fz_unst", "Mx", "My",
+                                   "Mz", "Mx_unst", "My_unst", "Mz_unst"};
+  if (with_powers) columns.insert(columns.end(), {"Aero_Power", "Inert_power"});
   return columns;
 }
 
-std::vector<double> load_row(double t, const penal::PartLoads& l) {
-  return {t, l.force[0], l.force[1], l.force[2], l.force_unst[0], l.force_unst[1], l.force_unst[2], l.moment[0],
-          l.moment[1], l.moment[2], l.moment_unst[0], l.moment_unst[1], l.moment_unst[2], l.aero_power,
-          l.inertial_power};
+std::vector<double> load_row(double t, const penal::PartLoads& l, bool with_powers = true) {
+  std::vector<double> row{t, l.force[0], l.force[1], l.force[2], l.force_unst[0], l.force_unst[1], l.force_unst[2],
+                          l.moment[0], l.moment[1], l.moment[2], l.moment_unst[0], l.moment_unst[1], l.moment_unst[2]};
+  if (with_powers) row.insert(row.end(), {l.aero_power, l.inertial_power});
+  return row;
 }
 
 }  // namespace
@@ -54,7 +58,7 @@ RunOutputs::RunOutputs(const RunConfig& c, const std::string& effective_params, 
   if (c.turbulence.statistics)
     turbulence_ = open_series("turbulence.t", turbulence::statistics_columns(), restarted, t_restart, r);
   if (penalization_ && c.physics.forces) {
-    const std::vector<std::string>& columns = load_columns();
+    const std::vector<std::string> columns = load_columns(c.physics.insect);
     forces_ = open_series("forces.t", columns, restarted, t_restart, r);
     // One part file per solid colour present (1 body, 2 and 3 wings, ...); several insects
     // have theirs per insect (set_insects).
@@ -144,11 +148,11 @@ void RunOutputs::set_insects(const std::vector<const insect::InsectTerm*>& insec
     f.kinematics = open_series("kinematics" + tag + (dry_run ? ".dry-run" : "") + ".t",
                                insect::InsectTerm::kinematics_columns(), restarted, t_restart, r);
     if (several && forces_) {
-      f.forces = open_series("forces" + tag + ".t", load_columns(), restarted, t_restart, r);
+      f.forces = open_series("forces" + tag + ".t", load_columns(true), restarted, t_restart, r);
       const auto& ip = term->insect().parameters();
       const int parts = ip.right_wing ? 3 : ip.left_wing ? 2 : 1;
       for (int part = 1; part <= parts; ++part)
-        f.parts.push_back(open_series("forces" + tag + "_part" + std::to_string(part) + ".t", load_columns(), restarted,
+        f.parts.push_back(open_series("forces" + tag + "_part" + std::to_string(part) + ".t", load_columns(true), restarted,
                                       t_restart, r));
     }
     if (term->body()) {
@@ -223,10 +227,12 @@ void RunOutputs::write_loads(bool series_row) {
     for (std::size_t k = 0; k < f.parts.size(); ++k)
       f.parts[k]->append(load_row(t, penalization_->part(f.term->insect().body_colour() + static_cast<int>(k))));
   }
-  if (forces_) forces_->append(load_row(t, penalization_->total()));
+  const bool powers = c_.physics.insect;
+  if (forces_) forces_->append(load_row(t, penalization_->total(), powers));
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     const int colour = static_cast<int>(k) + 1;
-    parts_[k]->append(load_row(t, colour < penalization_->colours() ? penalization_->part(colour) : penal::PartLoads{}));
+    parts_[k]->append(
+        load_row(t, colour < penalization_->colours() ? penalization_->part(colour) : penal::PartLoads{}, powers));
   }
   std::vector<double> residual{t}, volume{t, 0.0, 0.0, 0.0, 0.0};
   for (int col = 0; col < penalization_->colours(); ++col) {

@@ -8,7 +8,7 @@
 
 namespace wingbeat::post {
 
-TimeSeries read_time_series(const std::string& path) {
+TimeSeries read_time_series(const std::string& path, bool any_order) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot be read");
   TimeSeries s;
@@ -38,7 +38,7 @@ TimeSeries read_time_series(const std::string& path) {
     if (!s.rows.empty() && row.size() != s.rows.front().size())
       throw std::runtime_error(path + ":" + std::to_string(number) + ": " + std::to_string(row.size()) +
                                " columns, the first row has " + std::to_string(s.rows.front().size()));
-    if (!s.rows.empty() && !(row[0] > s.rows.back()[0]))
+    if (!any_order && !s.rows.empty() && !(row[0] > s.rows.back()[0]))
       throw std::runtime_error(path + ":" + std::to_string(number) + ": time " + token +
                                " does not increase (a restarted run's file should have been truncated)");
     s.rows.push_back(std::move(row));

@@ -21,8 +21,10 @@ struct TimeSeries {
 };
 
 /// Reads a `.t` file (header `% name ...`, then numbers). Throws std::runtime_error naming the
-/// file and line for a missing file, a ragged row or a non-number; rows must increase in time.
-TimeSeries read_time_series(const std::string& path);
+/// file and line for a missing file, a ragged row or a non-number; rows must increase in time
+/// unless `any_order` (FLUSI's judge compares row by row: a FLUSI run resumed from a backup
+/// repeats the times since that backup).
+TimeSeries read_time_series(const std::string& path, bool any_order = false);
 
 /// The model bumblebee behind the normalizations: one struct for the whole project.
 using Bumblebee = insect::PhysicalBee;

@@ -8,6 +8,9 @@
 #   - the .t rows are FLUSI's (N(es15.8,1x)): one blank before a positive first value;
 #   - `flusi -p --keyvalues`, `--compare-keys`, `--compare-timeseries` write FLUSI's key file and
 #     `return` (0 on equal files, 1 and exit 1 on a changed value or FLUSI's column count);
+#   - FLUSI's field modes --vorticity, --vor-abs, --divergence, --time-avg write FLUSI's files
+#     (dataset named after the output, float32, the input's time, time-avg's 0) with the values of
+#     wingbeat post's commands, and --second-order (finite differences) is refused;
 #   - an unknown --postprocess mode and use_passive_scalar=1 exit 2, naming mode or key, and the
 #     refused run writes no field.
 # Usage: flusi_command_line_test.sh WINGBEAT RANKS MPIEXEC
@@ -90,8 +93,47 @@ fi
 [ "$(cat return)" = 1 ] && grep -q "different numbers of columns" ct2.log || { cat ct2.log; fail "two leading blanks"; }
 echo "judges: key file, equal files pass (return 0), a changed value and FLUSI's column count fail (return 1)"
 
-if "$mpiexec" -np 1 ./flusi -p --vorticity ux_000050.h5 > pp.log 2>&1; then fail "an unknown --postprocess mode exited 0"; fi
-grep -q -- "mode '--vorticity' is not provided" pp.log || { cat pp.log; fail "unknown mode not named"; }
+# FLUSI's field modes: components named one by one, datasets named after the output, single
+# precision, the input's time (time-avg: 0); the numbers are Wingbeat's post commands'.
+"$mpiexec" -np "$ranks" --oversubscribe ./flusi -p --vor-abs ux_000050.h5 uy_000050.h5 uz_000050.h5 wabs_000050 > va.log 2>&1 &&
+  [ "$(cat return)" = 0 ] || { cat va.log; fail "--vor-abs"; }
+"$mpiexec" -np "$ranks" --oversubscribe ./flusi -p --vorticity ux_000050.h5 uy_000050.h5 uz_000050.h5 \
+  wx_000050.h5 wy_000050.h5 wz_000050.h5 > vo.log 2>&1 || { cat vo.log; fail "--vorticity"; }
+"$mpiexec" -np "$ranks" --oversubscribe ./flusi -p --divergence ux_000050.h5 uy_000050.h5 uz_000050.h5 div_000050.h5 > dv.log 2>&1 ||
+  { cat dv.log; fail "--divergence"; }
+printf 'ux_000050.h5\n  ux_000050.h5\n' > list.txt
+"$mpiexec" -np 1 ./flusi -p --time-avg list.txt avgx_0000.h5 > ta.log 2>&1 || { cat ta.log; fail "--time-avg"; }
+"$exe" post vorabs ux_000050.h5 --out ref_vorabs_000050.h5 > /dev/null 2>&1 || fail "post vorabs"
+"$exe" post vorticity ux_000050.h5 --out ref_vorx_000050.h5 > /dev/null 2>&1 || fail "post vorticity"
+"$exe" post divergence ux_000050.h5 --out ref_divu_000050.h5 > /dev/null 2>&1 || fail "post divergence"
+/usr/bin/python3 - <<'PY' || fail "FLUSI's field modes: datasets, precision, time or values differ"
+import h5py, numpy as np
+def one(f):
+    with h5py.File(f, "r") as h:
+        (name,) = list(h.keys())
+        d = h[name]
+        return name, d.dtype, d[...], float(np.ravel(d.attrs["time"])[0])
+checks = [("wabs_000050.h5", "wabs", "ref_vorabs_000050.h5", 0.05), ("wx_000050.h5", "wx", "ref_vorx_000050.h5", 0.05),
+          ("wy_000050.h5", "wy", "vory_000050.h5", 0.05), ("wz_000050.h5", "wz", "vorz_000050.h5", 0.05),
+          ("avgx_0000.h5", "avgx", "ux_000050.h5", 0.0), ("div_000050.h5", "div", "ref_divu_000050.h5", 0.05)]
+for out, dataset, ref, time in checks:
+    name, dtype, v, t = one(out)
+    r = one(ref)[2]
+    assert name == dataset, (out, name)
+    assert dtype == np.float32, (out, dtype)
+    assert abs(t - time) < 1e-12, (out, t)
+    err = np.max(np.abs(v - r)) / max(np.max(np.abs(r)), 1e-300)
+    assert err < 1e-6, (out, err)  # float32 of the same doubles
+print("field modes: datasets named after the outputs, float32, times, values as wingbeat post's")
+PY
+if "$mpiexec" -np 1 ./flusi -p --vor-abs ux_000050.h5 uy_000050.h5 uz_000050.h5 wabs.h5 --second-order > so.log 2>&1; then
+  fail "--vor-abs --second-order (FLUSI's finite differences) was not refused"
+fi
+grep -q "second-order" so.log && [ "$(cat return)" = 1 ] || { cat so.log; fail "--second-order not named"; }
+echo "FLUSI's --vorticity, --vor-abs, --divergence, --time-avg: as FLUSI writes them; --second-order refused"
+
+if "$mpiexec" -np 1 ./flusi -p --magnitude ux_000050.h5 uy_000050.h5 uz_000050.h5 m.h5 > pp.log 2>&1; then fail "an unknown --postprocess mode exited 0"; fi
+grep -q -- "mode '--magnitude' is not provided" pp.log || { cat pp.log; fail "unknown mode not named"; }
 mkdir scalar && sed 's/^\[Saving\]/[PassiveScalar]\nuse_passive_scalar=1;\nn_scalars=1;\n[Saving]/' sphere.ini > scalar/sphere.ini
 code=0
 (cd scalar && "$mpiexec" -np "$ranks" --oversubscribe ../flusi sphere.ini > run.log 2>&1) || code=$?

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A small sphere with a sponge and a fixed mean flow, at RANKS ranks: the outputs of the
-# penalization (forces.t and forces_part1.t with FLUSI's 15 columns, u_residual.t,
+# penalization (forces.t and forces_part1.t with FLUSI's 13 columns of a solid that is not an insect, u_residual.t,
 # mask_volume.t, mask / us / p fields) exist and hold what they must; and the same run with
 # [FFT] prune = 0 (every line transformed) writes byte-identical forces and fields.
 # Usage: penalization_test.sh WINGBEAT RANKS MPIEXEC PYTHON
@@ -34,7 +34,7 @@ def expect(ok, what):
         print("FAIL:", what)
 forces = np.loadtxt(f"{run}/forces.t", comments="%", ndmin=2)
 part1 = np.loadtxt(f"{run}/forces_part1.t", comments="%", ndmin=2)
-expect(forces.shape[1] == 15, f"forces.t has {forces.shape[1]} columns")
+expect(forces.shape[1] == 13, f"forces.t has {forces.shape[1]} columns (FLUSI: 13 without an insect)")
 expect(forces.shape[0] == 10, f"forces.t has {forces.shape[0]} rows (one per step)")
 expect(np.array_equal(forces, part1), "one solid colour: forces.t = forces_part1.t")
 # At t = 0 the fluid moves at u = 1 through a sphere at rest: F_x = V u / C_eta, the smoothed volume.

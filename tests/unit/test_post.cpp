@@ -76,6 +76,8 @@ TEST(CycleAverage, ReadsFlusiFilesAndNamesTheLineOfABadOne) {
   }
   EXPECT_THROW(read_time_series(write_file("word.t", "% t f\n0 x\n")), std::runtime_error);
   EXPECT_THROW(read_time_series(write_file("back.t", "% t f\n1 0\n0.5 0\n")), std::runtime_error);
+  // FLUSI's judge compares row by row: a resumed FLUSI run's file repeats times, and is read.
+  EXPECT_EQ(read_time_series(write_file("resumed.t", "% t f\n0 0\n1 0\n0.5 1\n"), true).rows.size(), 3u);
   EXPECT_THROW(read_time_series(testing::TempDir() + "missing.t"), std::runtime_error);
 }
 
