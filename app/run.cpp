@@ -47,6 +47,10 @@ void report_setup(const io::Parameters& p, const grid::Grid& g, const solver::Na
     say("FLUSI keys not supported yet (read, without effect):");
     for (const auto& k : p.not_supported_yet()) say("  " + k);
   }
+  if (!p.ignored().empty()) {
+    say("FLUSI keys ignored (they change nothing in Wingbeat; docs/flusi.md):");
+    for (const auto& k : p.ignored()) say("  " + k);
+  }
   for (const auto& n : p.not_read()) say(n);
   char b[256];
   std::snprintf(b, sizeof b, "grid %d x %d x %d, box %g x %g x %g, %d ranks x %d threads (threads from %s), nu = %g",
@@ -87,6 +91,7 @@ int check(const RunOptions& o) {
   io::check_initial_condition(c, p, g);
   for (const auto& w : p.warnings()) say("warning: " + w);
   for (const auto& k : p.not_supported_yet()) say("not supported yet (no effect): " + k);
+  for (const auto& k : p.ignored()) say("ignored (changes nothing in Wingbeat): " + k);
   for (const auto& n : p.not_read()) say(n);
   say(p.effective_ini());
   say(o.params + ": OK");

@@ -206,6 +206,11 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
       (strict ? errors : p.warnings_).push_back(msg);
       continue;
     }
+    if (spec->ignored) {
+      p.ignored_.push_back("[" + e.section + "] " + e.key + " = " + e.value + " (line " + std::to_string(e.line) +
+                           "): " + spec->doc);
+      continue;
+    }
     if (!spec->supported) {
       if (!e.value.empty() && !is_inactive(*spec, e.value))
         errors.push_back(io::where(p.file_, e) + "not supported yet by Wingbeat (" + spec->doc +

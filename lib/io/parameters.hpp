@@ -3,7 +3,8 @@
 /// A parameter file checked against the schema: every supported key typed (its value or its
 /// default), every problem collected with file, line, section, key, value and allowed range.
 /// Unknown keys are warnings (errors with strict); FLUSI keys not supported yet are listed,
-/// and refused where their value would switch the feature on.
+/// and refused where their value would switch the feature on; FLUSI keys that change nothing
+/// in Wingbeat are listed as ignored.
 ///
 /// Several insects (Wingbeat): `[Insects]` is the first (FLUSI's section, unchanged), and
 /// `[Insects2]`, `[Insects3]`, … (numbered without gaps) add one each; a key such a section does
@@ -60,6 +61,10 @@ class Parameters {
   /// "[Section] key = value (line N)" of each FLUSI key present that is not supported yet.
   const std::vector<std::string>& not_supported_yet() const { return not_yet_; }
 
+  /// "[Section] key = value (line N): why" of each FLUSI key present that changes nothing in
+  /// Wingbeat (KeySpec::ignored: the MHD solver's keys, keys FLUSI reads and never uses, ...).
+  const std::vector<std::string>& ignored() const { return ignored_; }
+
   /// Sections whose feature is off, which FLUSI does not use and Wingbeat neither checks nor
   /// uses: "[Insects]: 25 key(s) not used, as in FLUSI (iMask=sphere is not Insect)".
   const std::vector<std::string>& not_read() const { return not_read_; }
@@ -74,7 +79,7 @@ class Parameters {
   std::map<std::string, Value> values_;        // "Section/key"
   std::map<std::string, std::string> text_;    // "Section/key" -> the text given or the default
   std::map<std::string, int> lines_;           // "Section/key" -> line in the file
-  std::vector<std::string> warnings_, not_yet_, not_read_;
+  std::vector<std::string> warnings_, not_yet_, not_read_, ignored_;
   int extra_insects_ = 0;  // [Insects2] .. [Insects(1 + extra)]
 };
 

@@ -56,10 +56,23 @@ RunConfig RunConfig::from(const Parameters& p) {
                        "inicond=infile needs an HDF5 file here (allowed: a path)");
   }
   c.mean_flow = {p.real("MeanFlow", "ux"), p.real("MeanFlow", "uy"), p.real("MeanFlow", "uz")};
+  // [Geometry] x0, y0, z0: the obstacle's (and the ring's) centre; FLUSI's default is the box centre.
+  std::array<double, 3> centre{};
+  const char* centre_keys[3] = {"x0", "y0", "z0"};
+  for (int i = 0; i < 3; ++i)
+    centre[i] = p.given("Geometry", centre_keys[i]) ? p.real("Geometry", centre_keys[i]) : 0.5 * c.box.length[i];
+  // [Geometry] Size: FLUSI's default 0 draws no sphere, cylinder or ring, so where one is drawn
+  // the file names it.
+  const std::string mask = p.text("Penalization", "iMask");
+  const bool obstacle = p.boolean("Penalization", "iPenalization") && (mask == "sphere" || mask == "cylinder");
+  if ((obstacle || c.inicond == "VortexRing") && !p.given("Geometry", "Size"))
+    throw InputError(p.file() + ": [Geometry] Size is required with " + (obstacle ? "iMask=" + mask : std::string("inicond=VortexRing")) +
+                     " (allowed: " + allowed_text(*find_spec("Geometry", "Size")) + "): FLUSI's default 0 draws nothing");
+  const double size = p.given("Geometry", "Size") ? p.real("Geometry", "Size") : 0.0;
   if (c.inicond == "VortexRing") {
-    c.vortex_ring.radius = p.real("Geometry", "Size");
+    c.vortex_ring.radius = size;
     c.vortex_ring.circulation = p.real("InitialCondition", "omega1");
-    c.vortex_ring.centre = {p.real("Geometry", "x0"), p.real("Geometry", "y0"), p.real("Geometry", "z0")};
+    c.vortex_ring.centre = centre;
   }
 
   auto& s = c.saving;
@@ -94,8 +107,8 @@ RunConfig RunConfig::from(const Parameters& p) {
   ph.channel = p.text("Penalization", "iChannel");
   ph.thick_wall = p.real("Penalization", "thick_wall");
   ph.pos_wall = p.real("Penalization", "pos_wall");
-  ph.centre = {p.real("Geometry", "x0"), p.real("Geometry", "y0"), p.real("Geometry", "z0")};
-  ph.size = p.real("Geometry", "Size");
+  ph.centre = centre;
+  ph.size = size;  // 0 where nothing uses it
   ph.mean_flow_modes = {p.text("MeanFlow", "iMeanFlow_x"), p.text("MeanFlow", "iMeanFlow_y"),
                         p.text("MeanFlow", "iMeanFlow_z")};
   // FLUSI's older files switch the mean flow with iMeanFlow=1 (params.f90: "for compatibility with

@@ -62,6 +62,13 @@ KeySpec not_yet(std::string s, std::string k, std::vector<std::string> inactive,
   return spec;
 }
 
+/// A FLUSI key that changes nothing Wingbeat does; `why` says so (docs/flusi.md).
+KeySpec ignored(std::string s, std::string k, std::string why) {
+  KeySpec spec = not_yet(std::move(s), std::move(k), {"*"}, std::move(why));
+  spec.ignored = true;
+  return spec;
+}
+
 /// The fluid's registered schemes (solver::fluid_schemes(), the one list), then FLUSI's coupled
 /// AB2 for free flight.
 std::vector<std::string> time_scheme_names() {
@@ -87,7 +94,7 @@ std::vector<KeySpec> build() {
       real("Geometry", "yl", two_pi, "R", 0, true, inf, "box length in y"),
       real("Geometry", "zl", two_pi, "R", 0, true, inf, "box length in z"),
       real("Time", "Tmax", "", "1/f", 0, false, inf, "final time", true),
-      integer("Time", "nt", "0", 0, 2e9, "maximum number of steps (0: no limit)"),
+      integer("Time", "nt", "9999999", 0, 2e9, "maximum number of steps (0: no limit; FLUSI's default 9999999)"),
       choice("Time", "iTimeMethodFluid", "AB2", time_scheme_names(), time_scheme_doc(),
              {"FSI_AB2_iteration", "FSI_AB2_staggered", "FSI_AB2_semiimplicit"}),
       real("Time", "CFL", "0.1", "", 0, true, 1, "CFL number of the dt rule"),
@@ -102,7 +109,8 @@ std::vector<KeySpec> build() {
              "initial velocity (MeanFlow: uniform [MeanFlow] ux uy uz; infile: file_ux/uy/uz; turbulence_rogallo: random HIT field of energy omega1, docs/turbulence.md; "
              "VortexRing: FLUSI's ring of radius [Geometry] Size about the x axis through x0 y0 z0, circulation omega1; "
              "backup::FILE: continue from the checkpoint FILE, backup: from the newer of runtime_backup0.h5 and runtime_backup1.h5, as wingbeat run --restart FILE|auto)",
-             {"turbulence", "random-given-spectrum"}),
+             {"turbulence", "random-given-spectrum", "turbulence-meanflow", "couette", "infile_inlet", "infile_perturbed",
+              "half_HIT", "2VortexRings", "vortex", "three-vortices", "pressure-blob"}),
       real("InitialCondition", "omega1", "0", "R^2 f^2", 0, false, inf, "turbulence_rogallo: mean kinetic energy <u.u>/2 of the field; VortexRing: the ring's circulation, in R^2 f (FLUSI)"),
       integer("InitialCondition", "seed", "1", 0, 2e9, "turbulence_rogallo: random seed; the same seed gives the same field at any rank count (Wingbeat)"),
       text("InitialCondition", "file_ux", "none", "HDF5 file of ux (inicond=infile)"),
@@ -121,7 +129,7 @@ std::vector<KeySpec> build() {
       real("Saving", "tsave_first", "0", "1/f", 0, false, inf, "no snapshots before this time"),
       real("Saving", "tintegral", "0.01", "1/f", 0, true, inf, "interval between .t rows"),
       real("Saving", "truntime", "1", "h", 0, false, inf, "wall hours between checkpoints (0: off)"),
-      real("Saving", "wtimemax", "100", "h", 0, true, inf, "wall hours, then checkpoint and stop"),
+      real("Saving", "wtimemax", "8760", "h", 0, true, inf, "wall hours, then checkpoint and stop (FLUSI's default: a year)"),
       choice("Saving", "naming", "time", {"time", "timestep"}, "field file number: nint(1000 t) or step"),
       choice("Saving", "field_precision", "single", {"single", "double"}, "precision of saved fields"),
       boolean("Saving", "iDoBackup", "1", "write checkpoints"),
@@ -139,31 +147,34 @@ std::vector<KeySpec> build() {
       choice("Penalization", "iMask", "none", {"none", "sphere", "cylinder", "Insect"},
              "obstacle: sphere (diameter Size at x0 y0 z0), cylinder (axis z through x0 y0), or the insects of [Insects] (and [Insects2], [Insects3], ...: docs/several_insects.md)",
              {"Flapper", "moving_cylinder", "turek_wan", "noncircular_cylinder", "Flexibility",
-              "couette", "romain_open_cavity", "from_file"}),
+              "couette", "romain_open_cavity", "from_file", "from_file::*", "Flexible_wing", "plate", "cylinder_x",
+              "moving_cylinder_x", "cylinder_asym_z", "oscillating_cylinder_2D", "rotating_cylinder", "active_grid",
+              "fractal_tree", "floor_yz", "floor_zy", "flooryz", "floorzy"}),
       real("Penalization", "eps", "1e-2", "1/f", 0, true, inf, "C_eta: penalization time scale"),
       boolean("Penalization", "compute_forces", "1", "write forces.t and forces_partN.t"),
       boolean("Penalization", "unst_corrections", "0", "unsteady corrections d/dt of the solid's momentum"),
       choice("Penalization", "iChannel", "no", {"no", "xz", "xy"},
              "one wall slab: xz = normal to y, xy = normal to z (centre pos_wall, thickness thick_wall)",
-             {"xy_sliding", "xz_sliding", "turek"}),
+             {"xy_sliding", "xz_sliding", "turek", "inlet_x", "cylinder"}),
       real("Penalization", "thick_wall", "0.2", "R", 0, true, inf, "channel wall thickness"),
       real("Penalization", "pos_wall", "0.3", "R", -inf, false, inf, "channel wall centre (y or z)"),
       real("Penalization", "smoothing", "1.5", "dx", 0, false, 100, "smooth-step half-width of simple shapes, in dx (0: sharp; Wingbeat)"),
-      real("Geometry", "x0", "0", "R", -inf, false, inf, "obstacle centre x (sphere, cylinder)"),
-      real("Geometry", "y0", "0", "R", -inf, false, inf, "obstacle centre y"),
-      real("Geometry", "z0", "0", "R", -inf, false, inf, "obstacle centre z"),
-      real("Geometry", "Size", "1", "R", 0, true, inf, "obstacle diameter"),
+      real("Geometry", "x0", "", "R", -inf, false, inf, "obstacle centre x (sphere, cylinder, VortexRing; default: xl/2, as FLUSI)"),
+      real("Geometry", "y0", "", "R", -inf, false, inf, "obstacle centre y (default: yl/2)"),
+      real("Geometry", "z0", "", "R", -inf, false, inf, "obstacle centre z (default: zl/2)"),
+      real("Geometry", "Size", "", "R", 0, true, inf, "obstacle diameter; VortexRing: the ring's radius (required with either: FLUSI's default 0 draws nothing)"),
       choice("MeanFlow", "iMeanFlow_x", "free", {"free", "fixed", "dynamic"}, "mean flow in x: free, fixed to ux, or dynamic (fluid mass m_fluid)",
              {"accelerate_to_unity", "sinusoidal"}),
       choice("MeanFlow", "iMeanFlow_y", "free", {"free", "fixed", "dynamic"}, "mean flow in y", {"accelerate_to_unity", "sinusoidal"}),
       choice("MeanFlow", "iMeanFlow_z", "free", {"free", "fixed", "dynamic"}, "mean flow in z", {"accelerate_to_unity", "sinusoidal"}),
-      real("MeanFlow", "m_fluid", "1", "rho R^3", 0, true, inf, "fluid mass of the dynamic mean flow"),
+      real("MeanFlow", "m_fluid", "999e9", "rho R^3", 0, true, inf, "fluid mass of the dynamic mean flow (FLUSI's default 999e9 barely moves it)"),
       text("MeanFlow", "iMeanFlow", "unused",
            "FLUSI's older switch: 1 fixes the mean flow in x, y and z (iMeanFlow_x, _y, _z = fixed, over what they say, as FLUSI does); any other value changes nothing"),
       boolean("Sponge", "iVorticitySponge", "no", "vorticity sponge"),
       choice("Sponge", "iSpongeType", "", {"xmin_xmax", "outlet_x", "cavity"},
              "sponge layers: both x ends, the outlet only, or all six faces (cavity: no wall, that is iCavity) (given with the sponge on: FLUSI's default top_cover is not supported yet)",
-             {"top_cover", "xmin_xmax_ymin_ymax", "xmin_xmax_zmin_zmax"}),
+             {"top_cover", "xmin_xmax_ymin_ymax", "xmin_xmax_zmin_zmax", "cavity_open_z", "2D_frame", "moving_insect",
+              "moving_insect_vertical"}),
       real("Sponge", "eps_sponge", "", "1/f", 0, true, inf, "C_sp: sponge time scale (given with the sponge on: FLUSI's default 0 divides by zero)"),
       integer("Sponge", "sponge_thickness", "", 1, 1 << 16, "sponge thickness in grid points (given with the sponge on: FLUSI's default 0 draws no sponge)"),
       boolean("TurbulentInlet", "laminar_inlet", "no", "penalize the first inlet_thickness columns to [MeanFlow] ux uy uz (Wingbeat)"),
@@ -226,9 +237,6 @@ std::vector<KeySpec> build() {
       not_yet("Penalization", "cavity_size", {"*"}, "cavity wall thickness"),
       not_yet("Penalization", "us_fixed", {"*"}, "solid velocity of a mask from file"),
       not_yet("Geometry", "alpha", {"*"}, "generic obstacle angle"),
-      not_yet("Insects", "*", {"*"}, "other insect keys (free flight, other bodies and wings, FSI)"),
-      not_yet("TurbulentInlet", "*", {"*"}, "other turbulent inlet parameters"),
-      not_yet("Forcing", "*", {"*"}, "other HIT forcing parameters"),
       not_yet("Saving", "save_only_one_period", {"no", "0"}, "keep only one period of snapshots"),
       not_yet("Saving", "striding", {"1"}, "save every n-th point"),
       not_yet("Saving", "tsave_period", {"*"}, "period of save_only_one_period"),
@@ -236,9 +244,125 @@ std::vector<KeySpec> build() {
       not_yet("PassiveScalar", "use_passive_scalar", {"0"}, "passive scalars ([Scalar1], ...)"),
       not_yet("PassiveScalar", "n_scalars", {"*"}, "number of passive scalars"),
       not_yet("PassiveScalar", "stop_on_fail", {"*"}, "stop when a scalar becomes non-finite"),
-      not_yet("Averaging", "*", {"*"}, "time averaging"),
-      not_yet("SaveSlices", "*", {"*"}, "slice output"),
   };
+  // Every other key FLUSI's parameter reading knows (params.f90, insect_init, init_wing at FLUSI
+  // b0a0bbce; tests/data/flusi_keys.txt): refused where its value would switch on what Wingbeat
+  // lacks, accepted where it is a parameter of such a feature, ignored where it changes nothing.
+  const std::vector<std::string> off = {"no", "0", "false"};  // FLUSI: only "yes" switches on
+  const std::vector<KeySpec> flusi_rest = {
+      // Dead in FLUSI, or read only by its MHD solver (the `mhd` program; `flusi` never uses them).
+      ignored("Geometry", "r1", "radius of the MHD solver's Taylor-Couette masks (FLUSI's fluid couette fixes its own)"),
+      ignored("Geometry", "r2", "radius of the MHD solver's masks"),
+      ignored("Geometry", "r3", "radius of the MHD solver's masks and initial conditions"),
+      ignored("Time", "tstart", "FLUSI overwrites it with the initial time (0, or the checkpoint's)"),
+      ignored("Time", "M_krylov_max", "read by FLUSI, never used (its Krylov stepper is not a scheme it runs)"),
+      ignored("Time", "krylov_err_threshold", "read by FLUSI, never used"),
+      ignored("InitialCondition", "file_bx", "magnetic field file of the MHD solver"),
+      ignored("InitialCondition", "file_by", "magnetic field file of the MHD solver"),
+      ignored("InitialCondition", "file_bz", "magnetic field file of the MHD solver"),
+      ignored("Penalization", "pseudoeps", "the MHD solver's pseudo-penalization"),
+      ignored("Penalization", "pseudodt", "the MHD solver's pseudo-penalization"),
+      ignored("Penalization", "pseuderrmin", "the MHD solver's pseudo-penalization"),
+      ignored("Penalization", "pseuderrmax", "the MHD solver's pseudo-penalization"),
+      ignored("Saving", "iSaveMagneticField", "output of the MHD solver"),
+      ignored("Saving", "iSaveCurrent", "output of the MHD solver"),
+      ignored("MHD", "eta", "magnetic diffusivity of the MHD solver"),
+      ignored("MHDGeometry", "b0", "the MHD solver's field"),
+      ignored("MHDGeometry", "bc", "the MHD solver's field"),
+      ignored("MHDGeometry", "ay", "the MHD solver's geometry"),
+      // An output convention Wingbeat has its own way for.
+      ignored("Saving", "backup_type", "FLUSI's checkpoint layout; Wingbeat writes its own (runtime_backup0.h5, 1.h5) whatever this says"),
+      // Parameters of features refused elsewhere: any value requests nothing.
+      not_yet("InitialCondition", "file_p", {"*"}, "pressure file of the artificial-compressibility solver"),
+      not_yet("InitialCondition", "inicond_spectrum_file", {"*"}, "spectrum of inicond=random-given-spectrum"),
+      not_yet("MeanFlow", "umean_freq", {"*"}, "frequency of iMeanFlow_*=sinusoidal"),
+      // FLUSI's artificial-compressibility method (equation=artificial-compressibility).
+      not_yet("FSI-equation", "equation", {"navier-stokes"}, "FLUSI's artificial-compressibility method (equation=artificial-compressibility)"),
+      not_yet("artificial-compressibility", "c_0", {"*"}, "speed of sound of the artificial-compressibility method"),
+      not_yet("artificial-compressibility", "gamma_p", {"*"}, "pressure damping of the artificial-compressibility method"),
+      not_yet("artificial-compressibility", "acm_sponge", {"*"}, "sponge of the artificial-compressibility method"),
+      not_yet("artificial-compressibility", "acm_inipressure", {"*"}, "initial pressure of the artificial-compressibility method"),
+      // Output Wingbeat does not write: asking for it is refused, rather than silently not writing it.
+      not_yet("Saving", "iSaveSpectrae", off, "FLUSI's spectra in the integral output (Wingbeat: [Saving] iSaveTurbulence)"),
+      not_yet("Averaging", "time_avg", off, "time-averaged fields"),
+      not_yet("Averaging", "vel_avg", {"*"}, "time averaging of the velocity"),
+      not_yet("Averaging", "ekin_avg", {"*"}, "time averaging of the kinetic energy"),
+      not_yet("Averaging", "enstrophy_avg", {"*"}, "time averaging of the enstrophy"),
+      not_yet("Averaging", "save_one_only", {"*"}, "one averaged file, overwritten"),
+      not_yet("Averaging", "tstart_avg", {"*"}, "start time of the averaging"),
+      not_yet("SaveSlices", "use_slicing", {"no", "0", "false", "xxx"}, "slice output (FLUSI's xxx: use save_slices)"),
+      not_yet("SaveSlices", "save_slices", off, "slice output (FLUSI's older name of use_slicing)"),
+      not_yet("SaveSlices", "slice1", {"*"}, "x index of slice 1"),
+      not_yet("SaveSlices", "slice2", {"*"}, "x index of slice 2"),
+      not_yet("SaveSlices", "slice3", {"*"}, "x index of slice 3"),
+      not_yet("SaveSlices", "slice4", {"*"}, "x index of slice 4"),
+      not_yet("SaveSlices", "itslice", {"*"}, "slices every N steps"),
+      not_yet("SaveSlices", "ncache_slices", {"*"}, "slices cached before writing"),
+      not_yet("SaveSlices", "tslice", {"*"}, "interval between slices"),
+      not_yet("SaveSlices", "tslice_first", {"*"}, "no slices before this time"),
+      // FLUSI's beam solid model (use_solid_model=yes; FLUSI reads the rest only then).
+      not_yet("SolidModel", "use_solid_model", off, "FLUSI's beam solid model"),
+      not_yet("SolidModel", "ns", {"*"}, "beam points"),
+      not_yet("SolidModel", "interp", {"*"}, "beam pressure interpolation"),
+      not_yet("SolidModel", "mue", {"*"}, "beam density ratio"),
+      not_yet("SolidModel", "eta", {"*"}, "beam stiffness"),
+      not_yet("SolidModel", "f", {"*"}, "beam forcing frequency"),
+      not_yet("SolidModel", "angle", {"*"}, "initial beam angle"),
+      not_yet("SolidModel", "gravity", {"*"}, "gravity on the beam"),
+      not_yet("SolidModel", "t_beam", {"*"}, "beam thickness"),
+      not_yet("SolidModel", "sigma", {"*"}, "beam damping"),
+      not_yet("SolidModel", "T_release", {"*"}, "beam release time"),
+      not_yet("SolidModel", "tau", {"*"}, "beam release ramp"),
+      not_yet("SolidModel", "N_smooth", {"*"}, "beam mask smoothing"),
+      not_yet("SolidModel", "L_span", {"*"}, "plate span"),
+      not_yet("SolidModel", "has_cylinder", {"*"}, "cylinder at the beam's leading edge"),
+      not_yet("SolidModel", "R_cylinder", {"*"}, "that cylinder's radius"),
+      not_yet("SolidModel", "TimeMethodSolid", {"*"}, "beam time scheme"),
+      not_yet("SolidModel", "imposed_motion_leadingedge", {"*"}, "leading-edge motion of the beam"),
+      not_yet("SolidModel", "infinite", {"*"}, "infinite-span plate"),
+      not_yet("SolidModel", "plate_shape", {"*"}, "plate outline"),
+      not_yet("SolidModel", "debug_pressure", {"*"}, "beam pressure debug output"),
+      // FLUSI's flexible wings (use_flexible_wing_model=yes; the per-wing keys only with iMask=Flexible_wing).
+      not_yet("Flexible_wing", "use_flexible_wing_model", off, "FLUSI's flexible (mass-spring) wings"),
+      not_yet("Flexible_wing", "wing_interp", {"*"}, "pressure interpolation onto the flexible wing"),
+      not_yet("Flexible_wing", "activate_press_force", {"*"}, "fluid pressure on the flexible wing"),
+      not_yet("Flexible_wing", "activate_noninertial_force", {"*"}, "fictitious forces of the flexible wing's frame"),
+      not_yet("Flexible_wing", "load_mass_from_file", {"*"}, "flexible wing masses from a file"),
+  };
+  for (const char* key : {"x0", "y0", "z0", "t_wing", "wing_smoothing", "EIy", "EIz", "EIy_with_BC", "EIz_with_BC",
+                          "ke_veins", "ke_veins_with_BC", "ke_membranes", "density_veins", "density_veins_with_BC",
+                          "density_membranes", "damping", "Wing_angle_x", "Wing_angle_y", "Wing_angle_z", "Motion",
+                          "Gravity", "TimeMethodFlexibleSolid", "T_release", "tau", "ControlPoint"})
+    t.push_back(not_yet("Flexible_wing", key, {"*"}, "flexible wing parameter (iMask=Flexible_wing)"));
+  t.insert(t.end(), flusi_rest.begin(), flusi_rest.end());
+  // [Insects] keys of FLUSI's that are neither a body, wing or motion choice nor a wing file's:
+  // the second wing pair, wing FSI, and the geometry of bodies and wings Wingbeat refuses.
+  const std::vector<KeySpec> flusi_insects = {
+      not_yet("Insects", "LeftWing2", off, "FLUSI's second pair of wings"),
+      not_yet("Insects", "RightWing2", off, "FLUSI's second pair of wings"),
+      not_yet("Insects", "WingShape2", {"*"}, "outline of the second pair (read by FLUSI only with it)"),
+      not_yet("Insects", "FlappingMotion_left2", {"*"}, "motion of the second left wing"),
+      not_yet("Insects", "FlappingMotion_right2", {"*"}, "motion of the second right wing"),
+      not_yet("Insects", "infile2", {"*"}, "kinematics file of the second pair"),
+      not_yet("Insects", "x_pivot_l2", {"*"}, "hinge of the second left wing"),
+      not_yet("Insects", "x_pivot_r2", {"*"}, "hinge of the second right wing"),
+      not_yet("Insects", "wing_fsi", off, "FLUSI's wing FSI (wings turned by the fluid's loads)"),
+      not_yet("Insects", "init_alpha_phi_theta", {"*"}, "initial wing angles of wing FSI"),
+      not_yet("Insects", "b_top", {"*"}, "top edge of WingShape=rectangular"),
+      not_yet("Insects", "b_bot", {"*"}, "bottom edge of WingShape=rectangular"),
+      not_yet("Insects", "L_span", {"*"}, "span of WingShape=rectangular and of the particle bodies"),
+      not_yet("Insects", "pointcloudfile", {"*"}, "wing point cloud of WingShape=pointcloud"),
+      not_yet("Insects", "b_body", {"*"},
+              "body half-width of FLUSI's other bodies; FLUSI's default hinges (0, +-b_body, 0) are not Wingbeat's: give x_pivot_l, x_pivot_r"),
+      not_yet("Insects", "L_body", {"*"}, "body length of FLUSI's other bodies"),
+      not_yet("Insects", "R_head", {"*"}, "head radius of FLUSI's other bodies"),
+      not_yet("Insects", "R_eye", {"*"}, "eye radius of FLUSI's other bodies"),
+      not_yet("Insects", "x_head", {"*"}, "head position of FLUSI's other bodies"),
+      not_yet("Insects", "x_eye_r", {"*"}, "right eye of FLUSI's other bodies"),
+      not_yet("Insects", "x_eye_l", {"*"}, "left eye of FLUSI's other bodies"),
+      ignored("Insects", "smoothing_thickness", "read by FLUSI, without effect there (its mask smoothing is fixed)"),
+  };
+  t.insert(t.end(), flusi_insects.begin(), flusi_insects.end());
   for (auto& spec : t) {
     if (spec.section == "Sponge" && spec.key != "iVorticitySponge") spec.active_when = "Sponge/iVorticitySponge";
     if ((spec.section == "Penalization" && spec.key != "iPenalization") || spec.section == "Insects")
@@ -317,12 +441,16 @@ std::string schema_markdown() {
   o << "\nFLUSI keys read but not supported yet (listed at start-up; a value that would switch the\n"
        "feature on is refused with exit code 2):\n\n| section | key | accepted values | what |\n|---|---|---|---|\n";
   for (const auto& s : schema()) {
-    if (s.supported) continue;
+    if (s.supported || s.ignored) continue;
     std::string values;
     for (std::size_t i = 0; i < s.inactive.size(); ++i) values += (i ? ", " : "") + s.inactive[i];
     o << "| " << s.section << " | `" << s.key << "` | " << (values == "*" ? "any" : values) << " | "
       << s.doc << " |\n";
   }
+  o << "\nFLUSI keys read and ignored, because they change nothing in Wingbeat (any value; listed at\n"
+       "start-up):\n\n| section | key | why |\n|---|---|---|\n";
+  for (const auto& s : schema())
+    if (s.ignored) o << "| " << s.section << " | `" << s.key << "` | " << s.doc << " |\n";
   return o.str();
 }
 

@@ -15,7 +15,7 @@ enum class Kind { integer, real, boolean, choice, text, vector3, length };
 
 struct KeySpec {
   std::string section;
-  std::string key;  ///< "*": every key of the section (sections not supported yet)
+  std::string key;  ///< (find_spec still reads "*" as every key of the section; the schema lists keys one by one)
   Kind kind = Kind::text;
   std::string default_value;  ///< text form; empty with required = true: must be given
   std::string unit;
@@ -26,6 +26,10 @@ struct KeySpec {
   std::string doc;
   bool required = false;
   bool supported = true;
+  /// A FLUSI key that changes nothing Wingbeat does (read only by FLUSI's MHD solver, dead in
+  /// FLUSI, or an output convention Wingbeat has its own way for): any value is accepted and
+  /// listed at start-up; `doc` says why it is harmless. Such a spec has supported = false.
+  bool ignored = false;
   /// For keys not supported yet: values that request nothing (a FLUSI file may carry them);
   /// "*" = any value (a parameter of an option that is off). Other values are refused.
   std::vector<std::string> inactive;

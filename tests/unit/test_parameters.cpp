@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -82,7 +84,7 @@ TEST(Parameters, ErrorsNameFileLineSectionKeyValueAndRange) {
   EXPECT_NE(error_of("[Resolution]\nnx=32;\nny=32;\n[Time]\nTmax=1;\n").find("[Resolution] nz is required"),
             std::string::npos);
   EXPECT_NE(error_of(std::string(kMinimal) + "[Time]\nCFL=nan;\n").find("not a finite number"), std::string::npos);
-  EXPECT_NE(error_of(std::string(kMinimal) + "[Time]\niTimeMethodFluid=RK4;\n").find("not supported yet"),
+  EXPECT_NE(error_of(std::string(kMinimal) + "[Time]\niTimeMethodFluid=FSI_AB2_iteration;\n").find("not supported yet"),
             std::string::npos);
 }
 
@@ -135,6 +137,29 @@ TEST(Parameters, FlusisOlderMeanFlowSwitchAndDefaults) {
             std::string::npos);  // no file named
 }
 
+TEST(Parameters, FlusisDefaultsOfTheObstacle) {
+  // params.f90: x0, y0, z0 default to the box centre; Size to 0, which draws nothing, so a sphere
+  // or a ring must name it.
+  const std::string sphere = "[Resolution]\nnx=16;\nny=16;\nnz=16;\n[Time]\nTmax=1;\n[Geometry]\nxl=2;\nyl=4;\nzl=6;\n"
+                             "[Penalization]\niPenalization=1;\niMask=sphere;\n";
+  const RunConfig c = RunConfig::from(parse(sphere + "[Geometry]\nSize=0.5;\ny0=0.25;\n"));
+  EXPECT_EQ(c.physics.centre, (std::array<double, 3>{1.0, 0.25, 3.0}));
+  EXPECT_EQ(c.physics.size, 0.5);
+  try {
+    RunConfig::from(parse(sphere));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("[Geometry] Size is required with iMask=sphere"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(RunConfig::from(parse(std::string(kMinimal) + "[InitialCondition]\ninicond=VortexRing;\nomega1=1;\n")), InputError);
+  EXPECT_NO_THROW(RunConfig::from(parse(std::string(kMinimal) + "[Penalization]\niMask=sphere;\n")));  // penalization off
+  // The other defaults taken from FLUSI: no practical step limit, a year of wall time, a heavy fluid.
+  const Parameters p = parse(kMinimal);
+  EXPECT_EQ(p.integer("Time", "nt"), 9999999);
+  EXPECT_EQ(p.real("Saving", "wtimemax"), 8760.0);
+  EXPECT_EQ(p.real("MeanFlow", "m_fluid"), 999e9);
+}
+
 TEST(Parameters, RunConfigChecksKeysTogether) {
   const Parameters odd = parse("[Resolution]\nnx=31;\nny=16;\nnz=8;\n[Time]\nTmax=1;\n");
   try {
@@ -174,9 +199,9 @@ TEST(Parameters, FurtherInsectSectionsTakeTheFirstInsectsKeysTheyDoNotGive) {
   e = error_of(std::string(kMinimal) + "[Insects]\n[Insects2]\nmass=-1;\n");
   EXPECT_NE(e.find("test.ini:15: [Insects2] mass = '-1': '-1' is out of range"), std::string::npos) << e;
   // FLUSI's insect keys Wingbeat does not read yet are listed with the section they came from.
-  const Parameters other = parse(std::string(kMinimal) + "[Insects]\n[Insects2]\nWingFSI=no;\n");
+  const Parameters other = parse(std::string(kMinimal) + "[Insects]\n[Insects2]\nwing_fsi=no;\n");
   ASSERT_EQ(other.not_supported_yet().size(), 1u);
-  EXPECT_NE(other.not_supported_yet()[0].find("[Insects2] WingFSI"), std::string::npos);
+  EXPECT_NE(other.not_supported_yet()[0].find("[Insects2] wing_fsi"), std::string::npos);
   // A second insect needs iMask=Insect, and a free one the coupled stepper.
   try {
     RunConfig::from(parse(std::string(kMinimal) + "[Insects]\n[Insects2]\nx0=1 1 1;\n"));
@@ -194,6 +219,76 @@ TEST(Schema, EverySupportedKeyHasADocAndAValidDefault) {
     }
   }
   EXPECT_NE(schema_markdown().find("| Time | `CFL` |"), std::string::npos);
+}
+
+// Every key FLUSI's parameter reading knows (the list read off FLUSI's source, tests/data) has its
+// own entry in the schema: supported, ignored or not supported yet. So an entry dropped from the
+// schema, or a section wildcard standing in for keys, fails here.
+TEST(Schema, KnowsEveryKeyFlusiReads) {
+  const std::string path = std::string(WINGBEAT_SOURCE_DIR) + "/tests/data/flusi_keys.txt";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << "cannot read " << path;
+  int keys = 0, supported = 0, ignored = 0, not_yet = 0;
+  std::string unknown;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line.substr(0, line.find('#')));
+    std::string section, key, extra;
+    if (!(words >> section)) continue;
+    ASSERT_TRUE(words >> key) << path << ": '" << line << "' is not 'SECTION KEY'";
+    ASSERT_FALSE(words >> extra) << path << ": '" << line << "' is not 'SECTION KEY'";
+    ++keys;
+    const KeySpec* s = find_spec(section, key);
+    if (s == nullptr || s->key != key) unknown += " [" + section + "] " + key;
+    else if (s->supported) ++supported;
+    else if (s->ignored) ++ignored;
+    else ++not_yet;
+  }
+  EXPECT_GE(keys, 200) << path << " holds too few keys: not the list read off FLUSI";
+  EXPECT_EQ(unknown, "") << "FLUSI keys the schema does not know:" << unknown;
+  std::printf("FLUSI keys: %d, supported %d, ignored %d, not supported yet %d\n", keys, supported, ignored, not_yet);
+}
+
+TEST(Schema, EachKeyHasOneEntryAndNoSectionWildcard) {
+  std::set<std::string> seen;
+  for (const auto& s : schema()) {
+    EXPECT_NE(s.key, "*") << "[" << s.section << "]: a wildcard; give the section's keys one by one";
+    EXPECT_TRUE(seen.insert(s.section + "/" + s.key).second) << s.section << "/" << s.key << " is listed twice";
+    EXPECT_FALSE(s.ignored && s.supported) << s.section << "/" << s.key;
+  }
+}
+
+TEST(Parameters, FlusiKeysThatChangeNothingAreListedAsIgnored) {
+  const Parameters p = parse(std::string(kMinimal) + "[Time]\ntstart=5;\n[MHD]\neta=0.1;\n[Saving]\nbackup_type=two-files;\n");
+  ASSERT_EQ(p.ignored().size(), 3u);
+  EXPECT_NE(p.ignored()[0].find("[Time] tstart = 5 (line 14): FLUSI overwrites it"), std::string::npos) << p.ignored()[0];
+  EXPECT_TRUE(p.warnings().empty());
+  EXPECT_TRUE(p.not_supported_yet().empty());
+  EXPECT_EQ(error_of(std::string(kMinimal) + "[Time]\ntstart=5;\n", true), "");  // strict: known keys
+  // Keys FLUSI does not know either stay unknown, in [Insects] too (no wildcard any more).
+  const Parameters odd = parse(std::string(kMinimal) + "[Penalization]\niPenalization=1;\niMask=Insect;\niMoving=1;\n"
+                                                       "[Insects]\nWingFSI=yes;\n");
+  ASSERT_EQ(odd.warnings().size(), 1u);
+  EXPECT_NE(odd.warnings()[0].find("[Insects] WingFSI = 'yes': unknown key"), std::string::npos) << odd.warnings()[0];
+}
+
+TEST(Parameters, FlusiFeaturesWingbeatLacksAreRefusedOnlyWhenAskedFor) {
+  // FLUSI's default values, and parameters of those features, request nothing.
+  const Parameters p = parse(std::string(kMinimal) + "[FSI-equation]\nequation=navier-stokes;\n"
+                                                     "[artificial-compressibility]\nc_0=20;\n"
+                                                     "[SaveSlices]\nuse_slicing=no;\nslice1=4;\n"
+                                                     "[SolidModel]\nuse_solid_model=no;\nns=32;\n[Averaging]\ntime_avg=no;\n");
+  EXPECT_EQ(p.not_supported_yet().size(), 7u);
+  EXPECT_TRUE(p.warnings().empty());
+  for (const char* ask : {"[FSI-equation]\nequation=artificial-compressibility;\n", "[SaveSlices]\nuse_slicing=yes;\n",
+                          "[SaveSlices]\nsave_slices=yes;\n", "[SolidModel]\nuse_solid_model=yes;\n",
+                          "[Averaging]\ntime_avg=yes;\n", "[Saving]\niSaveSpectrae=yes;\n",
+                          "[Flexible_wing]\nuse_flexible_wing_model=yes;\n"}) {
+    const std::string e = error_of(std::string(kMinimal) + ask);
+    EXPECT_NE(e.find("not supported yet by Wingbeat"), std::string::npos) << ask << ": " << e;
+  }
+  // Values of supported choices that only FLUSI has are "not supported yet", not "not allowed".
+  const std::string mask = error_of(std::string(kMinimal) + "[Penalization]\niPenalization=1;\niMask=from_file::m.h5;\n");
+  EXPECT_NE(mask.find("'from_file::m.h5' is not supported yet"), std::string::npos) << mask;
 }
 
 // FLUSI's own files must read unchanged (ECOSYSTEM.md §1). They live in ../shared, read in place.
