@@ -24,7 +24,7 @@ struct Array {
 };
 
 std::string header(const campaign::CampaignConfig& c, const std::string& name, int ranks, const fs::path& logs) {
-  std::string h = "#!/bin/bash\n# written by `wingbeat campaign " + c.file + "` (docs/campaigns.md)\n#SBATCH --job-name=" +
+  std::string h = "#!/bin/bash\n# written by `wingbeat campaign " + c.file + "` (docs/guide/campaigns.md)\n#SBATCH --job-name=" +
                   name + "\n#SBATCH --ntasks=" + std::to_string(ranks) + "\n#SBATCH --output=" + (logs / "%x_%A_%a.out").string() + "\n";
   if (!c.launcher.partition.empty()) h += "#SBATCH --partition=" + c.launcher.partition + "\n";
   if (!c.launcher.account.empty()) h += "#SBATCH --account=" + c.launcher.account + "\n";

@@ -56,13 +56,13 @@ const std::vector<Command>& commands() {
        "  Every key with its value and where it came from (the file or the default); exit 2 on bad input.\n"
        "  --strict   refuse keys Wingbeat does not read\n",
        {{"--strict", 0}}, run_command, true, false},
-      {{"schema"}, "schema", "the parameter table (Markdown; docs/usage.md holds it)", "", {}, print_schema, true, false},
+      {{"schema"}, "schema", "the parameter table (Markdown; docs/reference/parameters.md holds it)", "", {}, print_schema, true, false},
       {{"post"}, "post COMMAND [ARGS...]", "post-processing of a run's files (wingbeat post --help lists them)", "",
        {}, post_form, true, false},
       {{"campaign"}, "campaign CAMPAIGN.ini [--dry-run] [--task ID | --stats]",
        "ensembles: HIT precursors, realizations, the laminar reference, statistics",
        "  Runs every unfinished task of the campaign with the launcher of its [Launcher] section, then its\n"
-       "  statistics and figures (docs/campaigns.md).\n"
+       "  statistics and figures (docs/guide/campaigns.md).\n"
        "  --dry-run  print the plan, what is finished, and the estimated core-hours; start nothing\n"
        "  --task ID  run one task (what the launchers start)\n"
        "  --stats    only the statistics and figures\n",

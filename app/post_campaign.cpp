@@ -132,7 +132,7 @@ int campaign_stats(const std::vector<std::string>& args) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_directory() && fs::exists(e.path() / "state.ini")) folders.push_back(e.path());
   std::sort(folders.begin(), folders.end());
-  if (folders.empty()) throw io::InputError(dir + ": no state folder (a folder with a state.ini; docs/campaigns.md)");
+  if (folders.empty()) throw io::InputError(dir + ": no state folder (a folder with a state.ini; docs/guide/campaigns.md)");
   std::vector<State> states;
   std::vector<CampaignGroup> groups{{"laminar", "-", 0.0, 0.0, {fs::path(dir) / "laminar"}}};
   int failed = 0;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file post_campaign.hpp
-/// `wingbeat post campaign-stats DIR`: ensemble statistics of a campaign folder (docs/campaigns.md).
+/// `wingbeat post campaign-stats DIR`: ensemble statistics of a campaign folder (docs/guide/campaigns.md).
 /// Runs on one process (rank 0): it reads text files only.
 
 #include <string>

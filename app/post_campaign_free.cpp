@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// body.t (docs/free_flight.md): time, yaw, pitch, roll [deg], Ω_b roll, pitch, yaw, |Ω_b| [deg/s],
+// body.t (docs/guide/free_flight.md): time, yaw, pitch, roll [deg], Ω_b roll, pitch, yaw, |Ω_b| [deg/s],
 // |u_b| [R f], |u_b|/u∞ (with a mean flow).
 constexpr std::array<std::size_t, 4> kOmega{7, 4, 5, 6};  // |Ω_b| first
 constexpr std::array<const char*, 4> kOmegaNames{"abs", "roll", "pitch", "yaw"};

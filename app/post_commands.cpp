@@ -62,7 +62,7 @@ const std::vector<PostCommand>& post_commands() {
        {{"--checkpoint", 1}, {"--out", 1}, {"--insect", 1}, {"--n", 3}, {"--L", 3}}, post_to_body_frame, true},
       {"campaign-stats",
        "campaign-stats DIR [--beats FIRST LAST] [--last-cycles FIRST LAST] [--period T] [--out OUT_DIR]",
-       "the ensemble statistics of a campaign folder (docs/campaigns.md)",
+       "the ensemble statistics of a campaign folder (docs/guide/campaigns.md)",
        "  DIR/laminar/forces.t (the reference) and DIR/STATE/state.ini + DIR/STATE/RUN/forces.t (one folder per\n"
        "  state, one per realization). Per realization and beat FIRST..LAST (default 3 6, the paper's) the\n"
        "  cycle means of Fx Fy Fz (mg), Mx My Mz (mgR), P_aero (W/kg); per state their box-plot statistics.\n"

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
-"""The scaling model of docs/performance.md for the paper grid, 1152 x 768 x 768 in 6 x 4 x 4 R.
+"""The scaling model of docs/results/performance.md for the paper grid, 1152 x 768 x 768 in 6 x 4 x 4 R.
 
 Inputs are this machine's measurements (benchmarks/RESULTS.md) and a stated network model; the
-output is the Markdown of docs/performance.md's tables. Every assumption is a named argument.
+output is the Markdown of docs/results/performance.md's tables. Every assumption is a named argument.
 Usage: /usr/bin/python3 benchmarks/scaling_model.py [--core-s-per-pt-step X] [--bytes-per-pt B] ...
 """
 import argparse

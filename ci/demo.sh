@@ -2,7 +2,7 @@
 # The main job: installs what is missing, builds, runs the default case and plots it.
 # Default case: the tethered bumblebee in laminar inflow (app/cases/bumblebee_tethered_demo.ini,
 # 96 x 64 x 64 in the 6R x 4R x 4R tunnel, one wing beat) on 2 MPI ranks.
-# Outputs: runs/bumblebee_tethered_demo/ (forces.t, forces.png, mask and vorticity series) and,
+# Outputs: runs/bumblebee_tethered_demo/ (forces.t, forces.png, mask, vorticity and velocity series) and,
 # where ParaView is installed (bash ci/setup.sh render), bee_vortices.png: the bee and its
 # vortices at t = 0.8 (without ParaView the demo says how to get that picture).
 set -euo pipefail
@@ -38,8 +38,9 @@ echo "  forces.png                     lift, thrust, side force and aerodynamic 
 [ "$rendered" -eq 0 ] && echo "  bee_vortices.png               the bee and its vortices (|omega| at 5 sigma) at t = 0.8"
 echo "  forces.t forces_part1..3.t     loads of the whole insect, body, left and right wing (FLUSI columns)"
 echo "  kinematics.t                   wing angles, angular velocities and accelerations"
-echo "  fields.xmf                     open in ParaView (XDMF Reader): mask and |vorticity| every 0.1 beat"
+echo "  fields.xmf                     open in ParaView (XDMF Reader): mask, |vorticity| and velocity every 0.1 beat"
 echo "  ekin.t energy.t dt.t divu.t    fluid time series"
 echo "  runtime_backup*.h5                restart with: wingbeat run $case_file --restart auto"
 echo "  run.log                        progress and timers"
 echo "(the Taylor-Green vortex of the spectral core runs with: wingbeat run app/cases/taylor_green_64.ini)"
+echo "next: docs/guide/tethered_bee.md (these steps by hand, the plots, the fields) and the other guides in docs/guide/"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the parameter table of docs/usage.md from the schema (`wingbeat schema`).
+# Regenerates the parameter table of docs/reference/parameters.md from the schema (`wingbeat schema`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${1:-build/release/app/wingbeat}
@@ -7,7 +7,7 @@ exe=${1:-build/release/app/wingbeat}
 table=$("$exe" schema)
 /usr/bin/python3 - "$table" <<'PY'
 import re, sys
-path = "docs/usage.md"
+path = "docs/reference/parameters.md"
 text = open(path).read()
 new = "<!-- schema:begin -->\n" + sys.argv[1] + "\n<!-- schema:end -->"
 text = re.sub(r"<!-- schema:begin -->.*?<!-- schema:end -->", lambda m: new, text, flags=re.S)

@@ -80,7 +80,7 @@ set_tests_properties(app_campaign app_campaign_slurm PROPERTIES LABELS "app" SKI
 add_test(NAME app_post COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/post_test.sh $<TARGET_FILE:wingbeat>)
 set_tests_properties(app_post PROPERTIES LABELS "app")
 add_test(NAME app_docs_schema COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/docs_schema_test.sh
-         $<TARGET_FILE:wingbeat> ${PROJECT_SOURCE_DIR}/docs/usage.md)
+         $<TARGET_FILE:wingbeat> ${PROJECT_SOURCE_DIR}/docs/reference/parameters.md)
 set_tests_properties(app_docs_schema PROPERTIES LABELS "app")
 # The front door: every command's and post command's --help, misspelt names, --version, the
 # plot scripts' --help; and docs/reference/commands.md must be what the program's help prints.
@@ -89,6 +89,10 @@ add_test(NAME app_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/help_test.sh
 add_test(NAME app_docs_commands COMMAND ${WINGBEAT_PYTHON} ${PROJECT_SOURCE_DIR}/app/scripts/command_reference.py
          $<TARGET_FILE:wingbeat> ${PROJECT_SOURCE_DIR}/docs/reference/commands.md --check)
 set_tests_properties(app_help app_docs_commands PROPERTIES LABELS "app")
+# Every relative link of README.md, DEVELOPERS.md and docs/ (files and headings), and every docs/*.md
+# path named in their text, must exist: pages move (docs/guide, reference, results, design).
+add_test(NAME docs_links COMMAND ${WINGBEAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/links_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_links PROPERTIES LABELS "unit")
 
 # FLUSI regression (label regression): reads FLUSI's references in ../shared in place.
 add_executable(test_flusi_regression regression/test_flusi_kinematics.cpp)

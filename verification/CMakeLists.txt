@@ -19,7 +19,7 @@ wingbeat_add_verification(NAME taylor_green_ranks TARGET taylor_green RANKS 2 AR
   CHECKS "rank_invariance<=1e-12")
 # Peak of the 512³ reference (REFERENCES.md §A1.2): eps 0.012858 at t = 8.97. The issue's targets
 # at 128³ are 3 % on the value and ±0.15 on the time; the time misses by 0.002 at this resolution
-# (8.818, see docs/verification.md), so CTest asserts the value, the convergence of the peak time
+# (8.818, see docs/results/verification.md), so CTest asserts the value, the convergence of the peak time
 # with the grid, and the resolved early phase (t = 5) instead of a band widened to pass.
 wingbeat_add_verification(NAME taylor_green_tgv1600 TARGET taylor_green RANKS 2 TIMEOUT 900
   ARGS --case tgv1600 --n 64,128
@@ -46,7 +46,7 @@ wingbeat_add_verification(NAME poiseuille_ceta TARGET poiseuille RANKS 1 ARGS --
 
 add_executable(thin_wing thin_wing/thin_wing.cpp)
 target_link_libraries(thin_wing PRIVATE wingbeat::all wingbeat_warnings)
-# The thin-wing study (docs/verification.md): CI runs 48³, 64³, 96³ (reference) over t = 0 … 0.3
+# The thin-wing study (docs/results/verification.md): CI runs 48³, 64³, 96³ (reference) over t = 0 … 0.3
 # (about a minute in release); the full study (label slow, ~20 min on 2 cores) adds 128³ and
 # 192³. These grids are coarser than the paper's 192³ … 1024³ and not yet in the asymptotic
 # range, so CI asserts that the errors fall with the grid and reports the orders; the full study

@@ -2,7 +2,7 @@
 """Plots energy spectra (spectrum_NNNNNN.t: k, E(k) as a density, shell; written by a turbulence
 run or by `wingbeat post spectrum`) on log axes with a k^(-5/3) line, and, where the folder has a
 turbulence.t, marks the wavenumbers 1/Lambda, 1/lambda and 1/eta of its last row (integral,
-Taylor and Kolmogorov scales; docs/turbulence.md)."""
+Taylor and Kolmogorov scales; docs/guide/hit_precursor.md)."""
 import argparse
 import glob
 import os

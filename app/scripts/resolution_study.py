@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The laminar resolution study (docs/reproduction.md): cycle-averaged thrust, lift, pitch moment and
+"""The laminar resolution study (docs/results/reproduction.md): cycle-averaged thrust, lift, pitch moment and
 aerodynamic power of the tethered bee at several grids, their change with dx, and an extrapolation
 to dx -> 0. Each RUN_DIR holds a finished run's params_used.ini and forces_cycles.t (written by
 `wingbeat post cycle-average forces.t`); the beats BEATS (default 2 3: the first beat holds the

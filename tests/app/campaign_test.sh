@@ -32,7 +32,7 @@ grep -q '7 task(s), 0 finished' "$work/dry.log" || { cat "$work/dry.log"; fail "
 grep -q 'core-hours for the whole campaign' <(tr -s ' ' < "$work/dry.log") || grep -q 'core-hours' "$work/dry.log" || fail "dry run: no core-hours"
 [ ! -e "$work/ref" ] || fail "dry run wrote the campaign folder"
 echo "dry run: $(grep 'task(s)' "$work/dry.log")"
-# The reproduction's campaign files (docs/reproduction.md) stay valid.
+# The reproduction's campaign files (docs/results/reproduction.md) stay valid.
 for f in campaign_reduced_tethered:17 campaign_reduced_free:5; do
   "$exe" campaign "$here/../../app/cases/${f%:*}.ini" --dry-run > "$work/${f%:*}.log" 2>&1 ||
     { cat "$work/${f%:*}.log"; fail "app/cases/${f%:*}.ini does not plan"; }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# docs/usage.md's parameter table must be exactly what `wingbeat schema` prints (it is generated:
+# docs/reference/parameters.md's parameter table must be exactly what `wingbeat schema` prints (it is generated:
 # bash ci/update_docs.sh rewrites it), so the documentation cannot drift from the code.
 # Usage: docs_schema_test.sh WINGBEAT USAGE_MD
 set -euo pipefail

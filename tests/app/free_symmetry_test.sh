@@ -6,7 +6,7 @@
 # included), the roll and yaw rates and the lateral position must stay at round-off while the
 # bee pitches (the paper: in laminar flow only the pitch component of Ω is nonzero).
 # (Before the wings shared tied points, FLUSI's tie rule put |Fy| at 1e-7 here at t = 0.1 and
-# at 7 % of |Fz| by t = 1.1: docs/free_flight.md.) Usage: free_symmetry_test.sh WINGBEAT RANKS MPIEXEC PYTHON
+# at 7 % of |Fz| by t = 1.1: docs/results/free_flight.md.) Usage: free_symmetry_test.sh WINGBEAT RANKS MPIEXEC PYTHON
 set -euo pipefail
 exe=$1 ranks=$2 mpiexec=$3 python=$4
 root=$(cd "$(dirname "$0")/../.." && pwd)

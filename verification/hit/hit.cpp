@@ -1,4 +1,4 @@
-// Forced homogeneous isotropic turbulence (docs/turbulence.md): FLUSI's two forcings on a
+// Forced homogeneous isotropic turbulence (docs/guide/hit_precursor.md): FLUSI's two forcings on a
 // Rogallo field (E = 0.5, k_p = 2) in a 2π box, ν = 0.01, forced band 0.5 <= |k| <= 2.5 (k_f = 1).
 //   kaneda    the energy is held: after a spin-up of 5 time units, max |E(t) − E(t_s)| / E(t_s)
 //             over the next 10 turnover times T0 (T0 = Λ/u_rms measured at t_s)
@@ -6,7 +6,7 @@
 //             spin-up is longer (30 time units, about 12 T0); then over 10 T0 the mean
 //             dissipation against eps_forcing, and the energy balance ⟨ε⟩ + ΔE/T − eps_forcing
 //             (the part of the mismatch that the window's energy change does not explain)
-// Both print the Table-I quantities at the window's end (docs/turbulence.md).
+// Both print the Table-I quantities at the window's end (docs/guide/hit_precursor.md).
 // Usage: hit [--case kaneda|machiels|all] [--n 64] [--eps 0.1] [--json FILE]
 #include <mpi.h>
 

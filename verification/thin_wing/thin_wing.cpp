@@ -6,7 +6,7 @@
 // over a time window, against the finest grid of the list, and its order is the least-squares
 // slope of log eps against log dx over the other grids. The paper ran 192^3 ... 1024^3 over two
 // wing beats; this program is sized for 2 cores: a window of the first downstroke and grids
-// from 32^3 (the defaults; see docs/verification.md for what CI runs).
+// from 32^3 (the defaults; see docs/results/verification.md for what CI runs).
 //
 // The hinge is at the box centre, the stroke plane horizontal (body attitude and eta0 zero), so
 // the wing's lift is +z; F = F_penal + F_unst of the wing (colour 2), as forces.t sums them.
