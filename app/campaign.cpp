@@ -62,7 +62,7 @@ void print_plan(const CampaignConfig& c, const CampaignPlan& plan) {
               "%.4g for the whole campaign\n", plan.tasks.size(), finished, spent, left, plan.tasks.size() - finished,
               plan.core_hours);
   std::printf("(estimates: steps from the CFL rule with max|u| = %g R f + %g I u_inf (runs), %g u_rms (precursors); "
-              "%.3g and %.3g core-s per point and step, measured: docs/guide/campaigns.md)\n", c.cost.run_u_max,
+              "%.3g and %.3g core-s per point and step, measured: docs/results/campaigns.md)\n", c.cost.run_u_max,
               c.cost.inflow_factor, c.cost.precursor_u_max, c.cost.run, c.cost.precursor);
 }
 
