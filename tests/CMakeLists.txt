@@ -93,6 +93,11 @@ set_tests_properties(app_help app_docs_commands PROPERTIES LABELS "app")
 # path named in their text, must exist: pages move (docs/guide, reference, results, design).
 add_test(NAME docs_links COMMAND ${WINGBEAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/links_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_links PROPERTIES LABELS "unit")
+# Every `wingbeat ...` line in the guides' and references' code blocks names a real command and only
+# options its --help lists.
+add_test(NAME docs_guide_commands COMMAND ${WINGBEAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/guide_commands_test.py
+         $<TARGET_FILE:wingbeat> ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_guide_commands PROPERTIES LABELS "app")
 
 # FLUSI regression (label regression): reads FLUSI's references in ../shared in place.
 add_executable(test_flusi_regression regression/test_flusi_kinematics.cpp)
