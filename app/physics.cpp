@@ -38,9 +38,13 @@ Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Tran
     physics.mask = std::make_unique<penal::MaskStore>(g);
     const double h = p.smoothing_dx * std::max({g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)});
     if (p.mask == "sphere") penal::add_sphere(*physics.mask, p.centre, p.size, h);
-    if (p.mask == "cylinder") penal::add_cylinder(*physics.mask, p.centre[0], p.centre[1], p.size, h);
+    if (p.mask == "cylinder") {
+      // FLUSI smooths its cylinder over 1.5 max(dy, dz): the spacings across its axis.
+      const double across = p.smoothing_dx * std::max(g.spacing(grid::Y), g.spacing(grid::Z));
+      penal::add_cylinder(*physics.mask, p.centre[1], p.centre[2], p.size, across);
+    }
     if (p.channel != "no")
-      penal::add_channel_wall(*physics.mask, p.channel == "xz" ? grid::Y : grid::Z, p.pos_wall, p.thick_wall, h);
+      penal::add_flusi_channel_wall(*physics.mask, p.channel == "xz" ? grid::Y : grid::Z, p.pos_wall, p.thick_wall);
     if (p.laminar_inlet) penal::add_inlet_layer(*physics.mask, p.inlet_thickness, c.mean_flow);
     if (p.inlet.turbulent) {
       inflow::FrozenField field = io::load_frozen_field(p.inlet, g);

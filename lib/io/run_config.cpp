@@ -64,7 +64,7 @@ RunConfig RunConfig::from(const Parameters& p) {
   // [Geometry] Size: FLUSI's default 0 draws no sphere, cylinder or ring, so where one is drawn
   // the file names it.
   const std::string mask = p.text("Penalization", "iMask");
-  const bool obstacle = p.boolean("Penalization", "iPenalization") && (mask == "sphere" || mask == "cylinder");
+  const bool obstacle = p.boolean("Penalization", "iPenalization") && (mask == "sphere" || mask == "cylinder" || mask == "cylinder_x");
   if ((obstacle || c.inicond == "VortexRing") && !p.given("Geometry", "Size"))
     throw InputError(p.file() + ": [Geometry] Size is required with " + (obstacle ? "iMask=" + mask : std::string("inicond=VortexRing")) +
                      " (allowed: " + allowed_text(*find_spec("Geometry", "Size")) + "): FLUSI's default 0 draws nothing");
@@ -99,6 +99,7 @@ RunConfig RunConfig::from(const Parameters& p) {
   auto& ph = c.physics;
   ph.penalization = p.boolean("Penalization", "iPenalization");
   ph.mask = p.text("Penalization", "iMask");
+  if (ph.mask == "cylinder_x") ph.mask = "cylinder";  // FLUSI: one shape, two names (mask_fsi.f90)
   ph.c_eta = p.real("Penalization", "eps");
   ph.cfl_eta = p.real("Time", "CFL_eta");
   ph.smoothing_dx = p.real("Penalization", "smoothing");

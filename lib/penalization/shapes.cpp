@@ -1,5 +1,6 @@
 #include "penalization/shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -31,16 +32,17 @@ void add_sphere(MaskStore& store, std::array<double, 3> c, double diameter, doub
   });
 }
 
-void add_cylinder(MaskStore& store, double cx, double cy, double diameter, double h) {
+void add_cylinder(MaskStore& store, double cy, double cz, double diameter, double h) {
+  // FLUSI's iMask=cylinder (draw_cylinder_x): the axis along x, so that it serves 2-D runs too.
   const grid::Grid& g = store.grid();
   const double R = 0.5 * diameter, reach = R + h;
-  std::array<int, 3> start{0, 0, 0}, extent{0, 0, g.n(grid::Z)};
-  index_range(g, grid::X, cx - reach, cx + reach, start[0], extent[0]);
+  std::array<int, 3> start{0, 0, 0}, extent{g.n(grid::X), 0, 0};
   index_range(g, grid::Y, cy - reach, cy + reach, start[1], extent[1]);
-  const double Lx = g.length(grid::X), Ly = g.length(grid::Y);
-  store.add_region("cylinder", start, extent).draw([=](double x, double y, double) {
-    const double dx = periodic_offset(x, cx, Lx), dy = periodic_offset(y, cy, Ly);
-    return SolidPoint{smooth_step(std::sqrt(dx * dx + dy * dy), R, h), {0, 0, 0}, 1};
+  index_range(g, grid::Z, cz - reach, cz + reach, start[2], extent[2]);
+  const double Ly = g.length(grid::Y), Lz = g.length(grid::Z);
+  store.add_region("cylinder", start, extent).draw([=](double, double y, double z) {
+    const double dy = periodic_offset(y, cy, Ly), dz = periodic_offset(z, cz, Lz);
+    return SolidPoint{smooth_step(std::sqrt(dy * dy + dz * dz), R, h), {0, 0, 0}, 1};
   });
 }
 
@@ -53,6 +55,21 @@ void add_channel_wall(MaskStore& store, grid::Axis axis, double position, double
     const double s = axis == grid::Y ? y : z;
     return SolidPoint{smooth_step(std::abs(periodic_offset(s, position, L)), half, h), {0, 0, 0}, 0};
   });
+}
+
+void add_flusi_channel_wall(MaskStore& store, grid::Axis axis, double pos_wall, double thick_wall) {
+  const grid::Grid& g = store.grid();
+  std::array<int, 3> start{0, 0, 0}, extent{g.n(grid::X), g.n(grid::Y), g.n(grid::Z)};
+  // The indices FLUSI's test (s = index·d within [pos_wall − thick_wall, pos_wall]) accepts.
+  const double d = g.spacing(axis);
+  const int first = std::max(0, static_cast<int>(std::ceil((pos_wall - thick_wall) / d - 1e-9)));
+  const int last = std::min(g.n(axis) - 1, static_cast<int>(std::floor(pos_wall / d + 1e-9)));
+  start[axis] = first, extent[axis] = std::max(0, last - first + 1);
+  store.add_region(std::string("channel wall ") + "xyz"[axis], start, extent, nullptr, DrawOrder::wall)
+      .draw([=](double, double y, double z) {
+        const double s = axis == grid::Y ? y : z;
+        return SolidPoint{s >= pos_wall - thick_wall && s <= pos_wall ? 1.0 : 0.0, {0, 0, 0}, 0};
+      });
 }
 
 MaskRegion& add_inlet_layer(MaskStore& store, int columns, std::array<double, 3> target) {

@@ -52,6 +52,39 @@ TEST(InletLayer, CoversExactlyTheFirstColumns) {
   EXPECT_EQ(store.chi_at(3, 5, g.z_begin()), 0.0);
 }
 
+TEST(FlusiShapes, TheChannelWallIsSolidFromPosWallMinusThickWallToPosWall) {
+  // FLUSI's add_channel.f90, iChannel=xz: mask = 1 where pos_wall − thick_wall <= y <= pos_wall.
+  // dy = 0.125: y = 0.25, 0.375, 0.5 inside [0.25, 0.5] (both edges are grid points); 0.125 and
+  // 0.625 outside. Along x and z every point.
+  grid::Grid g({{8, 16, 8}, {1, 2, 1}}, MPI_COMM_WORLD);
+  penal::MaskStore store(g);
+  penal::add_flusi_channel_wall(store, grid::Y, 0.5, 0.25);
+  for (int j = 0; j < 16; ++j)
+    for (int i = 0; i < 8; ++i) {
+      const double expected = j >= 2 && j <= 4 ? 1.0 : 0.0;
+      EXPECT_EQ(store.chi_at(i, j, g.z_begin()), expected) << i << " " << j;
+    }
+}
+
+TEST(FlusiShapes, TheCylinderHasItsAxisAlongXThroughY0Z0) {
+  // FLUSI's draw_cylinder_x: R = sqrt((y − y0)² + (z − z0)²), the same at every x. With h = 0 a
+  // point is solid where R < Size/2: about y0 = z0 = 1 with Size = 0.5, dy = dz = 0.125, the
+  // offsets (m, n) with m² + n² < 4, i.e. 9 points in each x plane (R = 0.25 gives 0.5).
+  grid::Grid g({{8, 16, 16}, {1, 2, 2}}, MPI_COMM_WORLD);
+  penal::MaskStore store(g);
+  penal::add_cylinder(store, 1.0, 1.0, 0.5, 0.0);
+  double local = 0.0;
+  for (int z = g.z_begin(); z < g.z_begin() + g.z_count(); ++z)
+    for (int j = 0; j < 16; ++j)
+      for (int i = 0; i < 8; ++i) local += store.chi_at(i, j, z);
+  double total = local;
+  MPI_Allreduce(MPI_IN_PLACE, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_DOUBLE_EQ(total, 8 * (9 + 4 * 0.5));  // 9 inside, 4 on the circle (R = 0.25 exactly), per plane
+  if (g.z_begin() <= 8 && 8 < g.z_begin() + g.z_count()) {
+    for (int i = 0; i < 8; ++i) EXPECT_EQ(store.chi_at(i, 8, 8), 1.0) << i;  // on the axis at every x
+  }
+}
+
 TEST(MaskRegion, WingsThatTieShareThePointAndAWingTakesOverTheBody) {
   grid::Grid g({{8, 8, 8}, {1, 1, 1}}, MPI_COMM_WORLD);
   penal::MaskStore store(g);
