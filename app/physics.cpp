@@ -85,6 +85,13 @@ Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Tran
     ns.add_term(std::make_unique<sponge::VorticitySponge>(g, fft, physics.mask.get(),
                                                           sponge::parse_sponge_type(p.sponge_type),
                                                           p.sponge_thickness, p.c_sponge));
+  // The scalars read u and the mask of each right-hand side (drawn by the terms' before_rhs,
+  // which all run before any add_physical) and never act on the fluid.
+  if (c.scalars) {
+    auto scalars = std::make_unique<scalar::PassiveScalars>(g, *c.scalars, physics.mask.get());
+    physics.scalars = scalars.get();
+    ns.add_term(std::move(scalars));
+  }
   // Test hook (tests/app/stop_test.sh): WINGBEAT_TEST_NAN_AT_STEP=STEP[:RANK], RANK default the last.
   if (const char* v = std::getenv("WINGBEAT_TEST_NAN_AT_STEP")) {
     const std::string spec = v;

@@ -9,6 +9,7 @@
 #include "io/run_config.hpp"
 #include "penalization/mask_store.hpp"
 #include "penalization/penalty_term.hpp"
+#include "scalar/passive_scalar.hpp"
 #include "solver/navier_stokes.hpp"
 
 namespace wingbeat::app {
@@ -19,6 +20,7 @@ struct Physics {
   penal::Penalization* penalization = nullptr;
   std::vector<std::unique_ptr<insect::Insect>> insects;  ///< empty without iMask=Insect
   std::vector<insect::InsectTerm*> insect_terms;          ///< one per insect, owned by the solver
+  scalar::PassiveScalars* scalars = nullptr;              ///< FLUSI's passive scalars, owned by the solver
 };
 
 Physics add_physics(const io::RunConfig& c, const grid::Grid& g, const fft::Transform& fft,

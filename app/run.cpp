@@ -125,7 +125,8 @@ int run(const RunOptions& o) {
     io::initial_velocity(c, g, fft, u);
     ns.set_velocity(std::move(u));
   } else {
-    resumed = io::read_checkpoint(restart, ns);
+    resumed = io::read_checkpoint(restart, ns,
+                                  physics.scalars ? physics.scalars->checkpoint_fields() : std::vector<io::CheckpointField>{});
     // Every term with state of its own (the penalization's backward differences, a free
     // body's STATE and history) continues from the checkpoint's layers.
     try {
@@ -164,6 +165,7 @@ int run(const RunOptions& o) {
     out.continue_after_checkpoint(restart);
   }
   out.set_insects({physics.insect_terms.begin(), physics.insect_terms.end()}, !restart.empty(), ns.time(), o.dry_run);
+  if (!o.dry_run) out.set_scalars(physics.scalars, !restart.empty(), ns.time());  // FLUSI's dry run has no scalar
   if (o.dry_run) {
     // FLUSI's --dry-run: the solids at t = 0, tsave, 2 tsave, ... Tmax; no fluid.
     if (!physics.mask) throw io::InputError(o.params + ": --dry-run draws solids, and this case has none (iPenalization=0)");

@@ -27,6 +27,9 @@ wingbeat_layer(penalization SOURCES penalization/mask_store.cpp penalization/pen
                penalization/shapes.cpp penalization/mean_flow.cpp DEPS wingbeat::solver)
 wingbeat_layer(sponge SOURCES sponge/vorticity_sponge.cpp DEPS wingbeat::penalization)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::sponge)
+# FLUSI's passive scalars: finite differences with ghost planes, stepped as a term.
+wingbeat_layer(scalar SOURCES scalar/z_halo.cpp scalar/passive_scalar.cpp DEPS wingbeat::penalization)
+target_link_libraries(wingbeat_all INTERFACE wingbeat::scalar)
 
 wingbeat_layer(rigidbody SOURCES rigidbody/rotation.cpp rigidbody/rigid_body.cpp
                DEPS wingbeat::time Eigen3::Eigen)
@@ -48,8 +51,8 @@ target_link_libraries(wingbeat_all INTERFACE wingbeat::inflow)
 
 wingbeat_layer(io SOURCES io/time_series.cpp io/ini_file.cpp io/schema.cpp io/parameters.cpp
                io/hdf5_handle.cpp io/field_file.cpp io/checkpoint.cpp io/xdmf.cpp io/progress.cpp
-               io/run_control.cpp io/run_config.cpp io/insect_config.cpp io/run_outputs.cpp io/kinematics_file.cpp io/inlet_files.cpp io/run_folder.cpp io/ini_edit.cpp io/atomic_file.cpp
-               DEPS wingbeat::sponge wingbeat::insect wingbeat::turbulence wingbeat::inflow HDF5::HDF5)
+               io/run_control.cpp io/run_config.cpp io/insect_config.cpp io/scalar_config.cpp io/run_outputs.cpp io/kinematics_file.cpp io/inlet_files.cpp io/run_folder.cpp io/ini_edit.cpp io/atomic_file.cpp
+               DEPS wingbeat::sponge wingbeat::scalar wingbeat::insect wingbeat::turbulence wingbeat::inflow HDF5::HDF5)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::io)
 
 # Post-processing of the run outputs: cycle averages, derived fields (vorticity, Q, ...), FLUSI's

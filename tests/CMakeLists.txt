@@ -16,6 +16,7 @@ wingbeat_add_gtest(NAME test_solver MPI SOURCES unit/test_solver.cpp unit/test_t
 wingbeat_add_gtest(NAME test_penalization MPI SOURCES unit/test_penalization.cpp unit/test_mask_overlap.cpp
                    LIBS wingbeat::sponge)
 wingbeat_add_gtest(NAME test_sponge MPI SOURCES unit/test_sponge.cpp LIBS wingbeat::sponge)
+wingbeat_add_gtest(NAME test_scalar MPI SOURCES unit/test_scalar.cpp LIBS wingbeat::scalar)
 wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wingbeat::rigidbody)
 wingbeat_add_gtest(NAME test_turbulence MPI SOURCES unit/test_turbulence.cpp LIBS wingbeat::turbulence)
 wingbeat_add_gtest(NAME test_inflow MPI SOURCES unit/test_inflow.cpp LIBS wingbeat::inflow wingbeat::turbulence)

@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -71,6 +72,56 @@ void read_spectral(hid_t file, const std::string& name, const grid::Grid& g, fft
   if (bad) throw InputError(path + ": dataset '" + name + "' holds values that are not finite (NaN or inf)");
 }
 
+/// The local slab of the global physical array (nz, ny, nx), and the memory space of a physical
+/// field with its r2c padding (nz_local, ny, padded nx) selecting the nx values of each row.
+std::array<h5::Handle, 2> physical_spaces(const grid::Grid& g) {
+  const hsize_t dims[3] = {static_cast<hsize_t>(g.n(grid::Z)), static_cast<hsize_t>(g.n(grid::Y)),
+                           static_cast<hsize_t>(g.n(grid::X))};
+  h5::Handle file(h5::check_id(H5Screate_simple(3, dims, nullptr), "space"), H5Sclose);
+  const hsize_t start[3] = {static_cast<hsize_t>(g.z_begin()), 0, 0};
+  const hsize_t count[3] = {static_cast<hsize_t>(g.z_count()), dims[1], dims[2]};
+  h5::check(H5Sselect_hyperslab(file, H5S_SELECT_SET, start, nullptr, count, nullptr), "hyperslab");
+  const hsize_t local[3] = {count[0], dims[1], static_cast<hsize_t>(g.padded_nx())};
+  h5::Handle memory(h5::check_id(H5Screate_simple(3, local, nullptr), "memory space"), H5Sclose);
+  const hsize_t zero[3] = {0, 0, 0};
+  h5::check(H5Sselect_hyperslab(memory, H5S_SELECT_SET, zero, nullptr, count, nullptr), "memory hyperslab");
+  return {std::move(file), std::move(memory)};
+}
+
+void write_physical(hid_t group, const std::string& name, const grid::Grid& g, const fft::Field& f) {
+  const hsize_t dims[3] = {static_cast<hsize_t>(g.n(grid::Z)), static_cast<hsize_t>(g.n(grid::Y)),
+                           static_cast<hsize_t>(g.n(grid::X))};
+  h5::Handle space(h5::check_id(H5Screate_simple(3, dims, nullptr), "space"), H5Sclose);
+  h5::Handle d(h5::check_id(H5Dcreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT,
+                                       H5P_DEFAULT), "dataset fields/" + name), H5Dclose);
+  auto spaces = physical_spaces(g);
+  h5::Handle xfer = h5::collective_transfer();
+  h5::check(H5Dwrite(d, H5T_NATIVE_DOUBLE, spaces[1], spaces[0], xfer, f.real()), "write fields/" + name);
+}
+
+void read_physical(hid_t file, const std::string& name, const grid::Grid& g, fft::Field& f, const std::string& path) {
+  hid_t id = -1;
+  H5E_BEGIN_TRY { id = H5Dopen2(file, ("fields/" + name).c_str(), H5P_DEFAULT); }
+  H5E_END_TRY;
+  if (id < 0)
+    throw InputError(path + ": checkpoint has no dataset 'fields/" + name + "' (written by a run without it: " +
+                     "another [PassiveScalar] setting?)");
+  h5::Handle d(id, H5Dclose);
+  const std::vector<hsize_t> want{static_cast<hsize_t>(g.n(grid::Z)), static_cast<hsize_t>(g.n(grid::Y)),
+                                  static_cast<hsize_t>(g.n(grid::X))};
+  if (h5::dataset_dims(d) != want) throw InputError(path + ": dataset 'fields/" + name + "' does not match this grid");
+  f.fill_zero();
+  auto spaces = physical_spaces(g);
+  h5::Handle xfer = h5::collective_transfer();
+  h5::check(H5Dread(d, H5T_NATIVE_DOUBLE, spaces[1], spaces[0], xfer, f.real()), "read fields/" + name);
+  int bad = 0;
+  for (int z = 0; z < g.z_count() && !bad; ++z)
+    for (int y = 0; y < g.n(grid::Y) && !bad; ++y)
+      for (int x = 0; x < g.n(grid::X) && !bad; ++x) bad = !std::isfinite(f.real()[g.physical_index(z, y, x)]);
+  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MAX, g.comm());
+  if (bad) throw InputError(path + ": dataset 'fields/" + name + "' holds values that are not finite (NaN or inf)");
+}
+
 const char* kVelocity[3] = {"uhat_x", "uhat_y", "uhat_z"};
 const char* kHistory[3] = {"nhat_prev_x", "nhat_prev_y", "nhat_prev_z"};
 
@@ -82,7 +133,7 @@ void set_checkpoint_kill_from_environment() {
 }
 
 void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, const CheckpointContent& c,
-                      fft::Field& work) {
+                      fft::Field& work, const std::vector<CheckpointField>& fields) {
   const grid::Grid& g = ns.grid();
   const std::string tmp = path + ".tmp";
   ++g_writes;
@@ -123,6 +174,10 @@ void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, c
     h5::write_attribute(root, "params", c.params);
     h5::Handle layers(h5::check_id(H5Gcreate2(file, "layers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "layers"), H5Gclose);
     for (const auto& [name, values] : c.layers) h5::write_attribute(layers, name, values);
+    if (!fields.empty()) {
+      h5::Handle group(h5::check_id(H5Gcreate2(file, "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "fields"), H5Gclose);
+      for (const auto& [name, field] : fields) write_physical(group, name, g, *field);
+    }
     h5::write_attribute(root, "complete", std::vector<int>{1});  // written last
   }
   MPI_Barrier(g.comm());
@@ -137,12 +192,14 @@ void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, c
 }
 
 namespace {
-CheckpointContent read_checkpoint_checked(const std::string& path, solver::NavierStokes& ns);
+CheckpointContent read_checkpoint_checked(const std::string& path, solver::NavierStokes& ns,
+                                          const std::vector<CheckpointField>& fields);
 }  // namespace
 
-CheckpointContent read_checkpoint(const std::string& path, solver::NavierStokes& ns) {
+CheckpointContent read_checkpoint(const std::string& path, solver::NavierStokes& ns,
+                                  const std::vector<CheckpointField>& fields) {
   try {
-    return read_checkpoint_checked(path, ns);
+    return read_checkpoint_checked(path, ns, fields);
   } catch (const InputError&) {
     throw;
   } catch (const std::runtime_error& e) {  // an attribute or group the reader needs is missing or damaged
@@ -151,7 +208,8 @@ CheckpointContent read_checkpoint(const std::string& path, solver::NavierStokes&
 }
 
 namespace {
-CheckpointContent read_checkpoint_checked(const std::string& path, solver::NavierStokes& ns) {
+CheckpointContent read_checkpoint_checked(const std::string& path, solver::NavierStokes& ns,
+                                          const std::vector<CheckpointField>& fields) {
   const grid::Grid& g = ns.grid();
   if (!h5::is_hdf5_file(path)) throw InputError(path + ": missing, unreadable or not an HDF5 checkpoint");
   h5::Handle file = h5::open_file(path, g.comm());
@@ -180,6 +238,7 @@ CheckpointContent read_checkpoint_checked(const std::string& path, solver::Navie
       ns.set_rhs_history(i, work);
     }
   }
+  for (const auto& [name, field] : fields) read_physical(file, name, g, *field, path);
   const double t = h5::read_double_attribute(root, "time")[0];
   const long step = static_cast<long>(h5::read_double_attribute(root, "step")[0]);
   // Checkpoints before this attribute came from AB2 runs: their history is the previous step's.

@@ -9,6 +9,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solver/navier_stokes.hpp"
@@ -30,14 +31,22 @@ struct CheckpointContent {
   std::map<std::string, std::vector<double>> layers;  ///< state of later layers, by name
 };
 
+/// A physical field a later layer keeps in the checkpoint, too big for the `layers` attributes
+/// (a passive scalar and its last right-hand side): dataset `fields/NAME`, the global (nz, ny,
+/// nx) array in double precision.
+using CheckpointField = std::pair<std::string, fft::Field*>;
+
 /// Writes `path` (collective): first `path`.tmp, then an atomic rename. `work` is a field of
 /// the grid the solver's compactly stored history is expanded in, one component at a time.
+/// `fields` are only read.
 void write_checkpoint(const std::string& path, const solver::NavierStokes& ns, const CheckpointContent& c,
-                      fft::Field& work);
+                      fft::Field& work, const std::vector<CheckpointField>& fields = {});
 
-/// Reads a checkpoint into ns (whose grid must match) and returns the rest (collective).
-/// Throws InputError naming the file when it is unreadable, incomplete or of another grid.
-CheckpointContent read_checkpoint(const std::string& path, solver::NavierStokes& ns);
+/// Reads a checkpoint into ns (whose grid must match) and `fields`, and returns the rest
+/// (collective). Throws InputError naming the file when it is unreadable, incomplete, of another
+/// grid, or lacks one of the fields.
+CheckpointContent read_checkpoint(const std::string& path, solver::NavierStokes& ns,
+                                  const std::vector<CheckpointField>& fields = {});
 
 /// Of the given checkpoint files, the one with the largest step that reads as complete;
 /// "" if none. Used by `--restart auto`. skipped (if given) receives a line for each candidate

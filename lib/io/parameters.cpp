@@ -53,6 +53,12 @@ int extra_insect_number(const std::string& section) {
   return k;
 }
 
+/// K for a section "ScalarK" with K in 1 .. 9 (0 otherwise): FLUSI's sections of its passive scalars.
+int scalar_number(const std::string& section) {
+  if (section.size() != 7 || section.compare(0, 6, "Scalar") != 0 || section[6] < '1' || section[6] > '9') return 0;
+  return section[6] - '0';
+}
+
 bool is_inactive(const KeySpec& s, const std::string& value) {
   for (const auto& v : s.inactive)
     if (v == "*" || lower(v) == lower(value)) return true;
@@ -85,10 +91,14 @@ std::string not_read_because(const IniFile& ini, const IniEntry& e) {
     if (!raw_true(raw(ini, "Penalization", "iPenalization", "0"))) return "iPenalization is off";
     if (lower(mask) != "insect") return "iMask=" + mask + " is not Insect";
   }
-  const bool scalar_section = e.section.size() == 7 && e.section.compare(0, 6, "Scalar") == 0 &&
-                              std::isdigit(static_cast<unsigned char>(e.section[6]));
-  if ((e.section == "PassiveScalar" && e.key != "use_passive_scalar") || scalar_section)
+  const int scalar = scalar_number(e.section);
+  if ((e.section == "PassiveScalar" && e.key != "use_passive_scalar") || scalar > 0)
     if (!raw_true(raw(ini, "PassiveScalar", "use_passive_scalar", "0"))) return "use_passive_scalar is off";
+  // FLUSI reads the sections of its n_scalars scalars only.
+  if (scalar > 0) {
+    const std::string n = raw(ini, "PassiveScalar", "n_scalars", "0");
+    if (std::strtol(n.c_str(), nullptr, 10) < scalar) return "n_scalars=" + n;
+  }
   return "";
 }
 
@@ -191,8 +201,9 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
       continue;
     }
     const int insect = extra_insect_number(e.section);
-    const KeySpec* spec = find_spec(insect >= 2 ? "Insects" : e.section, e.key);
-    if (insect >= 2 && spec && spec->supported) {
+    const bool further_scalar = scalar_number(e.section) >= 2;
+    const KeySpec* spec = find_spec(insect >= 2 ? "Insects" : further_scalar ? "Scalar1" : e.section, e.key);
+    if ((insect >= 2 || further_scalar) && spec && spec->supported) {
       if (given_extra.count(id(e.section, e.key)))
         p.warnings_.push_back(io::where(p.file_, e) + "given again; this later value is used");
       given_extra[id(e.section, e.key)] = &e;
@@ -202,6 +213,9 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
       std::string hint;
       for (const auto& s : schema())
         if (s.section == e.section && lower(s.key) == lower(e.key)) hint = " (did you mean '" + s.key + "'?)";
+      // FLUSI's scalar files of before 2015 gave these here; FLUSI reads them from [Scalar1] .. now.
+      if (e.section == "PassiveScalar" && (e.key == "kappa" || e.key == "eps_scalar" || e.key == "inicond_scalar"))
+        hint = " (FLUSI does not read it either: a scalar's kappa, eps and inicond are keys of its [Scalar1] .. [Scalar9])";
       const std::string msg = io::where(p.file_, e) + "unknown key" + hint;
       (strict ? errors : p.warnings_).push_back(msg);
       continue;
@@ -305,6 +319,29 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
       }
     }
   }
+  // Each further scalar [ScalarK]: its own value, or the schema's default (FLUSI reads every
+  // scalar's keys with the same defaults, not the first scalar's values).
+  const auto n_scalars = p.values_.find(id("PassiveScalar", "n_scalars"));
+  const auto scalars_on = p.values_.find(id("PassiveScalar", "use_passive_scalar"));
+  if (scalars_on != p.values_.end() && std::get<bool>(scalars_on->second) && n_scalars != p.values_.end())
+    p.scalars_ = static_cast<int>(std::get<long>(n_scalars->second));
+  for (int k = 2; k <= p.scalars_; ++k) {
+    const std::string section = scalar_section(k - 1);
+    for (const auto& s : schema()) {
+      if (!s.supported || s.section != "Scalar1") continue;
+      const auto it = given_extra.find(id(section, s.key));
+      const IniEntry* e = it == given_extra.end() ? nullptr : it->second;
+      const std::string text = e && !e->value.empty() ? e->value : s.default_value;
+      if (e) p.lines_[id(section, s.key)] = e->line;
+      if (text.empty()) continue;  // optional, no default: absent
+      try {
+        p.values_[id(section, s.key)] = parse_value(s, text);
+        p.text_[id(section, s.key)] = text;
+      } catch (const InputError& err) {
+        errors.push_back((e ? io::where(p.file_, *e) : p.file_ + ": default of [" + section + "] " + s.key + ": ") + err.what());
+      }
+    }
+  }
   if (!errors.empty()) {
     std::string all;
     for (const auto& m : errors) all += (all.empty() ? "" : "\n") + m;
@@ -358,6 +395,15 @@ std::string Parameters::effective_ini() const {
     o << "\n[" << name << "]\n";
     for (const auto& s : schema()) {
       if (!s.supported || s.section != "Insects") continue;
+      const auto it = text_.find(id(name, s.key));
+      o << s.key << "=" << (it == text_.end() ? "" : it->second) << ";\n";
+    }
+  }
+  for (int k = 1; k < scalar_sections(); ++k) {
+    const std::string name = scalar_section(k);
+    o << "\n[" << name << "]\n";
+    for (const auto& s : schema()) {
+      if (!s.supported || s.section != "Scalar1") continue;
       const auto it = text_.find(id(name, s.key));
       o << s.key << "=" << (it == text_.end() ? "" : it->second) << ";\n";
     }

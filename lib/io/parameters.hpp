@@ -50,6 +50,11 @@ class Parameters {
   static std::string insect_section(int k) { return k == 0 ? "Insects" : "Insects" + std::to_string(k + 1); }
   /// At most this many insects (the colours of the mask, five per insect, fit in a byte).
   static constexpr int kMaxInsects = 25;
+  /// The passive scalars' sections read: n_scalars with use_passive_scalar=1, else 0. [Scalar1]
+  /// is in the schema; [Scalar2] .. take its keys, each with the schema's defaults (FLUSI).
+  int scalar_sections() const { return scalars_; }
+  /// The section of scalar j (0-based): "Scalar1", "Scalar2", …
+  static std::string scalar_section(int j) { return "Scalar" + std::to_string(j + 1); }
 
   /// The line of an entry given in the file, for messages about cross-key checks ("" if the
   /// key took its default).
@@ -76,6 +81,7 @@ class Parameters {
   std::map<std::string, int> lines_;           // "Section/key" -> line in the file
   std::vector<std::string> warnings_, not_yet_, not_read_;
   int extra_insects_ = 0;  // [Insects2] .. [Insects(1 + extra)]
+  int scalars_ = 0;        // [Scalar1] .. [Scalar(scalars_)]
 };
 
 /// Parses one value of a spec's kind; throws InputError(message without location) when bad.

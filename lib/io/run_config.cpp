@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "io/insect_config.hpp"
+#include "io/scalar_config.hpp"
 #include "solver/fluid_scheme.hpp"
 #include "solver/initial_conditions.hpp"
 
@@ -181,6 +182,8 @@ RunConfig RunConfig::from(const Parameters& p) {
   tu.rogallo.seed = static_cast<std::uint64_t>(p.integer("InitialCondition", "seed"));
   if (c.inicond == "turbulence_rogallo" && !(tu.rogallo.energy > 0.0))
     throw InputError(p.where("InitialCondition", "omega1") + "inicond=turbulence_rogallo needs the field's energy omega1 > 0");
+
+  c.scalars = read_scalar_config(p, ph.c_eta);
 
   c.planner = fft::parse_planner(p.text("FFT", "planner"));
   c.wisdom_file = p.text("FFT", "wisdom_file");

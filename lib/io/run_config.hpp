@@ -14,6 +14,7 @@
 #include "io/inlet_files.hpp"
 #include "io/insect_config.hpp"
 #include "io/parameters.hpp"
+#include "scalar/passive_scalar.hpp"
 #include "solver/initial_conditions.hpp"
 #include "solver/navier_stokes.hpp"
 #include "time/dt_rule.hpp"
@@ -79,6 +80,8 @@ struct RunConfig {
   SavingConfig saving;
   PhysicsConfig physics;
   TurbulenceConfig turbulence;
+  /// FLUSI's passive scalars ([PassiveScalar] use_passive_scalar=1; io/scalar_config.hpp).
+  std::optional<scalar::PassiveScalarParameters> scalars;
   fft::Planner planner = fft::Planner::measure;
   std::string wisdom_file;
   bool prune = true;  ///< pruned dealiased transforms ([FFT] prune)

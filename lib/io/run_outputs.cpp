@@ -99,6 +99,12 @@ void RunOutputs::write_series(solver::NavierStokes& ns, const solver::StepInfo& 
   // ε is the dissipation just summed, ν⟨|ω|²⟩ (= 2ν Σ|k|²½|û|² for the solenoidal û): not again.
   if (c_.turbulence.statistics)
     hit = turbulence::hit_statistics(g_, turbulence::shell_spectrum(g_, uhat), dtot / volume, ns.parameters().nu);
+  // FLUSI writes the scalars' rows only while they are computed (compute_scalar).
+  if (scalars_ && scalars_->active())
+    for (int j = 0; j < scalars_->count(); ++j) {
+      const auto row = scalars_->series_row(j, t);  // collective
+      if (g_.rank() == 0) scalar_series_[static_cast<std::size_t>(j)]->append(row);
+    }
   if (g_.rank() != 0) return;
   if (turbulence_) turbulence_->append(turbulence::statistics_row(t, hit));
   const double dx = g_.min_spacing();
@@ -162,6 +168,17 @@ void RunOutputs::set_insects(const std::vector<const insect::InsectTerm*>& insec
       f.body = open_series("body" + tag + ".t", insect::InsectTerm::body_columns(u_inf_ > 0.0), restarted, t_restart, r);
     }
     insects_.push_back(std::move(f));
+  }
+}
+
+void RunOutputs::set_scalars(scalar::PassiveScalars* scalars, bool restarted, double t_restart) {
+  scalars_ = scalars;
+  if (g_.rank() != 0 || !scalars) return;
+  for (int j = 0; j < scalars->count(); ++j) {
+    const std::string path = scalar::PassiveScalars::field_name(j) + ".t";
+    const std::vector<std::string> columns{"time", "concentration", "max"};
+    scalar_series_.push_back(restarted ? std::make_unique<TimeSeriesFile>(path, columns, t_restart, false)
+                                       : std::make_unique<TimeSeriesFile>(path, columns, false));
   }
 }
 
@@ -281,6 +298,11 @@ void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
     const char* names[3] = {"usx", "usy", "usz"};
     for (int c = 0; c < 3; ++c) mask_->fill_solid_velocity(c, work), save(work, names[c]);
   }
+  if (scalars_)  // FLUSI saves its scalars at every snapshot, with no iSave switch
+    for (int j = 0; j < scalars_->count(); ++j) {
+      work.copy_from(scalars_->field(j));
+      save(work, scalar::PassiveScalars::field_name(j));
+    }
   if (c_.turbulence.statistics) write_spectrum(ns, number);
   record_snapshot(snapshot, number);
 }
@@ -317,6 +339,7 @@ void RunOutputs::flush() {
   for (auto* f : {ekin_.get(), meanflow_.get(), energy_.get(), dt_.get(), divu_.get(), steps_.get(), forces_.get(),
                  residual_.get(), volume_.get(), turbulence_.get()})
     if (f) f->flush();
+  for (auto& f : scalar_series_) f->flush();
   for (auto& f : parts_)
     if (f) f->flush();
   for (auto& insect : insects_) {
@@ -341,7 +364,8 @@ std::string RunOutputs::write_checkpoint(solver::NavierStokes& ns) {
   next_checkpoint_ = 1 - next_checkpoint_;
   CheckpointContent content{schedule_, params_, ns.term_states()};
   solver::NavierStokes::WorkLoan work(ns);
-  io::write_checkpoint(path, ns, content, work.field());
+  io::write_checkpoint(path, ns, content, work.field(),
+                       scalars_ ? scalars_->checkpoint_fields() : std::vector<CheckpointField>{});
   return path;
 }
 

@@ -14,6 +14,7 @@
 #include "io/xdmf.hpp"
 #include "penalization/mask_store.hpp"
 #include "penalization/penalty_term.hpp"
+#include "scalar/passive_scalar.hpp"
 #include "solver/navier_stokes.hpp"
 
 namespace wingbeat::io {
@@ -58,6 +59,10 @@ class RunOutputs {
   /// A dry run's series is kinematics.dry-run.t, FLUSI's name.
   void set_insects(const std::vector<const insect::InsectTerm*>& insects, bool restarted, double t_restart,
                    bool dry_run = false);
+  /// With passive scalars: scalarJ.t (FLUSI's t, ∫φ(1 − χ) dV, max φ, without a header, as FLUSI
+  /// writes it) with the other series, scalarJ_NNNNNN.h5 at every snapshot, and the scalars in
+  /// the checkpoints.
+  void set_scalars(scalar::PassiveScalars* scalars, bool restarted, double t_restart);
   /// Dry run (FLUSI --dry-run): the solid's mask and velocity at time t, number as the
   /// snapshots', with their XDMF, and a kinematics.dry-run.t row.
   void write_solid_snapshot(double t, long number);
@@ -105,6 +110,8 @@ class RunOutputs {
   bool stepped_ = false;     // before_step has been called (not at the initial output)
   std::vector<InsectFiles> insects_;
   double u_inf_ = 0.0;  // |mean flow|, for body.t's |u_b|/u_inf
+  scalar::PassiveScalars* scalars_ = nullptr;
+  std::vector<std::unique_ptr<TimeSeriesFile>> scalar_series_;
   // No work field of its own: snapshots, checkpoints and the divergence check borrow the
   // solver's (NavierStokes::WorkLoan), 8 B per point of peak memory.
   int next_checkpoint_ = 0;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "scalar/passive_scalar.hpp"
 #include "solver/fluid_scheme.hpp"
 
 namespace wingbeat::io {
@@ -233,9 +234,21 @@ std::vector<KeySpec> build() {
       not_yet("Saving", "striding", {"1"}, "save every n-th point"),
       not_yet("Saving", "tsave_period", {"*"}, "period of save_only_one_period"),
       not_yet("Saving", "itbeam", {"*"}, "beam output every N steps (flexible wings)"),
-      not_yet("PassiveScalar", "use_passive_scalar", {"0"}, "passive scalars ([Scalar1], ...)"),
-      not_yet("PassiveScalar", "n_scalars", {"*"}, "number of passive scalars"),
-      not_yet("PassiveScalar", "stop_on_fail", {"*"}, "stop when a scalar becomes non-finite"),
+      // FLUSI's passive scalars (docs/flusi.md): [PassiveScalar], then one section per scalar.
+      boolean("PassiveScalar", "use_passive_scalar", "0",
+              "FLUSI's passive scalars, n_scalars concentrations carried and diffused by the fluid, penalized in the solids (needs iTimeMethodFluid=AB2 or AB2_rigid_solid, as FLUSI)"),
+      integer("PassiveScalar", "n_scalars", "0", 0, 9, "how many scalars, each with its section [Scalar1] .. [Scalar9] (1 .. 9 with use_passive_scalar=1)"),
+      choice("PassiveScalar", "stop_on_fail", "no", {"yes", "no"},
+             "a scalar above 1e4 (or not finite): yes ends the run, no computes the scalars no further and the run goes on (FLUSI)"),
+      choice("PassiveScalar", "diffusivity_gradient", "exact", {"exact", "flusi"},
+             "grad D in div(D grad phi), D = kappa (1 - chi) + eps chi: exact, (eps - kappa) grad chi, or flusi, FLUSI's kappa (1 - d chi) + eps d chi per direction, which adds an advection by -kappa (1, 1, 1) (for comparisons with FLUSI only; Wingbeat)"),
+      real("Scalar1", "kappa", "0.1", "R^2 f", 0, false, inf, "diffusivity in the fluid (the keys of [Scalar1] are those of [Scalar2] .. [Scalar9], each with these defaults)"),
+      real("Scalar1", "eps", "", "R^2 f", 0, false, inf, "diffusivity in the solids (default: [Penalization] eps, as FLUSI)"),
+      choice("Scalar1", "inicond", "right_left_discontinuous", scalar::inicond_names(),
+             "initial scalar: right_left_discontinuous 1 where y > yl/2; right_left_smooth a cosine step in |y - yl/2| at yl/4 over 8 dy; right_left_smooth2 in |z - zl/2| at zl/4 over 4 dz (these three times 1 - chi); cosine cos(pi x') + cos(4 pi x'), x' = x - xl/2; Kadoch2012; empty 0 (FLUSI)"),
+      choice("Scalar1", "sourceterm", "none", {"none", "empty", "no", "without", "upstream_random", "gauss_blob"},
+             "source: gauss_blob -exp(-|x - x0|^2 / w) (phi - 1) / C_eta where the exponential exceeds 1e-4; upstream_random adds nothing (FLUSI's case is empty); the others none"),
+      text("Scalar1", "sourceterm_x0", "0 0 0 0", "gauss_blob: centre x0 y0 z0 and width w (4 numbers)"),
       not_yet("Averaging", "*", {"*"}, "time averaging"),
       not_yet("SaveSlices", "*", {"*"}, "slice output"),
   };

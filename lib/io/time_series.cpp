@@ -12,13 +12,14 @@
 
 namespace wingbeat::io {
 
-TimeSeriesFile::TimeSeriesFile(std::string path, std::vector<std::string> columns)
+TimeSeriesFile::TimeSeriesFile(std::string path, std::vector<std::string> columns, bool header)
     : path_(std::move(path)), columns_(columns.size()) {
   errno = 0;
   std::ofstream out(path_, std::ios::trunc);
   if (!out)
     throw std::runtime_error("cannot write time series '" + path_ + "'" +
                              (errno ? std::string(" (") + std::strerror(errno) + ")" : std::string()));
+  if (!header) return;
   // FLUSI's layout: each name right-aligned above its column of 15 characters and a blank
   // (the first one after the '%', with at least one blank between them).
   out << '%';
@@ -51,11 +52,11 @@ bool whole_row(const std::string& line, std::size_t columns) {
 
 }  // namespace
 
-TimeSeriesFile::TimeSeriesFile(std::string path, std::vector<std::string> columns, double t_restart)
+TimeSeriesFile::TimeSeriesFile(std::string path, std::vector<std::string> columns, double t_restart, bool header)
     : path_(std::move(path)), columns_(columns.size()) {
   std::ifstream in(path_);
   if (!in) {
-    TimeSeriesFile fresh(path_, columns);
+    TimeSeriesFile fresh(path_, columns, header);
     return;
   }
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -12,13 +12,13 @@ namespace wingbeat::io {
 
 class TimeSeriesFile {
  public:
-  /// Creates (truncates) the file and writes the header. Throws std::runtime_error naming the
-  /// path when it cannot be written.
-  TimeSeriesFile(std::string path, std::vector<std::string> columns);
+  /// Creates (truncates) the file and writes the header (none with header = false: FLUSI's
+  /// scalarJ.t has none). Throws std::runtime_error naming the path when it cannot be written.
+  TimeSeriesFile(std::string path, std::vector<std::string> columns, bool header = true);
   /// Continues an existing file after a restart at time t_restart: rows with time > t_restart
   /// (written after the checkpoint by the run that died) are dropped, atomically; a missing
   /// file is created. Rows are then appended.
-  TimeSeriesFile(std::string path, std::vector<std::string> columns, double t_restart);
+  TimeSeriesFile(std::string path, std::vector<std::string> columns, double t_restart, bool header = true);
   ~TimeSeriesFile();
   TimeSeriesFile(const TimeSeriesFile&) = delete;
   TimeSeriesFile& operator=(const TimeSeriesFile&) = delete;

@@ -8,8 +8,8 @@
 #   - the .t rows are FLUSI's (N(es15.8,1x)): one blank before a positive first value;
 #   - `flusi -p --keyvalues`, `--compare-keys`, `--compare-timeseries` write FLUSI's key file and
 #     `return` (0 on equal files, 1 and exit 1 on a changed value or FLUSI's column count);
-#   - an unknown --postprocess mode and use_passive_scalar=1 exit 2, naming mode or key, and the
-#     refused run writes no field.
+#   - an unknown --postprocess mode and use_passive_scalar=1 with RK2 (FLUSI aborts) exit 2, naming
+#     mode or key, and the refused run writes no field.
 # Usage: flusi_command_line_test.sh WINGBEAT RANKS MPIEXEC
 set -euo pipefail
 exe=$1 ranks=$2 mpiexec=$3
@@ -92,10 +92,13 @@ echo "judges: key file, equal files pass (return 0), a changed value and FLUSI's
 
 if "$mpiexec" -np 1 ./flusi -p --vorticity ux_000050.h5 > pp.log 2>&1; then fail "an unknown --postprocess mode exited 0"; fi
 grep -q -- "mode '--vorticity' is not provided" pp.log || { cat pp.log; fail "unknown mode not named"; }
-mkdir scalar && sed 's/^\[Saving\]/[PassiveScalar]\nuse_passive_scalar=1;\nn_scalars=1;\n[Saving]/' sphere.ini > scalar/sphere.ini
+# FLUSI's RK2 and RK4 abort with a passive scalar: refused, naming the scheme's key.
+mkdir scalar && sed -e 's/^\[Saving\]/[PassiveScalar]\nuse_passive_scalar=1;\nn_scalars=1;\n[Saving]/' \
+  -e 's/^CFL=0.1;/CFL=0.1;\niTimeMethodFluid=RK2;/' sphere.ini > scalar/sphere.ini
 code=0
 (cd scalar && "$mpiexec" -np "$ranks" --oversubscribe ../flusi sphere.ini > run.log 2>&1) || code=$?
-[ "$code" = 2 ] && grep -q "use_passive_scalar = '1': not supported yet" scalar/run.log || { cat scalar/run.log; fail "use_passive_scalar=1: exit $code"; }
+[ "$code" = 2 ] && grep -q "iTimeMethodFluid = 'RK2': use_passive_scalar=1 needs FLUSI's AB2" scalar/run.log ||
+  { cat scalar/run.log; fail "use_passive_scalar=1 with RK2: exit $code"; }
 ! ls scalar/*.h5 > /dev/null 2>&1 || fail "the refused scalar run wrote fields"
 [ "$(cat scalar/return)" = 1 ] || fail "the refused run's return is not 1"
-echo "refusals: unknown --postprocess mode and use_passive_scalar=1 exit 2, naming them, nothing written"
+echo "refusals: unknown --postprocess mode and a passive scalar with RK2 exit 2, naming them, nothing written"

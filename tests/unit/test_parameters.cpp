@@ -112,12 +112,49 @@ TEST(Parameters, SectionsOfSwitchedOffFeaturesAreNotReadAsInFlusi) {
   EXPECT_EQ(error_of(std::string(kMinimal) + insects), "");  // without iPenalization not read either
   const std::string on = error_of(std::string(kMinimal) + "[Penalization]\niPenalization=1;\niMask=Insect;\n" + insects);
   EXPECT_NE(on.find("BodyType = 'ellipsoid'"), std::string::npos) << on;  // read, and refused
-  // The passive scalar's keys count only with use_passive_scalar=1, which is refused.
-  const std::string scalar = "[PassiveScalar]\nn_scalars=1;\n[Scalar1]\nkappa=0.1;\n";
+  // The passive scalar's keys count only with use_passive_scalar=1, and FLUSI reads the sections
+  // of its n_scalars scalars only.
+  const std::string scalar = "[PassiveScalar]\nn_scalars=1;\n[Scalar1]\nkappa=-1;\n[Scalar2]\ninicond=bad;\n";
   const Parameters off = parse(std::string(kMinimal) + scalar);
-  EXPECT_EQ(off.not_read().size(), 2u);
-  const std::string refused = error_of(std::string(kMinimal) + scalar + "[PassiveScalar]\nuse_passive_scalar=1;\n");
-  EXPECT_NE(refused.find("use_passive_scalar = '1': not supported yet"), std::string::npos) << refused;
+  EXPECT_EQ(off.not_read().size(), 3u);
+  const std::string scalar_on = "[PassiveScalar]\nuse_passive_scalar=1;\nn_scalars=1;\n";
+  const std::string bad = error_of(std::string(kMinimal) + scalar_on + "[Scalar1]\nkappa=-1;\n[Scalar2]\ninicond=bad;\n");
+  EXPECT_NE(bad.find("[Scalar1] kappa = '-1'"), std::string::npos) << bad;
+  EXPECT_EQ(bad.find("Scalar2"), std::string::npos) << bad;  // n_scalars=1: not read
+}
+
+TEST(Parameters, PassiveScalarsAsFlusiReadsThem) {
+  const std::string on = "[PassiveScalar]\nuse_passive_scalar=1;\nn_scalars=2;\nkappa=0.01;\n[Penalization]\n"
+                         "iPenalization=1;\niMask=sphere;\neps=1e-3;\n[Scalar2]\nkappa=0.02;\ninicond=cosine;\n";
+  const Parameters p = parse(std::string(kMinimal) + on);
+  const RunConfig c = RunConfig::from(p);
+  ASSERT_TRUE(c.scalars.has_value());
+  ASSERT_EQ(c.scalars->scalars.size(), 2u);
+  // [Scalar1] is absent: FLUSI's defaults (kappa 0.1, eps the fluid's, right_left_discontinuous);
+  // [PassiveScalar] kappa is not FLUSI's key (a warning says where FLUSI reads it).
+  EXPECT_EQ(c.scalars->scalars[0].kappa, 0.1);
+  EXPECT_EQ(c.scalars->scalars[0].eps, 1e-3);
+  EXPECT_EQ(c.scalars->scalars[0].inicond, wingbeat::scalar::Inicond::right_left_discontinuous);
+  EXPECT_EQ(c.scalars->scalars[1].kappa, 0.02);
+  EXPECT_EQ(c.scalars->scalars[1].inicond, wingbeat::scalar::Inicond::cosine);
+  EXPECT_EQ(c.scalars->gradient, wingbeat::scalar::DiffusivityGradient::exact);
+  bool warned = false;
+  for (const auto& w : p.warnings()) warned = warned || w.find("kappa = '0.01': unknown key (FLUSI does not read it") != std::string::npos;
+  EXPECT_TRUE(warned);
+  EXPECT_NE(p.effective_ini().find("[Scalar2]\nkappa=0.02;"), std::string::npos);
+  // FLUSI's RK2 and RK4 abort with scalars; no scalar to compute is refused too.
+  const auto refusal = [&](const std::string& extra) {
+    try {
+      RunConfig::from(parse(std::string(kMinimal) + on + extra));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal("[Time]\niTimeMethodFluid=RK4;\n").find("iTimeMethodFluid = 'RK4': use_passive_scalar=1 needs FLUSI's AB2"),
+            std::string::npos);
+  EXPECT_NE(refusal("[PassiveScalar]\nn_scalars=0;\n").find("n_scalars = '0'"), std::string::npos);
+  EXPECT_NE(refusal("[Scalar1]\nsourceterm=gauss_blob;\nsourceterm_x0=1 1 1;\n").find("sourceterm_x0"), std::string::npos);
 }
 
 TEST(Parameters, FlusisOlderMeanFlowSwitchAndDefaults) {
