@@ -126,6 +126,14 @@ foreach(ranks 1 2)
     ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1")
   wingbeat_add_shared_test(app_dry_run_flusi_np${ranks})
 endforeach()
+# FLUSI's scalar case with FLUSI's grad D: every key file as FLUSI's, and an exact continuation.
+foreach(ranks 1 2)
+  add_test(NAME app_scalar_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/scalar_flusi_test.sh
+           $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} ${WINGBEAT_SHARED_DIR})
+  set_tests_properties(app_scalar_flusi_np${ranks} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}
+    ENVIRONMENT "${WINGBEAT_MPI_TEST_ENV};OMP_NUM_THREADS=1" TIMEOUT 600)
+  wingbeat_add_shared_test(app_scalar_flusi_np${ranks})
+endforeach()
 
 # FLUSI's own test suite (label flusi_suite; ci/flusi_suite.sh runs it in an optimized build):
 # each of FLUSI's 22 scripts unchanged, as FLUSI's unittest.sh runs it, judged by Wingbeat's
@@ -155,7 +163,7 @@ set(flusi_suite_expectations
   "sphere_restart|pass"
   "sphere_sponge_RK2|refused:iTimeMethodFluid"
   "striding|refused:striding"
-  "scalar|refused:use_passive_scalar")
+  "scalar|sad:scalar1_000250.key,scalar1_000501.key,scalar1_000750.key,scalar1_001000.key")
 foreach(entry ${flusi_suite_expectations})
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
