@@ -212,3 +212,32 @@ TEST(PassiveScalar, SavedStateContinuesExactly) {
   }
   EXPECT_THROW(b.restore_state({0.0, 0.0, 1.0}), std::invalid_argument);
 }
+
+// FLUSI's sanity test: a scalar above 1e4 ends the run with stop_on_fail, and otherwise freezes
+// every scalar (no further update, no scalarJ.t rows) while the run goes on.
+TEST(PassiveScalar, AScalarAbove1e4Fails) {
+  const grid::Grid g(grid::Box{{8, 8, 8}, {1.0, 1.0, 1.0}}, MPI_COMM_WORLD);
+  auto u = uniform_velocity(g, {1.0, 0.0, 0.0});
+  auto n = fft::make_vector_field(g);
+  for (bool stop : {true, false}) {
+    scalar::PassiveScalarParameters p;
+    p.scalars.resize(1);
+    p.scalars[0].inicond = scalar::Inicond::cosine;
+    p.stop_on_fail = stop;
+    scalar::PassiveScalars s(g, p, nullptr);
+    s.set_initial_condition();
+    s.restore_state({0.0, 0.0, 1.0, 1.0});
+    fft::Field& phi = *s.checkpoint_fields()[0].second;
+    if (g.rank() == g.ranks() - 1) phi.real()[0] = 2e4;  // one point on one rank
+    const double before = phi.real()[g.physical_index(0, 1, 1)];
+    solver::PhysicalRhs rhs{u, n, 1.0, 0.0, false};
+    if (stop) {
+      EXPECT_THROW(s.add_physical(rhs), scalar::ScalarFailure);
+      continue;
+    }
+    s.add_physical(rhs);
+    s.after_step(u, 0.1);
+    EXPECT_FALSE(s.active());
+    EXPECT_EQ(phi.real()[g.physical_index(0, 1, 1)], before);  // not advanced
+  }
+}
