@@ -34,9 +34,12 @@ class ZHalo {
   const grid::Grid& g_;
   int width_, z_count_;
   std::size_t plane_size_;
-  std::vector<int> begin_, count_;  // every rank's slab
-  int owner(int z) const;           // the rank holding global plane z (in [0, nz))
-  int slot_plane(int rank, int slot) const;  // the global plane of `rank`'s ghost slot
+  /// One transfer of a plane: this rank's local plane `local` to ghost slot `slot` of `peer`
+  /// (peer == own rank: a copy), or, receiving, the peer's plane into this rank's slot.
+  struct Transfer {
+    int peer, slot, local;
+  };
+  std::vector<Transfer> sends_, receives_;  // the plan, worked out once: every rank knows every slab
 };
 
 }  // namespace wingbeat::scalar
