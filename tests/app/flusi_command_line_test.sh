@@ -11,8 +11,8 @@
 #   - FLUSI's field modes --vorticity, --vor-abs, --divergence, --time-avg write FLUSI's files
 #     (dataset named after the output, float32, the input's time, time-avg's 0) with the values of
 #     wingbeat post's commands, and --second-order (finite differences) is refused;
-#   - an unknown --postprocess mode and use_passive_scalar=1 exit 2, naming mode or key, and the
-#     refused run writes no field.
+#   - an unknown --postprocess mode and use_passive_scalar=1 with RK2 (FLUSI aborts) exit 2, naming
+#     mode or key, and the refused run writes no field.
 # Usage: flusi_command_line_test.sh WINGBEAT RANKS MPIEXEC
 set -euo pipefail
 exe=$1 ranks=$2 mpiexec=$3
@@ -134,10 +134,13 @@ echo "FLUSI's --vorticity, --vor-abs, --divergence, --time-avg: as FLUSI writes 
 
 if "$mpiexec" -np 1 ./flusi -p --magnitude ux_000050.h5 uy_000050.h5 uz_000050.h5 m.h5 > pp.log 2>&1; then fail "an unknown --postprocess mode exited 0"; fi
 grep -q -- "mode '--magnitude' is not provided" pp.log || { cat pp.log; fail "unknown mode not named"; }
-mkdir scalar && sed 's/^\[Saving\]/[PassiveScalar]\nuse_passive_scalar=1;\nn_scalars=1;\n[Saving]/' sphere.ini > scalar/sphere.ini
+# FLUSI's RK2 and RK4 abort with a passive scalar: refused, naming the scheme's key.
+mkdir scalar && sed -e 's/^\[Saving\]/[PassiveScalar]\nuse_passive_scalar=1;\nn_scalars=1;\n[Saving]/' \
+  -e 's/^CFL=0.1;/CFL=0.1;\niTimeMethodFluid=RK2;/' sphere.ini > scalar/sphere.ini
 code=0
 (cd scalar && "$mpiexec" -np "$ranks" --oversubscribe ../flusi sphere.ini > run.log 2>&1) || code=$?
-[ "$code" = 2 ] && grep -q "use_passive_scalar = '1': not supported yet" scalar/run.log || { cat scalar/run.log; fail "use_passive_scalar=1: exit $code"; }
+[ "$code" = 2 ] && grep -q "iTimeMethodFluid = 'RK2': use_passive_scalar=1 needs FLUSI's AB2" scalar/run.log ||
+  { cat scalar/run.log; fail "use_passive_scalar=1 with RK2: exit $code"; }
 ! ls scalar/*.h5 > /dev/null 2>&1 || fail "the refused scalar run wrote fields"
 [ "$(cat scalar/return)" = 1 ] || fail "the refused run's return is not 1"
-echo "refusals: unknown --postprocess mode and use_passive_scalar=1 exit 2, naming them, nothing written"
+echo "refusals: unknown --postprocess mode and a passive scalar with RK2 exit 2, naming them, nothing written"
