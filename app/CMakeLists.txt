@@ -6,7 +6,7 @@ add_custom_target(wingbeat_git_commit
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${WINGBEAT_GIT_COMMIT_SOURCE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/git_commit.cmake
   BYPRODUCTS ${WINGBEAT_GIT_COMMIT_SOURCE} VERBATIM)
-add_executable(wingbeat main.cpp command_line.cpp post_commands.cpp ${WINGBEAT_GIT_COMMIT_SOURCE}
+add_executable(wingbeat main.cpp command_line.cpp case_command.cpp post_commands.cpp ${WINGBEAT_GIT_COMMIT_SOURCE}
                flusi_command_line.cpp flusi_post_fields.cpp run.cpp physics.cpp post.cpp post_files.cpp post_turbulence.cpp post_fields.cpp
                post_run.cpp post_campaign.cpp post_campaign_free.cpp
                campaign.cpp campaign_task.cpp campaign_slurm.cpp campaign_process.cpp)

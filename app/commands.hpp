@@ -55,6 +55,8 @@ std::string command_usage_hint(const std::string& name);
 
 /// `run PARAMS.ini [...]` and `check PARAMS.ini [...]` (args[0] is "run" or "check").
 int run_command(const Args& args);
+/// `case BASE.ini --resolution N [...]`: a case file at another grid (no MPI).
+int case_command(const Args& args);
 /// `post CMD ...`: post_args[0] is the post command. MPI is running.
 int post_command(const Args& post_args);
 /// `post CMD --help`, `post --help`, or a refused post command line, before MPI starts: the exit

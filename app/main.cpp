@@ -67,6 +67,15 @@ const std::vector<Command>& commands() {
        "  --task ID  run one task (what the launchers start)\n"
        "  --stats    only the statistics and figures\n",
        {{"--dry-run", 0}, {"--task", 1}, {"--stats", 0}}, campaign_command, false, false},
+      {{"case"}, "case BASE.ini --resolution N [--out FILE] [--force]",
+       "a bee case at another grid, dx = R/N, by the project's rules",
+       "  Writes BASE_rN.ini (or FILE): nx ny nz for dx = R/N, C_eta = (0.0739 dx)^2 / nu (the paper's\n"
+       "  2.5e-4 at R/192), the sponge and the inlet layer at their thickness in R; lengths in dx follow.\n"
+       "  Runs nothing: wingbeat check gives the new case's memory, wingbeat run runs it.\n"
+       "  --resolution N  grid points per wing length R\n"
+       "  --out FILE      the new case's name (default BASE_rN.ini in the current folder)\n"
+       "  --force         replace FILE if it exists\n",
+       {{"--resolution", 1}, {"--out", 1}, {"--force", 0}}, case_command, false, false},
       {{"help", "--help", "-h"}, "help [COMMAND [POST_COMMAND]]", "this list, or a command's usage", "", {},
        print_help, false, false},
       {{"--version"}, "--version", "the version and the git commit it was built from", "", {}, print_version, false,
@@ -76,9 +85,12 @@ const std::vector<Command>& commands() {
        "  Any first argument with \".ini\" in it, alone, as flusi PARAMS.ini.\n", {}, flusi_form, true, true},
       {{"--dry-run"}, "--dry-run PARAMS.ini", "FLUSI's form of run --dry-run (writes FLUSI's 'return' file)", "", {},
        flusi_form, true, true},
-      {{"--postprocess", "-p"}, "--postprocess --keyvalues F.h5 | --compare-keys A B | --compare-timeseries A B",
-       "FLUSI's judges (writes FLUSI's 'return' file)",
-       "  As wingbeat post keyvalues, compare-keys and compare-timeseries.\n", {}, flusi_form, true, true},
+      {{"--postprocess", "-p"}, "--postprocess --keyvalues F.h5 | --compare-keys A B | --compare-timeseries A B | --MODE ...",
+       "FLUSI's judges and field modes (writes FLUSI's 'return' file)",
+       "  --keyvalues, --compare-keys, --compare-timeseries: as wingbeat post keyvalues, compare-keys and\n"
+       "  compare-timeseries. --vorticity UX UY UZ OX OY OZ, --vor-abs UX UY UZ OUT, --divergence UX UY UZ OUT,\n"
+       "  --time-avg LIST.txt OUT: FLUSI's files (datasets named after the output, single precision).\n", {},
+       flusi_form, true, true},
   };
   return table;
 }

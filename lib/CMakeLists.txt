@@ -63,5 +63,6 @@ wingbeat_layer(post SOURCES post/cycle_average.cpp post/derived_fields.cpp post/
 target_link_libraries(wingbeat_all INTERFACE wingbeat::post)
 
 # Campaigns: a campaign file, its states and realizations, planned as tasks with their cost.
-wingbeat_layer(campaign SOURCES campaign/campaign_config.cpp campaign/campaign_plan.cpp DEPS wingbeat::io)
+wingbeat_layer(campaign SOURCES campaign/campaign_config.cpp campaign/campaign_plan.cpp campaign/case_resolution.cpp
+               DEPS wingbeat::io)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::campaign)

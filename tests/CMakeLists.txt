@@ -89,7 +89,9 @@ add_test(NAME app_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/help_test.sh
          ${PROJECT_SOURCE_DIR} ${WINGBEAT_PYTHON})
 add_test(NAME app_docs_commands COMMAND ${WINGBEAT_PYTHON} ${PROJECT_SOURCE_DIR}/app/scripts/command_reference.py
          $<TARGET_FILE:wingbeat> ${PROJECT_SOURCE_DIR}/docs/reference/commands.md --check)
-set_tests_properties(app_help app_docs_commands PROPERTIES LABELS "app")
+add_test(NAME app_case COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/case_test.sh $<TARGET_FILE:wingbeat>
+         ${PROJECT_SOURCE_DIR}/app/cases)
+set_tests_properties(app_help app_docs_commands app_case PROPERTIES LABELS "app")
 # Every relative link of README.md, DEVELOPERS.md and docs/ (files and headings), and every docs/*.md
 # path named in their text, must exist: pages move (docs/guide, reference, results, design).
 add_test(NAME docs_links COMMAND ${WINGBEAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/links_test.py ${PROJECT_SOURCE_DIR})
