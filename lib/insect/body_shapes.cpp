@@ -18,3 +18,28 @@ double coin_body(const rigidbody::Vec3& x, double thickness, double h, double sa
 }
 
 }  // namespace wingbeat::insect
+
+namespace wingbeat::insect {
+
+namespace {
+
+class CoinBody : public BodyShape {
+ public:
+  std::string name() const override { return "coin"; }
+  double chi(const Vec3& x, const DrawScale& s) const override { return coin_body(x, s.wing_thickness, s.h, s.safety); }
+  double extent(const DrawScale& s) const override { return std::hypot(0.5, 0.5, s.wing_thickness); }  // its pre-test box
+};
+
+class NoBody : public BodyShape {
+ public:
+  std::string name() const override { return "nobody"; }
+  double chi(const Vec3&, const DrawScale&) const override { return 0.0; }
+  double extent(const DrawScale&) const override { return 0.0; }
+};
+
+}  // namespace
+
+BodyShapePtr make_coin_body() { return std::make_shared<CoinBody>(); }
+BodyShapePtr make_no_body() { return std::make_shared<NoBody>(); }
+
+}  // namespace wingbeat::insect

@@ -173,58 +173,35 @@ double bumblebee_body(const Vec3& x, double h, double safety, BodyDetails what) 
   return chi;
 }
 
-double WingOutline::radius(double theta) const {
-  double r = 0.5 * kWingA0;
-  for (int i = 0; i < 25; ++i) {
-    const double w = 2.0 * std::numbers::pi * (i + 1) * theta;
-    r += kWingA[i] * std::cos(w) + kWingB[i] * std::sin(w);
-  }
-  return r;
-}
+namespace {
 
-const WingOutline& bumblebee_wing() {
-  static const WingOutline w{-0.1, 0.501549263807117};
+class BumblebeeBody : public BodyShape {
+ public:
+  explicit BumblebeeBody(BodyDetails d) : details_(d) {}
+  std::string name() const override { return "bumblebee"; }
+  double chi(const Vec3& x, const DrawScale& s) const override { return bumblebee_body(x, s.h, s.safety, details_); }
+  // BB1 with legs and antennae: χ > 0 within 0.90 R + 0.9 h of x_c (sampled at h = R/16, R/32, R/192).
+  double extent(const DrawScale&) const override { return 0.9; }
+
+ private:
+  BodyDetails details_;
+};
+
+}  // namespace
+
+BodyShapePtr make_bumblebee_body(BodyDetails details) { return std::make_shared<BumblebeeBody>(details); }
+
+const FourierWing& bumblebee_wing() {
+  static const FourierWing w("bumblebee", {kWingA0, {kWingA.begin(), kWingA.end()}, {kWingB.begin(), kWingB.end()},
+                                           -0.1, 0.501549263807117});
   return w;
 }
 
-const WingRadiusBounds& wing_radius_bounds() {
-  static const WingRadiusBounds b = [] {
-    const WingOutline& w = bumblebee_wing();
-    double slope = 0.0;  // a bound on |dR0/dθ|
-    for (int i = 0; i < 25; ++i) slope += 2.0 * std::numbers::pi * (i + 1) * (std::abs(kWingA[i]) + std::abs(kWingB[i]));
-    constexpr int kSamples = 8;  // intervals per bin
-    const double width = 1.0 / WingRadiusBounds::kBins, step = width / kSamples;
-    const double between = 0.5 * step * slope + 1e-12;  // from a sample to any θ within half a step
-    WingRadiusBounds out{};
-    for (int k = 0; k < WingRadiusBounds::kBins; ++k) {
-      double lo = 1e300, hi = -1e300;
-      for (int s = 0; s <= kSamples; ++s) {
-        const double r = w.radius(k * width + s * step);
-        lo = std::min(lo, r), hi = std::max(hi, r);
-      }
-      out.bin[k] = {lo - between, hi + between};
-    }
-    return out;
-  }();
-  return b;
-}
+const WingRadiusBounds& wing_radius_bounds() { return bumblebee_wing().bounds(); }
 
-const WingExtent& wing_extent() {
-  static const WingExtent e = [] {
-    const WingOutline& w = bumblebee_wing();
-    WingExtent x{1e300, -1e300, 1e300, -1e300};
-    constexpr int kSamples = 3600;
-    for (int i = 0; i < kSamples; ++i) {
-      const double theta = (i + 0.5) / kSamples, phi = 2.0 * std::numbers::pi * theta - std::numbers::pi;
-      const double r = w.radius(theta), px = w.xc + r * std::cos(phi), py = w.yc + r * std::sin(phi);
-      x.x_min = std::min(x.x_min, px), x.x_max = std::max(x.x_max, px);
-      x.y_min = std::min(x.y_min, py), x.y_max = std::max(x.y_max, py);
-    }
-    constexpr double kMargin = 1e-3;
-    x.x_min -= kMargin, x.y_min -= kMargin, x.x_max += kMargin, x.y_max += kMargin;
-    return x;
-  }();
-  return e;
+WingShapePtr make_bumblebee_wing() {
+  // The one outline, shared: its tables are built once.
+  return std::shared_ptr<const WingShape>(&bumblebee_wing(), [](const WingShape*) {});
 }
 
 }  // namespace wingbeat::insect

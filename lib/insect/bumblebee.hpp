@@ -7,11 +7,10 @@
 /// src/insects/wings_geometry.f90 (Setup_Wing_Fourier_coefficients, case 'bumblebee'), as
 /// transcribed in shared/data/bumblebee/bumblebee_body.ini and bumblebee_wing_shape.ini.
 
-#include "rigidbody/rotation.hpp"
+#include "insect/fourier_wing.hpp"
+#include "insect/shapes.hpp"
 
 namespace wingbeat::insect {
-
-using rigidbody::Vec3;
 
 enum class BodyDetails { none, legs, antennae_proboscis, all };
 
@@ -19,36 +18,13 @@ enum class BodyDetails { none, legs, antennae_proboscis, all };
 /// the pre-tests (FLUSI: 3.5 h). FLUSI's max rule over the parts.
 double bumblebee_body(const Vec3& x_body, double h, double safety, BodyDetails details);
 
-/// The wing outline in polar form about (xc, yc) of the wing plane: R0(θ), θ ∈ [0, 1).
-struct WingOutline {
-  double xc, yc;
-  double radius(double theta) const;
-};
-const WingOutline& bumblebee_wing();
+/// The bumblebee's body as a body shape (FLUSI's BodyType=bumblebee, with HasDetails).
+BodyShapePtr make_bumblebee_body(BodyDetails details);
 
-/// Bounds of the bumblebee outline's radius over bins of θ: lo <= R0(θ) <= hi for every θ in a
-/// bin (from 9 samples per bin and the bound Σ 2π i (|a_i| + |b_i|) on |dR0/dθ| between them,
-/// widened by 1e-12). A point clearly outside or inside the outline's smoothing layer then
-/// needs no evaluation of the 25 harmonics.
-struct WingRadiusBounds {
-  static constexpr int kBins = 1024;
-  struct Bin {
-    double lo, hi;
-  };
-  Bin bin[kBins];
-  /// The bin of θ ∈ [0, 1] (θ = 1, atan2's π, goes to the last).
-  const Bin& at(double theta) const {
-    const int i = static_cast<int>(theta * kBins);
-    return bin[i < 0 ? 0 : (i >= kBins ? kBins - 1 : i)];
-  }
-};
+/// The bumblebee's wing outline (FLUSI's WingShape=bumblebee).
+const FourierWing& bumblebee_wing();
+/// Its radius bounds (bumblebee_wing().bounds()).
 const WingRadiusBounds& wing_radius_bounds();
-
-/// The bumblebee wing outline's extent in the wing frame (x chordwise, y spanwise), from 3600
-/// samples of the outline widened by 1e-3 (far more than the sampling can miss).
-struct WingExtent {
-  double x_min, x_max, y_min, y_max;
-};
-const WingExtent& wing_extent();
+WingShapePtr make_bumblebee_wing();
 
 }  // namespace wingbeat::insect

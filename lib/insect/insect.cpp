@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "insect/body_shapes.hpp"
 #include "penalization/smooth_step.hpp"
 
 namespace wingbeat::insect {
@@ -18,25 +17,19 @@ Vec3 Insect::hinge(Side side) const {
   return pose_.centre + pose_.body.transpose() * (side == Side::left ? p_.pivot_left : p_.pivot_right);
 }
 
-namespace {
-/// Radius of the body's shape about x_c, before smoothing margins (0 without a body).
-double body_extent(const InsectParameters& p) {
-  // BB1 with legs and antennae: χ > 0 within 0.90 R + 0.9 h of x_c (sampled at h = R/16, R/32, R/192).
-  if (p.shape == BodyShape::bumblebee) return 0.9;
-  if (p.shape == BodyShape::coin) return std::hypot(0.5, 0.5, p.wing_thickness);  // its pre-test box
-  return 0.0;
-}
-}  // namespace
-
 double Insect::body_reach() const {
-  return p_.shape == BodyShape::none ? 0.0 : body_extent(p_) + safety() + 2.0 * p_.smooth;
+  const double extent = p_.body->extent(scale());
+  return extent == 0.0 ? 0.0 : extent + safety() + 2.0 * p_.smooth;
 }
 
 double Insect::reach() const {
+  // The wing's span beyond the hinge with 0.005 R of room (the outline is sampled), and at
+  // least 1.01 R (what the bee always had: its span is 1.0003 R).
+  const double span = std::max(1.01, p_.wing->span() + 0.005);
   double wings = 0.0;
-  if (p_.left_wing) wings = std::max(wings, p_.pivot_left.norm() + 1.01);  // span 1 R beyond the hinge
-  if (p_.right_wing) wings = std::max(wings, p_.pivot_right.norm() + 1.01);
-  return std::max(body_extent(p_), wings) + safety() + 2.0 * p_.smooth;
+  if (p_.left_wing) wings = std::max(wings, p_.pivot_left.norm() + span);
+  if (p_.right_wing) wings = std::max(wings, p_.pivot_right.norm() + span);
+  return std::max(p_.body->extent(scale()), wings) + safety() + 2.0 * p_.smooth;
 }
 
 std::array<std::array<int, 3>, 2> Insect::index_box(const std::array<double, 3>& spacing) const {
@@ -59,7 +52,7 @@ penal::RegionBall Insect::region_ball(const std::array<double, 3>& spacing) cons
 InsectState Insect::state(double t) const {
   InsectState s;
   s.body = pose_.body;
-  const FourierKinematics* k[2] = {&p_.left, &p_.right};
+  const WingMotion* k[2] = {p_.left.get(), p_.right.get()};
   const Side sides[2] = {Side::left, Side::right};
   for (int w = 0; w < 2; ++w) {
     s.angles[w] = k[w]->at(t);
@@ -78,19 +71,18 @@ Vec3 Insect::relative(double x, double y, double z) const {
 }
 
 void Insect::draw_body(penal::MaskRegion& region) const {
-  if (p_.shape == BodyShape::none) return;
+  const double r = body_reach();
+  if (r == 0.0) return;
   const Mat3& body = pose_.body;
   const Mat3 to_global = body.transpose();
-  const double h = p_.smooth, safety = this->safety(), r = body_reach();
+  const DrawScale scale = this->scale();
   // Only the body's bounding box: a free body is redrawn every right-hand side, and its box is
   // a fifth of the region the wings need.
   const Vec3& c = pose_.centre;
   const std::array<double, 3> lo{c[0] - r, c[1] - r, c[2] - r}, hi{c[0] + r, c[1] + r, c[2] + r};
   region.draw([&](double x, double y, double z) {
     const Vec3 xb = body * relative(x, y, z);
-    penal::SolidPoint out{p_.shape == BodyShape::coin ? coin_body(xb, p_.wing_thickness, h, safety)
-                                                      : bumblebee_body(xb, h, safety, p_.details),
-                          {0, 0, 0}, p_.first_colour};
+    penal::SolidPoint out{p_.body->chi(xb, scale), {0, 0, 0}, p_.first_colour};
     if (pose_.moving && out.chi > 0.0) {  // u_s = M^T (Ω_b × x_b) + v_c (FLUSI's draw_insect_body)
       const Vec3 us = to_global * pose_.omega.cross(xb) + pose_.velocity;
       out.us = {us[0], us[1], us[2]};
@@ -102,20 +94,20 @@ void Insect::draw_body(penal::MaskRegion& region) const {
 void Insect::draw_wings(penal::MaskRegion& region, double t) const {
   const InsectState s = state(t);
   const double h = p_.smooth, half = 0.5 * p_.wing_thickness;
-  const WingOutline& outline = bumblebee_wing();
-  const WingRadiusBounds& radius_bounds = wing_radius_bounds();
+  const WingShape& shape = *p_.wing;
+  const WingBox extent = shape.box();
+  const DrawScale scale = this->scale();
   const Mat3 body_to_global = s.body.transpose();
   const Vec3 pivots[2] = {p_.pivot_left, p_.pivot_right};
   const bool present[2] = {p_.left_wing, p_.right_wing};
   for (int w : {1, 0}) {  // right wing first, then left (FLUSI's order)
     if (!present[w]) continue;
-    // Where χ > 0 in the wing frame: within h of the outline's extent in x and y (a point R
-    // from the outline's centre with R < radius(θ) + h lies within h of the segment from the
-    // centre to the outline, inside the extent), and |x_w,z| < half + h (the thickness step
-    // is 0 beyond). The radius' 25 harmonics are only evaluated there; the global bounding box
-    // of that plate, through the wing's rotation, is all the region draws.
-    const Vec3 lo_w{wing_extent().x_min - h, wing_extent().y_min - h, -half - h};
-    const Vec3 hi_w{wing_extent().x_max + h, wing_extent().y_max + h, half + h};
+    // Where χ > 0 in the wing frame: within h of the outline's box in x and y, and |x_w,z| <
+    // half + h (the thickness step is 0 beyond; WingShape's contract). The shape is only
+    // evaluated there; the global bounding box of that plate, through the wing's rotation, is
+    // all the region draws.
+    const Vec3 lo_w{extent.x_min - h, extent.y_min - h, -half - h};
+    const Vec3 hi_w{extent.x_max + h, extent.y_max + h, half + h};
     const Mat3 wing_to_global = body_to_global * s.wing[w].transpose();
     const Vec3 hinge = this->hinge(w == 0 ? Side::left : Side::right);
     std::array<double, 3> lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
@@ -131,15 +123,8 @@ void Insect::draw_wings(penal::MaskRegion& region, double t) const {
       const Vec3 xw = s.wing[w] * (xb - pivots[w]);
       if (xw[0] < lo_w[0] || xw[0] > hi_w[0] || xw[1] < lo_w[1] || xw[1] > hi_w[1] || std::abs(xw[2]) > hi_w[2])
         return out;
-      const double theta = (std::atan2(xw[1] - outline.yc, xw[0] - outline.xc) + std::numbers::pi) /
-                           (2.0 * std::numbers::pi);
-      const double R = std::hypot(xw[0] - outline.xc, xw[1] - outline.yc);
-      // Outside the outline's smoothing layer the in-plane step is 0 or 1 whatever R0(θ) is
-      // within its bin's bounds: only the layer's points evaluate the harmonics.
-      const WingRadiusBounds::Bin& bounds = radius_bounds.at(theta);
-      if (R >= bounds.hi + h) return out;
-      const double in_plane = R <= bounds.lo - h ? 1.0 : penal::smooth_step(R, outline.radius(theta), h);
-      out.chi = in_plane * penal::smooth_step(std::abs(xw[2]), half, h);
+      out.chi = shape.chi(xw, scale);
+      if (out.chi == 0.0) return out;  // the region keeps what it has there
       // v_b = M_wing^T (ω_w × x_w), plus the body's motion M_body v_c + Ω_b × x_b (FLUSI's order)
       Vec3 vb = s.wing[w].transpose() * s.omega_wing[w].cross(xw);
       if (pose_.moving) vb += s.body * pose_.velocity + pose_.omega.cross(xb);

@@ -11,13 +11,10 @@
 
 #include "insect/bumblebee.hpp"
 #include "insect/kinematics.hpp"
+#include "insect/shapes.hpp"
 #include "penalization/mask_store.hpp"
 
 namespace wingbeat::insect {
-
-/// The body's shape (FLUSI's BodyType): the bumblebee (BB1), FLUSI's coin (a flat disc of
-/// diameter 1 and thickness WingThickness about z_b, MODEL.md §1.4), or none (wings only).
-enum class BodyShape { bumblebee, coin, none };
 
 struct InsectParameters {
   Vec3 centre{0, 0, 0};                  ///< body centre x_c (global)
@@ -26,21 +23,15 @@ struct InsectParameters {
   Vec3 pivot_left{0, 0, 0}, pivot_right{0, 0, 0};  ///< hinges in the body frame
   double wing_thickness = 0.0;           ///< absolute (FLUSI default 4 dx)
   double smooth = 0.0;                   ///< smooth-step half-width h (FLUSI: max spacing)
-  BodyDetails details = BodyDetails::all;
-  BodyShape shape = BodyShape::bumblebee;
+  BodyShapePtr body = make_bumblebee_body(BodyDetails::all);  ///< FLUSI's BodyType (registry.hpp)
+  WingShapePtr wing = make_bumblebee_wing();                   ///< FLUSI's WingShape, both wings
+  /// FLUSI's BodyMotion; null: tethered at centre, attitude. A moving one sets the pose at each
+  /// right-hand side (InsectTerm); a free one is the InsectTerm's rigid body.
+  BodyMotionPtr motion;
   bool left_wing = true, right_wing = true;
   bool periodic = false;                 ///< periodize x − x_c into [−L/2, L/2)
   int first_colour = 1;                  ///< the body's colour; left wing +1, right wing +2
-  FourierKinematics left, right;
-};
-
-/// Where the body is and how it moves (its centre x_c is also the moments' centre).
-struct BodyPose {
-  Vec3 centre{0, 0, 0};
-  Mat3 body = Mat3::Identity();  ///< global -> body
-  Vec3 velocity{0, 0, 0};        ///< of the centre, global frame
-  Vec3 omega{0, 0, 0};           ///< body angular velocity, body frame
-  bool moving = false;           ///< false: u_s = 0 on the body (tethered)
+  WingMotionPtr left = wing_at_rest(), right = wing_at_rest();
 };
 
 /// Frames and angular velocities of the insect at one time.
@@ -76,6 +67,7 @@ class Insect {
   int wing_colour(Side side) const { return p_.first_colour + (side == Side::left ? 1 : 2); }
   /// FLUSI's pre-test margin: 3.5 h.
   double safety() const { return 3.5 * p_.smooth; }
+  DrawScale scale() const { return {p_.smooth, safety(), p_.wing_thickness}; }
   /// Radius about the centre of a ball holding everything the insect draws (body, wings at
   /// any angle, smoothing margins): the size of its mask region.
   double reach() const;

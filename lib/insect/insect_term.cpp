@@ -18,9 +18,13 @@ InsectTerm::InsectTerm(Insect& insect, penal::MaskRegion& region, penal::Penaliz
     throw std::invalid_argument("insect term: colours " + std::to_string(insect_.body_colour()) + " .. " +
                                 std::to_string(insect_.body_colour() + penal::kColoursPerInsect - 1) +
                                 " but the penalization keeps loads for " + std::to_string(penalization_.colours()));
+  const BodyMotion* motion = insect_.parameters().motion.get();
+  prescribed_ = motion != nullptr && motion->moves() && !motion->free();
   if (free) {
     body_.emplace(free->body, free->initial);
     fluid_loads_ = free->fluid_loads;
+  } else if (prescribed_) {
+    // A prescribed moving body is drawn whole at each right-hand side (FLUSI's body_moves).
   } else {
     // The tethered body does not move: draw it once and keep it.
     region_.clear();
@@ -35,7 +39,8 @@ InsectTerm::InsectTerm(Insect& insect, penal::MaskRegion& region, penal::Penaliz
 std::string InsectTerm::name() const {
   char b[200];
   const auto& p = insect_.parameters();
-  const char* shape = p.shape == BodyShape::coin ? "coin" : p.shape == BodyShape::none ? "wings only" : "bumblebee";
+  const std::string body_name = p.body->name() == "nobody" ? "wings only" : p.body->name();
+  const char* shape = body_name.c_str();
   const int k = number();
   if (body_)
     std::snprintf(b, sizeof b, "insect %d: %s, free flight (mass %.6g, inertia roll/pitch/yaw %.6g %.6g %.6g, "
@@ -43,8 +48,9 @@ std::string InsectTerm::name() const {
                   body_->parameters().inertia[0], body_->parameters().inertia[1], body_->parameters().inertia[2],
                   body_->parameters().gravity, fluid_loads_ ? "" : ", fluid loads OFF", region_.size());
   else
-    std::snprintf(b, sizeof b, "insect %d: %s, tethered, %zu mask points on this rank, wing thickness %.4g", k, shape,
-                  region_.size(), p.wing_thickness);
+    std::snprintf(b, sizeof b, "insect %d: %s, %s, %zu mask points on this rank, wing thickness %.4g", k, shape,
+                  prescribed_ ? ("BodyMotion=" + p.motion->name()).c_str() : "tethered", region_.size(),
+                  p.wing_thickness);
   return b;
 }
 
@@ -76,6 +82,10 @@ void InsectTerm::before_rhs(double t) {
   if (t == drawn_at_) return;
   if (body_) {
     draw_free(t);
+  } else if (prescribed_) {
+    insect_.set_pose(insect_.parameters().motion->pose(t));
+    region_.move_to(insect_.index_box(spacing_)[0]);
+    insect_.draw(region_, t);
   } else if (redraw_ == BodyRedraw::keep) {
     region_.clear();  // what set_point leaves at a point the body does not reach
     for (const BodyPoint& b : body_points_) region_.set_point(b.k, b.chi, b.colour);
@@ -159,7 +169,7 @@ void InsectTerm::add_spectral(const fft::VectorField&, fft::VectorField&, double
     const Vec3 omega_g = s.body.transpose() * s.wing[w].transpose() * s.omega_wing[w];
     Vec3 m;
     for (int c = 0; c < 3; ++c) m[c] = loads.moment[c] + loads.moment_unst[c];
-    const Vec3 a = wing_angular_acceleration(sides[w], w == 0 ? p.left : p.right, t, p.eta, s.body);
+    const Vec3 a = acceleration(sides[w], t, s.body);
     const Vec3& om = s.omega_wing[w];
     const double inertial = om.dot(J * a + om.cross(J * om));
     penalization_.set_power(colour, -m.dot(omega_g), inertial);
@@ -199,6 +209,13 @@ std::vector<double> InsectTerm::body_row(double u_inf, double frequency) const {
   return row;
 }
 
+Vec3 InsectTerm::acceleration(Side side, double t, const Mat3& body) const {
+  const auto& p = insect_.parameters();
+  const WingMotion& k = side == Side::left ? *p.left : *p.right;
+  if (!prescribed_) return wing_angular_acceleration(side, k, t, p.eta, body);
+  return wing_angular_acceleration(side, k, t, p.eta, body, p.motion->pose(t + kAccelerationStep).body);
+}
+
 std::vector<std::string> InsectTerm::kinematics_columns() {
   return {"time", "xc_body_g", "yc_body", "zc_body", "psi", "beta", "gamma", "eta_stroke", "alpha_l", "phi_l",
           "theta_l", "alpha_r", "phi_r", "theta_r", "rot_l_x", "rot_l_y", "rot_l_z", "rot_r_x", "rot_r_y", "rot_r_z",
@@ -207,15 +224,20 @@ std::vector<std::string> InsectTerm::kinematics_columns() {
 
 std::vector<double> InsectTerm::kinematics_row(double t) const {
   const auto& p = insect_.parameters();
-  const InsectState s = insect_.state(t);
-  const Vec3& c = insect_.pose().centre;
-  // Tethered: the parameter file's angles as given; free: those of the body's quaternion.
-  const rigidbody::YawPitchRoll a = body_ ? rigidbody::yaw_pitch_roll(rigidbody::attitude(body_->state())) : p.attitude;
+  Insect at_t = insect_;  // a prescribed body is where its motion puts it at t
+  if (prescribed_) at_t.set_pose(p.motion->pose(t));
+  const InsectState s = at_t.state(t);
+  const Vec3& c = at_t.pose().centre;
+  // Tethered: the parameter file's angles as given; free: those of the body's quaternion;
+  // prescribed: the motion's at t.
+  const rigidbody::YawPitchRoll a = body_        ? rigidbody::yaw_pitch_roll(rigidbody::attitude(body_->state()))
+                                    : prescribed_ ? p.motion->pose(t).attitude
+                                                  : p.attitude;
   std::vector<double> row{t, c[0], c[1], c[2], a.roll, a.pitch, a.yaw, p.eta};
   for (int w = 0; w < 2; ++w) row.insert(row.end(), {s.angles[w].alpha, s.angles[w].phi, s.angles[w].theta});
   for (int w = 0; w < 2; ++w) row.insert(row.end(), {s.omega_wing[w][0], s.omega_wing[w][1], s.omega_wing[w][2]});
   for (int w = 0; w < 2; ++w) {
-    const Vec3 a = wing_angular_acceleration(w == 0 ? Side::left : Side::right, w == 0 ? p.left : p.right, t, p.eta, s.body);
+    const Vec3 a = acceleration(w == 0 ? Side::left : Side::right, t, s.body);
     row.insert(row.end(), {a[0], a[1], a[2]});
   }
   return row;

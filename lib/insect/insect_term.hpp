@@ -80,6 +80,8 @@ class InsectTerm : public solver::Term {
 
  private:
   void draw_free(double t);  // pose from STATE, region moved to the centre, body and wings drawn
+  // The wing's angular acceleration at t (FLUSI's, the body's motion included).
+  Vec3 acceleration(Side side, double t, const Mat3& body) const;
 
   Insect& insect_;
   penal::MaskRegion& region_;
@@ -88,6 +90,7 @@ class InsectTerm : public solver::Term {
   BodyRedraw redraw_;
   std::optional<rigidbody::RigidBody> body_;
   bool fluid_loads_ = true;
+  bool prescribed_ = false;  // a prescribed moving body (BodyMotion=yawpitchroll)
   std::array<double, 3> spacing_;
   /// A point of the tethered body's mask, kept to be written back before the wings each step.
   struct BodyPoint {

@@ -30,6 +30,14 @@ WingAngles FourierKinematics::at(double t) const {
           s * phi.derivative(t), s * alpha.derivative(t), s * theta.derivative(t)};
 }
 
+WingMotionPtr fourier_motion(const FourierKinematics& k) { return std::make_shared<FourierMotion>(k, "from_file"); }
+
+WingMotionPtr wing_at_rest() {
+  FourierKinematics rest;
+  rest.alpha.a0 = 2.0 * 45.0;  // the series' constant is a0/2, in degrees
+  return std::make_shared<FourierMotion>(rest, "none");
+}
+
 Mat3 stroke_rotation(Side side, double eta) {
   const Mat3 r = rigidbody::rotation_y(eta);
   return side == Side::left ? r : Mat3(rigidbody::rotation_x(std::numbers::pi) * r);
@@ -48,14 +56,19 @@ Vec3 wing_angular_velocity(Side side, const WingAngles& w) {
   return {phi_dot * ca * ct - w.dtheta * sa, alpha_dot - phi_dot * st, w.dtheta * ca + phi_dot * sa * ct};
 }
 
-Vec3 wing_angular_acceleration(Side side, const FourierKinematics& k, double t, double eta, const Mat3& body) {
-  const double h = 1e-8;
-  auto omega_global = [&](double time) {
+Vec3 wing_angular_acceleration(Side side, const WingMotion& k, double t, double eta, const Mat3& body) {
+  return wing_angular_acceleration(side, k, t, eta, body, body);
+}
+
+Vec3 wing_angular_acceleration(Side side, const WingMotion& k, double t, double eta, const Mat3& body,
+                               const Mat3& body_later) {
+  const double h = kAccelerationStep;
+  auto omega_global = [&](double time, const Mat3& m_body) {
     const WingAngles a = k.at(time);
-    return Vec3(body.transpose() * wing_rotation(side, a, eta).transpose() * wing_angular_velocity(side, a));
+    return Vec3(m_body.transpose() * wing_rotation(side, a, eta).transpose() * wing_angular_velocity(side, a));
   };
   const Mat3 wing = wing_rotation(side, k.at(t), eta);
-  return wing * body * ((omega_global(t + h) - omega_global(t)) / h);
+  return wing * body * ((omega_global(t + h, body_later) - omega_global(t, body)) / h);
 }
 
 }  // namespace wingbeat::insect

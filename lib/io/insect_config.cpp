@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "insect/registry.hpp"
 #include "io/kinematics_file.hpp"
 
 namespace wingbeat::io {
@@ -37,21 +38,22 @@ std::optional<insect::FreeFlightParameters> free_flight(const Parameters& p, con
   return f;
 }
 
-/// The kinematics of one wing: FlappingMotion_left/right = from_file::FILE, from_file (the key
-/// infile) or none (FLUSI's default). FLUSI reads the file relative to the working folder; so do we, then beside
-/// the parameter file.
-insect::FourierKinematics wing_kinematics(const Parameters& p, const std::string& sec, const std::string& key) {
+/// The motion of one wing: FlappingMotion_left/right = one of insect::wing_motions(), a file's
+/// as name::FILE (from_file::FILE) or with the key infile (plain from_file). FLUSI reads the
+/// file relative to the working folder; so do we, then beside the parameter file.
+insect::WingMotionPtr wing_motion(const Parameters& p, const std::string& sec, const std::string& key) {
   const std::string motion = p.text(sec, key);
-  std::string file;
-  if (motion == "none") {  // FLUSI (wings_motion.f90): the wing at rest, phi = theta = 0, alpha = 45°
-    insect::FourierKinematics rest;
-    rest.alpha.a0 = 2.0 * 45.0;  // the series' constant is a0/2, in degrees
-    return rest;
+  const std::size_t colons = motion.find("::");
+  const std::string name = motion.substr(0, colons);
+  const insect::WingMotionEntry* entry = insect::find_wing_motion(name);
+  if (entry == nullptr || (!entry->reads_file && colons != std::string::npos)) {
+    std::string allowed;
+    for (const auto& e : insect::wing_motions()) allowed += (allowed.empty() ? "" : ", ") + e.name + (e.reads_file ? "::FILE, " + e.name : "");
+    throw InputError(p.where(sec, key) + "'" + motion + "' is not supported yet by Wingbeat (allowed: " + allowed + ")");
   }
-  if (motion.rfind("from_file::", 0) == 0) file = motion.substr(11);
-  else if (motion == "from_file") file = p.text(sec, "infile");
-  else throw InputError(p.where(sec, key) + "not supported yet by Wingbeat (allowed: from_file::FILE, from_file, none)");
-  if (file.empty()) throw InputError(p.where(sec, "infile") + "FlappingMotion=from_file needs a kinematics file");
+  if (!entry->reads_file) return entry->make({});
+  std::string file = colons != std::string::npos ? motion.substr(colons + 2) : p.text(sec, "infile");
+  if (file.empty()) throw InputError(p.where(sec, "infile") + "FlappingMotion=" + name + " needs a kinematics file");
   namespace fs = std::filesystem;
   if (!fs::exists(file)) {
     const fs::path beside = fs::path(p.file()).parent_path() / file;
@@ -61,10 +63,22 @@ insect::FourierKinematics wing_kinematics(const Parameters& p, const std::string
     file = beside.string();
   }
   try {
-    return read_kinematics_file(file);
+    return entry->make(read_kinematics_file(file));
   } catch (const InputError& e) {
     throw InputError(p.where(sec, key) + e.what());
   }
+}
+
+/// A registry entry by the value of section/key, or an InputError naming the allowed values.
+template <class Entry>
+const Entry& registered(const Parameters& p, const std::string& sec, const std::string& key,
+                        const std::vector<Entry>& list) {
+  const std::string name = p.text(sec, key);
+  for (const Entry& e : list)
+    if (e.name == name) return e;
+  std::string allowed;
+  for (const Entry& e : list) allowed += (allowed.empty() ? "" : ", ") + e.name;
+  throw InputError(p.where(sec, key) + "'" + name + "' is not supported yet by Wingbeat (allowed: " + allowed + ")");
 }
 
 }  // namespace
@@ -88,16 +102,24 @@ InsectConfig read_insect(const Parameters& p, int k, const grid::Box& box) {
   const auto pl = p.vector3(sec, "x_pivot_l"), pr = p.vector3(sec, "x_pivot_r");
   ip.pivot_left = {pl[0], pl[1], pl[2]}, ip.pivot_right = {pr[0], pr[1], pr[2]};
   const std::string details = p.text(sec, "HasDetails");
-  ip.details = details == "all" ? insect::BodyDetails::all
-             : details == "legs" ? insect::BodyDetails::legs
-             : details == "antennae_proboscis" ? insect::BodyDetails::antennae_proboscis
-                                               : insect::BodyDetails::none;
-  const std::string body_type = p.text(sec, "BodyType");
-  ip.shape = body_type == "coin" ? insect::BodyShape::coin
-           : body_type == "nobody" ? insect::BodyShape::none
-                                   : insect::BodyShape::bumblebee;
+  insect::ShapeOptions shape;
+  shape.details = details == "all" ? insect::BodyDetails::all
+                : details == "legs" ? insect::BodyDetails::legs
+                : details == "antennae_proboscis" ? insect::BodyDetails::antennae_proboscis
+                                                  : insect::BodyDetails::none;
+  ip.body = registered(p, sec, "BodyType", insect::body_shapes()).make(shape);
   ip.left_wing = p.boolean(sec, "LeftWing");
   ip.right_wing = p.boolean(sec, "RightWing");
+  // The wing outline matters only where a wing is drawn (FLUSI's coin names one it never draws).
+  if (ip.left_wing || ip.right_wing) {
+    const insect::WingShapeEntry& wing = registered(p, sec, "WingShape", insect::wing_shapes());
+    shape.b_top = p.real(sec, "b_top"), shape.b_bot = p.real(sec, "b_bot"), shape.L_span = p.real(sec, "L_span");
+    try {
+      ip.wing = wing.make(shape);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(p.where(sec, "WingShape") + e.what());
+    }
+  }
   ip.periodic = p.boolean("Penalization", "periodic");
   const Length thickness = p.length(sec, "WingThickness");
   ic.wing_thickness_value = thickness.value, ic.wing_thickness_in_dx = thickness.in_dx;
@@ -105,8 +127,11 @@ InsectConfig read_insect(const Parameters& p, int k, const grid::Box& box) {
   ic.wing_inertia = {p.real(sec, "Jxx"), p.real(sec, "Jyy"), p.real(sec, "Jzz"), p.real(sec, "Jxy")};
   // A wing that is not drawn needs no kinematics (FLUSI's coin names a file it never reads).
   // FLUSI evaluates both wings' motions whether or not it draws them (kinematics.t holds them).
-  ip.left = wing_kinematics(p, sec, "FlappingMotion_left");
-  ip.right = wing_kinematics(p, sec, "FlappingMotion_right");
+  ip.left = wing_motion(p, sec, "FlappingMotion_left");
+  ip.right = wing_motion(p, sec, "FlappingMotion_right");
+  const auto v0 = p.vector3(sec, "v0");
+  const insect::BodyStart start{ip.centre, {v0[0], v0[1], v0[2]}, ip.attitude};
+  ip.motion = registered(p, sec, "BodyMotion", insect::body_motions()).make(start);
   ic.free_flight = free_flight(p, sec, box, ip);
   ic.frequency_hz = p.real(sec, "frequency_hz");
   return ic;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "insect/registry.hpp"
 #include "solver/fluid_scheme.hpp"
 
 namespace wingbeat::io {
@@ -42,6 +43,14 @@ KeySpec real(std::string s, std::string k, std::string def, std::string unit, do
 
 KeySpec boolean(std::string s, std::string k, std::string def, std::string doc) {
   return base(std::move(s), std::move(k), Kind::boolean, std::move(def), std::move(doc));
+}
+
+/// "name (doc); name (doc); ..." of a registry list.
+template <class Entry>
+std::string insect_docs(const std::vector<Entry>& list) {
+  std::string out;
+  for (const Entry& e : list) out += (out.empty() ? "" : "; ") + e.name + " (" + e.doc + ")";
+  return out;
 }
 
 KeySpec choice(std::string s, std::string k, std::string def, std::vector<std::string> choices,
@@ -181,22 +190,28 @@ std::vector<KeySpec> build() {
       boolean("Saving", "iSaveTurbulence", "no", "turbulence.t every tintegral and spectrum_NNNNNN.t at each snapshot (on by itself with forcing; Wingbeat)"),
       boolean("Penalization", "iMoving", "0", "moving solids (1 for the insect)"),
       boolean("Penalization", "periodic", "no", "periodize the insect's coordinates (it may cross the box's faces)"),
-      choice("Insects", "BodyType", "bumblebee", {"bumblebee", "coin", "nobody"},
-             "body shape: bumblebee (BB1, Dudley & Ellington 1990), coin (FLUSI's flat disc, diameter 1, thickness WingThickness), or none (wings only)",
-             {"drosophila", "drosophila_maeda", "drosophila_slim", "ellipsoid", "jerry", "sphere", "particle",
-              "platicle", "suzuki", "hawkmoth", "superSTL", "mosquito_iams", "pyramid", "cone", "birch_seed"}),
+      choice("Insects", "BodyType", "bumblebee", insect::names_of(insect::body_shapes()),
+             "body shape: " + insect_docs(insect::body_shapes()),
+             {"drosophila", "drosophila_slim", "ellipsoid", "jerry", "sphere", "particle", "platicle", "suzuki",
+              "hawkmoth", "superSTL", "mosquito_iams", "pyramid", "cone", "birch_seed", "suzuki_thin_rod",
+              "paratuposa_simple"}),
       choice("Insects", "HasDetails", "all", {"all", "legs", "antennae_proboscis", "no"}, "legs, antennae and proboscis"),
-      choice("Insects", "WingShape", "bumblebee", {"bumblebee"}, "wing outline (Fourier, FLUSI's 'bumblebee')",
-             {"rectangular", "TwoEllipses", "drosophila", "drosophila_mutated", "drosophila_sandberg", "drosophila_maeda",
-              "flapper_sane", "b_ignitus", "suzuki", "mosquito_iams"}),
+      choice("Insects", "WingShape", "bumblebee", insect::names_of(insect::wing_shapes()),
+             "wing outline, both wings: " + insect_docs(insect::wing_shapes()),
+             {"rectangular", "drosophila_mutated", "drosophila_sandberg", "drosophila_sun", "flapper_sane", "b_ignitus",
+              "suzuki", "mosquito_iams", "pointcloud", "pieris-brassicae1", "from_file::*"}),
+      real("Insects", "b_top", "0", "R", -inf, false, inf, "WingShape=TwoEllipses: chord of the leading half ellipse (FLUSI)"),
+      real("Insects", "b_bot", "0", "R", -inf, false, inf, "WingShape=TwoEllipses: chord of the trailing half ellipse (FLUSI)"),
+      real("Insects", "L_span", "0", "R", -inf, false, inf, "WingShape=TwoEllipses: span (FLUSI)"),
       boolean("Insects", "LeftWing", "yes", "draw the left wing"),
       boolean("Insects", "RightWing", "yes", "draw the right wing"),
       with_unit(base("Insects", "WingThickness", Kind::length, "4*dx", "wing thickness (FLUSI: N*dx means N times dy)"), "R", 0.0),
       with_unit(base("Insects", "x_pivot_l", Kind::vector3, "0.3 0.23 0.23", "left wing hinge, body frame"), "R"),
       with_unit(base("Insects", "x_pivot_r", Kind::vector3, "0.3 -0.23 0.23", "right wing hinge, body frame"), "R"),
-      choice("Insects", "BodyMotion", "tethered", {"tethered", "free_flight"},
-             "body motion: fixed, or free in 6 DoF under the fluid's loads and gravity (needs iTimeMethodFluid=AB2_rigid_solid)",
-             {"yawpitchroll", "takeoff", "wheeling", "flapper", "hovering", "pitching", "command-line"}),
+      choice("Insects", "BodyMotion", "tethered", insect::names_of(insect::body_motions()),
+             "body motion: " + insect_docs(insect::body_motions()),
+             {"takeoff", "wheeling", "flapper", "hovering", "pitching", "command-line", "buffeting", "casting", "roll",
+              "roll_param", "pitch", "pitch_param", "yaw", "from_file::*"}),
       choice("Insects", "body_redraw", "keep", {"keep", "flusi"},
              "Wingbeat: keep the tethered body whole (keep), or lose body points a wing once covered as FLUSI does (flusi; for comparisons with FLUSI only)"),
       with_unit(base("Insects", "x0", Kind::vector3, "", "body centre (default: the box centre)"), "R"),

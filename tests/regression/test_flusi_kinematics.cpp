@@ -97,7 +97,7 @@ TEST(FlusiRegression, WingKinematicsMatchFlusisKinematicsT) {
         for (int i = 0; i < 3; ++i) mine[c++] = w[i];
       }
       for (auto side : {insect::Side::left, insect::Side::right}) {
-        const auto a = insect::wing_angular_acceleration(side, k, t, eta, body);
+        const auto a = insect::wing_angular_acceleration(side, insect::FourierMotion(k, "from_file"), t, eta, body);
         for (int i = 0; i < 3; ++i) mine[c++] = a[i];
       }
       for (int col = 8; col < 26; ++col) {

@@ -93,9 +93,9 @@ TEST(FlusiRegression, BumblebeeMaskAndSolidVelocityMatchFlusisKeyValues) {
   const std::string thickness = text(ini, "Insects", "WingThickness");  // "4.0*dx": FLUSI multiplies by dy
   p.wing_thickness = std::stod(thickness.substr(0, thickness.find('*'))) * g.spacing(grid::Y);
   p.smooth = g.spacing(grid::X);  // 1.0 * max(dx, dy, dz) on this cubic grid
-  p.details = insect::BodyDetails::all;
+  p.body = insect::make_bumblebee_body(insect::BodyDetails::all);
   p.periodic = text(ini, "Penalization", "periodic") == "yes";
-  p.left = p.right = io::read_kinematics_file((dir / "kinematics.ini").string());
+  p.left = p.right = insect::fourier_motion(io::read_kinematics_file((dir / "kinematics.ini").string()));
   const insect::Insect bee(p, L);
 
   penal::MaskStore store(g);

@@ -40,7 +40,7 @@ InsectParameters coarse_case_bee(double dx) {
   p.eta = -37.5 * deg;
   p.pivot_left = {0.3, 0.23, 0.23}, p.pivot_right = {0.3, -0.23, 0.23};
   p.wing_thickness = 4.0 * dx, p.smooth = dx;
-  p.left = p.right = bumblebee_kinematics();
+  p.left = p.right = fourier_motion(bumblebee_kinematics());
   return p;
 }
 }  // namespace
@@ -111,7 +111,7 @@ TEST(BumblebeeShape, WingOutlineAndBodyHaveTheDocumentedSize) {
 TEST(BumblebeeShape, TheWingRadiusBoundsHoldAtEveryAngleAndAreTight) {
   // 200,001 angles, bin edges included: every radius within its bin's bounds, which are at
   // most 2 % of the radius apart in the outline's steepest bin.
-  const WingOutline& w = bumblebee_wing();
+  const FourierWing& w = bumblebee_wing();
   const WingRadiusBounds& b = wing_radius_bounds();
   double widest = 0.0;
   for (int i = 0; i <= 200000; ++i) {
@@ -176,7 +176,7 @@ TEST(MovingBody, SolidVelocityIsTranslationPlusRotationAndTheRegionFollows) {
   using namespace wingbeat;
   const grid::Grid g(grid::Box{{32, 32, 32}, {2.0, 2.0, 2.0}}, MPI_COMM_SELF);
   InsectParameters p;
-  p.shape = BodyShape::coin, p.left_wing = p.right_wing = false;
+  p.body = make_coin_body(), p.left_wing = p.right_wing = false;
   p.wing_thickness = 0.25, p.smooth = g.spacing(grid::X), p.centre = {0.7, 1.0, 1.1};
   Insect coin(p, {2.0, 2.0, 2.0});
   const std::array<double, 3> spacing{g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)};
@@ -265,13 +265,13 @@ TEST(WingDrawing, SkipsOnlyPointsWhereChiIsZero) {
   const grid::Grid g(grid::Box{{192, 128, 128}, {6.0, 4.0, 4.0}}, MPI_COMM_SELF);
   const std::array<double, 3> spacing{g.spacing(grid::X), g.spacing(grid::Y), g.spacing(grid::Z)};
   InsectParameters p = coarse_case_bee(spacing[0]);
-  p.shape = BodyShape::none, p.right_wing = false;
+  p.body = make_no_body(), p.right_wing = false;
   Insect bee(p, {6.0, 4.0, 4.0});
   const auto box = bee.index_box(spacing);
   const penal::RegionBall ball = bee.region_ball(spacing);
   penal::MaskStore store(g);
   auto& region = store.add_region("wing", box[0], box[1], &ball);
-  const WingOutline& outline = bumblebee_wing();
+  const FourierWing& outline = bumblebee_wing();
   const double h = p.smooth, half = 0.5 * p.wing_thickness;
   for (double t : {0.0, 0.21, 0.43, 0.65, 0.87}) {
     bee.draw(region, t);
@@ -281,9 +281,9 @@ TEST(WingDrawing, SkipsOnlyPointsWhereChiIsZero) {
     region.for_each_point([&](std::size_t k, std::size_t, int i, int j, int kz) {
       const Vec3 x{i * spacing[0], j * spacing[1], kz * spacing[2]};
       const Vec3 xw = s.wing[0] * (s.body * (x - p.centre) - p.pivot_left);
-      const double theta = (std::atan2(xw[1] - outline.yc, xw[0] - outline.xc) + std::numbers::pi) /
+      const double theta = (std::atan2(xw[1] - outline.outline().yc, xw[0] - outline.outline().xc) + std::numbers::pi) /
                            (2.0 * std::numbers::pi);
-      const double R = std::hypot(xw[0] - outline.xc, xw[1] - outline.yc);
+      const double R = std::hypot(xw[0] - outline.outline().xc, xw[1] - outline.outline().yc);
       const double chi = penal::smooth_step(R, outline.radius(theta), h) * penal::smooth_step(std::abs(xw[2]), half, h);
       const Vec3 us = s.body.transpose() * (s.wing[0].transpose() * s.omega_wing[0].cross(xw));
       // The same arithmetic, compiled elsewhere, may round differently: equal to 1e-12, and no

@@ -26,6 +26,7 @@
 #include "../common/summary.hpp"
 #include "fft/runtime.hpp"
 #include "fft/transform.hpp"
+#include "insect/body_shapes.hpp"
 #include "insect/insect.hpp"
 #include "insect/insect_term.hpp"
 #include "io/kinematics_file.hpp"
@@ -69,10 +70,10 @@ GridRun run_grid(int n, const insect::FourierKinematics& kinematics, const Optio
 
   insect::InsectParameters ip;
   ip.centre = {0.5 * kBox, 0.5 * kBox, 0.5 * kBox};
-  ip.shape = insect::BodyShape::none, ip.right_wing = false, ip.periodic = true;
+  ip.body = insect::make_no_body(), ip.right_wing = false, ip.periodic = true;
   ip.wing_thickness = 4.0 * r.dx;
   ip.smooth = r.dx;  // FLUSI: one grid spacing
-  ip.left = ip.right = kinematics;
+  ip.left = ip.right = insect::fourier_motion(kinematics);
   insect::Insect bee(ip, {kBox, kBox, kBox});
 
   penal::MaskStore store(g);
