@@ -15,7 +15,9 @@ using penal::smooth_step;
 // their rounding, as FLUSI's double variables hold them.
 constexpr double f(float v) { return static_cast<double>(v); }
 
-double trunk(const Vec3& p, double h, double safety) {
+}  // namespace
+
+double drosophila_maeda_trunk(const Vec3& p, double h, double safety) {
   const double x = p[0], y = p[1], z = p[2];
   const double rbc = 0.9464435146443515, th1 = 112.0 * std::numbers::pi / 180.0, th2 = 53.0 * std::numbers::pi / 180.0;
   const double x0 = -0.24476987447698745, z0 = -0.9301255230125524;
@@ -36,7 +38,7 @@ double trunk(const Vec3& p, double h, double safety) {
   return (R < R0 + safety && R0 > 0.0) ? smooth_step(R, R0, h) : 0.0;
 }
 
-double head(const Vec3& p, double h, double safety) {
+double drosophila_maeda_head(const Vec3& p, double h, double safety) {
   const double xh = 0.17, zh = -0.1, dxh = 0.5 * 0.185, dzh = 0.5 * 0.27;
   if (std::abs(p[1]) > dzh + safety || std::abs(p[2] - zh) > dzh + safety || std::abs(p[0] - xh) >= dxh + safety)
     return 0.0;
@@ -46,19 +48,21 @@ double head(const Vec3& p, double h, double safety) {
   return R < R0 + safety ? smooth_step(R, R0, h) : 0.0;
 }
 
+namespace {
+
 class MaedaBody : public BodyShape {
  public:
   std::string name() const override { return "drosophila_maeda"; }
   double chi(const Vec3& x, const DrawScale& s) const override { return drosophila_maeda_body(x, s.h, s.safety); }
-  // χ > 0 within 0.62 R of x_c at h -> 0 (tail at s = 0: 0.595; test_insect samples it), plus
-  // the smoothing margins the insect adds.
-  double extent(const DrawScale&) const override { return 0.62; }
+  // R0 + the arc's distance from x_c peaks at 0.862 R near the tail (s = 0.977; sampled at
+  // 1e-5 in s); χ > 0 within that + h (test_insect_shapes checks it), the margins the insect adds.
+  double extent(const DrawScale&) const override { return 0.87; }
 };
 
 }  // namespace
 
 double drosophila_maeda_body(const Vec3& x, double h, double safety) {
-  return std::max(trunk(x, h, safety), head(x, h, safety));
+  return std::max(drosophila_maeda_trunk(x, h, safety), drosophila_maeda_head(x, h, safety));
 }
 
 BodyShapePtr make_drosophila_maeda_body() { return std::make_shared<MaedaBody>(); }

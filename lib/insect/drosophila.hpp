@@ -11,8 +11,12 @@
 
 namespace wingbeat::insect {
 
-/// χ of the drosophila_maeda body at a point of the body frame.
+/// χ of the drosophila_maeda body at a point of the body frame: FLUSI's max of its two parts,
+/// the trunk (a tube about an arc in the x-z plane, its section in each meridian plane a disc
+/// of radius R0(s)) and the head (an ellipsoid of semi-axes 0.0925, 0.135, 0.135 at (0.17, 0, −0.1)).
 double drosophila_maeda_body(const Vec3& x_body, double h, double safety);
+double drosophila_maeda_trunk(const Vec3& x_body, double h, double safety);
+double drosophila_maeda_head(const Vec3& x_body, double h, double safety);
 
 BodyShapePtr make_drosophila_maeda_body();
 const FourierWing& drosophila_wing();
