@@ -71,7 +71,11 @@ case "$expect" in
     fi ;;
   sad:*)
     listed=$(tr ',' '\n' <<< "${expect#sad:}" | sort | tr '\n' ',' | sed 's/,$//')
-    if [ "$happy" -gt 0 ] && [ "$sad_checks" = "$listed" ]; then verdict=known-sad
+    # Some check must have been judged: a happy one, or a listed sad one with a name (not only
+    # "missing" outputs, which a run that wrote nothing also gives).
+    judged=$happy
+    grep -q '\.\(key\|t\)\b' <<< "$listed" && judged=$((judged + 1))
+    if [ "$judged" -gt 0 ] && [ "$sad_checks" = "$listed" ]; then verdict=known-sad
     else why="expected exactly these sad checks: $listed; sad now: ${sad_checks:-none} ($happy happy)"; fi ;;
   *) echo "bad EXPECT '$expect' (allowed: pass, refused:KEY, sad:CHECKS)"; exit 2 ;;
 esac
