@@ -139,7 +139,9 @@ foreach(ranks 1 2)
   wingbeat_add_shared_test(app_dry_run_flusi_np${ranks})
 endforeach()
 # FLUSI's scalar case with FLUSI's grad D: every key file as FLUSI's, and an exact continuation.
-foreach(ranks 1 2)
+# At 2 ranks only (45 s in the coverage build): the scalar's 1-rank paths are test_scalar_np1's,
+# and FLUSI's suite runs the same case at 2 ranks too.
+foreach(ranks 2)
   add_test(NAME app_scalar_flusi_np${ranks} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/scalar_flusi_test.sh
            $<TARGET_FILE:wingbeat> ${ranks} ${MPIEXEC_EXECUTABLE} ${WINGBEAT_PYTHON} ${WINGBEAT_SHARED_DIR})
   set_tests_properties(app_scalar_flusi_np${ranks} PROPERTIES LABELS "regression;app;mpi" PROCESSORS ${ranks}

@@ -52,7 +52,9 @@ insect::WingMotionPtr wing_motion(const Parameters& p, const std::string& sec, c
     throw InputError(p.where(sec, key) + "'" + motion + "' is not supported yet by Wingbeat (allowed: " + allowed + ")");
   }
   if (!entry->reads_file) return entry->make({});
-  std::string file = colons != std::string::npos ? motion.substr(colons + 2) : p.text(sec, "infile");
+  std::string file = colons != std::string::npos ? motion.substr(colons + 2)
+                     : p.given(sec, "infile")     ? p.text(sec, "infile")
+                                                  : std::string();
   if (file.empty()) throw InputError(p.where(sec, "infile") + "FlappingMotion=" + name + " needs a kinematics file");
   namespace fs = std::filesystem;
   if (!fs::exists(file)) {

@@ -21,7 +21,7 @@ std::optional<scalar::PassiveScalarParameters> read_scalar_config(const Paramete
   s.gradient = p.text("PassiveScalar", "diffusivity_gradient") == "flusi" ? scalar::DiffusivityGradient::flusi
                                                                          : scalar::DiffusivityGradient::exact;
   s.c_eta = c_eta;
-  s.size = p.real("Geometry", "Size");
+  s.size = p.given("Geometry", "Size") ? p.real("Geometry", "Size") : 0.0;  // FLUSI's default 0
   for (int j = 0; j < n; ++j) {
     const std::string section = Parameters::scalar_section(j);
     scalar::ScalarParameters q;
