@@ -96,6 +96,11 @@ inline void project_mode(double kx, double ky, double kz, double kk, fft::Comple
   sx -= kx * kdots, sy -= ky * kdots, sz -= kz * kdots;
 }
 
+/// The AB2 schemes' step around their fused update: E(dt) set, the update, then the new
+/// right-hand side kept as the history with this step's factor; a non-finite update is undone
+/// from the physical u of the step's start (the history untouched).
+bool advance_ab2(SchemeStep& step, const std::function<bool(SchemeStep&)>& update);
+
 /// Copies û's box rows into store (sized on first use).
 void save_box_rows(const SchemeStep& step, const fft::VectorField& from, BoxStorage& store);
 /// Puts store back into û's box rows.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "solver/fluid_scheme.hpp"
 
@@ -24,6 +25,17 @@ const FluidSchemeEntry& fluid_scheme(const std::string& key) {
   std::string names;
   for (const auto& e : fluid_schemes()) names += (names.empty() ? "" : ", ") + e.key;
   throw std::invalid_argument("unknown fluid time scheme '" + key + "' (allowed: " + names + ")");
+}
+
+bool advance_ab2(SchemeStep& step, const std::function<bool(SchemeStep&)>& update) {
+  step.factor_now.set_dt(step.dt);
+  if (!update(step)) {
+    step.rebuild_from_physical();
+    return false;
+  }
+  save_box_rows(step, step.rhs, step.history);
+  std::swap(step.factor_now, step.factor_prev);
+  return true;
 }
 
 void save_box_rows(const SchemeStep& step, const fft::VectorField& from, BoxStorage& store) {

@@ -3,7 +3,6 @@
 #include <mpi.h>
 
 #include <cmath>
-#include <utility>
 
 #include "solver/fluid_scheme.hpp"
 #include "time/ab2.hpp"
@@ -18,15 +17,7 @@ class Ab2IntegratingFactor final : public FluidScheme {
   bool uses_history() const override { return true; }
 
   bool advance(SchemeStep& s) override {
-    s.factor_now.set_dt(s.dt);
-    if (!update(s, time::ab2_weights(s.dt, s.last_dt))) {
-      s.rebuild_from_physical();  // the history is untouched
-      return false;
-    }
-    // The new right-hand side becomes the history; its factor is this step's factor.
-    save_box_rows(s, s.rhs, s.history);
-    std::swap(s.factor_now, s.factor_prev);
-    return true;
+    return advance_ab2(s, [](SchemeStep& step) { return update(step, time::ab2_weights(step.dt, step.last_dt)); });
   }
 
  private:

@@ -5,7 +5,6 @@
 #include <mpi.h>
 
 #include <cmath>
-#include <utility>
 
 #include "solver/fluid_scheme.hpp"
 
@@ -31,14 +30,7 @@ class Ab2Etd final : public FluidScheme {
   bool uses_history() const override { return true; }
 
   bool advance(SchemeStep& s) override {
-    s.factor_now.set_dt(s.dt);
-    if (!update(s)) {
-      s.rebuild_from_physical();
-      return false;
-    }
-    save_box_rows(s, s.rhs, s.history);
-    std::swap(s.factor_now, s.factor_prev);
-    return true;
+    return advance_ab2(s, [](SchemeStep& step) { return update(step); });
   }
 
  private:

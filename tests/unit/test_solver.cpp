@@ -126,25 +126,7 @@ TEST(NavierStokes, AStepAboveTheCflLimitIsNotTaken) {
   EXPECT_DOUBLE_EQ(ns.time(), 0.0);
 }
 
-TEST(NavierStokes, ANonFiniteUpdateIsUndone) {
-  // Velocities near the overflow limit make u × ω infinite: the step must report it and leave
-  // û as it was at the start of the step (rebuilt from the physical u, to round-off).
-  grid::Grid g({{8, 8, 8}, {tau, tau, tau}}, MPI_COMM_WORLD);
-  fft::Transform t(g);
-  solver::NavierStokes ns(g, t, {0.0, true});
-  auto u = fft::make_vector_field(g);
-  solver::taylor_green_3d(g, u);
-  for (auto& c : u)
-    for (std::size_t p = 0; p < 2 * c.capacity(); ++p) c.real()[p] *= 1e160;
-  ns.set_velocity(std::move(u));
-  auto before = fft::make_vector_field(g), after = fft::make_vector_field(g);
-  ns.velocity_now(before);
-  const auto info = ns.step(time::DtRule::fixed(1e-170), 1e300);
-  EXPECT_EQ(info.status, solver::StepStatus::non_finite);
-  EXPECT_EQ(ns.step_count(), 0);
-  ns.velocity_now(after);
-  EXPECT_LT(solver::max_relative_difference(g, after, before), 1e-14);
-}
+// A non-finite update undone: FluidSchemes/EveryScheme.UndoesANonFiniteStep, for every scheme.
 
 namespace {
 /// The x impulse ½∫(r × ω)_x dV of the vortex ring's velocity (ω = ∇ × u spectrally, r from the
