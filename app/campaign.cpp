@@ -13,6 +13,7 @@
 #include "campaign_process.hpp"
 #include "campaign_task.hpp"
 #include "commands.hpp"
+#include "io/atomic_file.hpp"
 #include "io/ini_file.hpp"
 
 namespace wingbeat::app {
@@ -148,9 +149,12 @@ int campaign_command(const std::vector<std::string>& args) {
       return 2;
     }
     print_plan(c, plan);
+    if (!dry_run) {
+      fs::create_directories(c.folder);
+      io::write_file_atomically((fs::path(c.folder) / campaign::kStatisticsFile).string(), campaign::statistics_file_text(c));
+    }
     if (c.launcher.type == "slurm") return submit_slurm(c, plan, dry_run);
     if (dry_run) return 0;
-    fs::create_directories(c.folder);
     return run_local(c, plan);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "wingbeat campaign: error in input:\n%s\n", e.what());

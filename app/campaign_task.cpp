@@ -236,7 +236,9 @@ int execute_task(const campaign::CampaignConfig& c, const campaign::CampaignPlan
   if (code == 0) {
     std::vector<std::string> argv = mpi_command(c, t.ranks);
     for (const std::string& a : {self_executable(), std::string("run"), t.parameter_file}) argv.push_back(a);
-    if (resume) argv.insert(argv.end(), {"--restart", "auto"});
+    // A task that starts again from nothing replaces what a failed attempt left in its folder.
+    argv.insert(argv.end(), {resume ? "--restart" : "--force", resume ? "auto" : ""});
+    if (argv.back().empty()) argv.pop_back();
     std::printf("task %s: %s on %d rank(s) in %s\n", t.id.c_str(), resume ? "resuming from its checkpoint" : "starting",
                 t.ranks, t.folder.c_str());
     std::fflush(stdout);
@@ -286,7 +288,7 @@ int execute_stats(const campaign::CampaignConfig& c) {
     return 0;
   }
   const int plotted = run_command({python, script.string(), stats.string()}, "", "");
-  if (plotted != 0) std::printf("figures: %s %s failed (exit %d; matplotlib missing?): the tables stand\n", script.c_str(),
+  if (plotted != 0) std::printf("figures: %s %s failed (exit %d; its message is above): the tables stand\n", script.c_str(),
                                 stats.c_str(), plotted);
   return 0;
 }

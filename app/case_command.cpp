@@ -1,6 +1,6 @@
 // `wingbeat case BASE.ini --resolution N [--out FILE]`: a case file at dx = R/N from a base case,
-// by the project's rules (lib/campaign/case_resolution.hpp). It writes a file and runs nothing:
-// `wingbeat check` then gives its memory estimate, and `wingbeat run` runs it.
+// by the project's rules (lib/campaign/case_resolution.hpp). It writes a file and runs nothing;
+// it prints the new case's memory per rank and time step (as `wingbeat check` does).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +16,9 @@
 #include "io/ini_edit.hpp"
 #include "io/ini_file.hpp"
 #include "io/parameters.hpp"
+#include "io/run_config.hpp"
+#include "io/run_estimate.hpp"
+#include "run.hpp"
 
 namespace wingbeat::app {
 
@@ -66,17 +69,29 @@ int case_command(const Args& args) {
     const std::string header = "; " + out + ": " + base_path + " at dx = R/" + std::to_string(static_cast<int>(n)) +
                                ", written by wingbeat case (the rules: lib/campaign/case_resolution.hpp)\n";
     std::vector<io::IniOverride> overrides = c.overrides;
+    if (o.has("--beats")) {
+      const double beats = o.real("--beats");
+      if (!(beats > 0) || beats > 1e4) throw std::invalid_argument("--beats: allowed a number of wing beats in (0, 1e4]");
+      overrides.push_back({"Time", "Tmax", o.values.at("--beats").front()});
+      std::printf("  Tmax = %s (--beats; T = 1)\n", o.values.at("--beats").front().c_str());
+    }
     for (auto& moved : relocated_files(base, out)) {
       std::printf("  %s %s: %s (relative to %s's folder)\n", moved.section.c_str(), moved.key.c_str(), moved.value.c_str(),
                   out.c_str());
       overrides.push_back(moved);
     }
     const std::string written = header + io::ini_with_overrides(text.str(), overrides, base_path);
-    io::Parameters::from_ini(io::IniFile::parse(written, out));  // the new file must be a valid case
+    // The new file must be a valid case (its relocated file names read from where it is written).
+    const io::Parameters made = io::Parameters::from_ini(io::IniFile::parse(written, out));
     std::ofstream(out) << written;
     for (const auto& note : c.notes) std::printf("  %s\n", note.c_str());
     std::printf("wrote %s\n", out.c_str());
-    std::printf("next: wingbeat check %s (memory per rank), then mpirun -np N wingbeat run %s\n", out.c_str(), out.c_str());
+    const io::RunConfig run = io::RunConfig::from(made);
+    const int ranks = o.has("--ranks") ? static_cast<int>(o.real("--ranks")) : 2;
+    if (ranks < 1) throw std::invalid_argument("--ranks: allowed a whole number >= 1");
+    std::printf("%s", estimate_text(run, {1, ranks}).c_str());
+    for (const auto& w : io::resolution_warnings(run)) std::printf("warning: %s\n", w.c_str());
+    std::printf("next: wingbeat check %s, then mpirun -np N wingbeat run %s\n", out.c_str(), out.c_str());
     return 0;
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "wingbeat case: error in input:\n%s\n", e.what());

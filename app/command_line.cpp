@@ -1,8 +1,11 @@
 // Options against a command's table, and the nearest name for a misspelt command or option.
 #include "command_line.hpp"
 
+#include "io/nearest_name.hpp"
+
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 
 namespace wingbeat::app {
 
@@ -10,6 +13,14 @@ bool first_rank_by_environment() {
   for (const char* key : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK", "SLURM_PROCID"})
     if (const char* v = std::getenv(key)) return std::string(v) == "0";
   return true;
+}
+
+void refuse_to_replace(const std::vector<std::string>& outputs, const Options& o) {
+  if (o.has("--force")) return;
+  for (const auto& path : outputs)
+    if (std::filesystem::exists(path))
+      throw std::invalid_argument(path + " exists (a run's output or an earlier one's): not replaced; --force replaces "
+                                  "it, --out names another file");
 }
 
 double Options::real(const std::string& k) const {
@@ -29,20 +40,6 @@ std::vector<std::string> option_names(const OptionList& options) {
   std::vector<std::string> names;
   for (const auto& o : options) names.emplace_back(o.name);
   return names;
-}
-
-/// Optimal string alignment distance: Levenshtein with a swap of neighbours as one edit
-/// ("rnu" is one edit from "run").
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i)
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  return d[a.size()][b.size()];
 }
 
 }  // namespace
@@ -72,21 +69,8 @@ std::string unknown_option(const std::vector<std::string>& args, const OptionLis
   return "";
 }
 
-std::string nearest_name(const std::string& word, const std::vector<std::string>& candidates) {
-  std::string best, begun;
-  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
-  int begins = 0;
-  for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(word, c);
-    if (d < best_distance) best_distance = d, best = c;
-    if (word.size() >= 2 && c.rfind(word, 0) == 0) ++begins, begun = c;
-  }
-  if (best.empty() && begins == 1) return begun;
-  return best;
-}
-
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
-  const std::string n = nearest_name(word, candidates);
+  const std::string n = io::nearest_name(word, candidates);
   return n.empty() ? "" : " (did you mean '" + n + "'?)";
 }
 

@@ -53,14 +53,14 @@ struct Options {
 /// std::invalid_argument naming the nearest), followed by its values; the rest are positional.
 Options parse(const std::vector<std::string>& args, const OptionList& options);
 
+/// A command's outputs must not replace existing files (a run's own outputs, an earlier
+/// command's) unasked: std::invalid_argument naming the first that exists, unless `--force`.
+void refuse_to_replace(const std::vector<std::string>& outputs, const Options& o);
+
 /// The first argument after the command that starts with "--" and is not one of `options`
 /// (skipping the values of those that are), or "" if there is none.
 std::string unknown_option(const std::vector<std::string>& args, const OptionList& options);
 
-/// The candidate nearest to `word`: the fewest single-letter insertions, deletions, changes and
-/// swaps of neighbours (at most a third of the word, and at least 2, are allowed), or the one
-/// candidate `word` begins; "" where none is near.
-std::string nearest_name(const std::string& word, const std::vector<std::string>& candidates);
 /// " (did you mean 'NAME'?)" for the nearest candidate, or "".
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 

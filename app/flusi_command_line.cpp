@@ -73,13 +73,13 @@ int flusi_command(const std::vector<std::string>& args) {
       if (root()) std::fprintf(stderr, "wingbeat --dry-run: needs one parameter file (FLUSI: flusi --dry-run PARAMS.ini)\n");
       return with_return_file(2);
     }
-    return with_return_file(run_command({"run", args[1], "--dry-run"}));
+    return with_return_file(run_command({"run", args[1], "--dry-run", "--force"}));
   }
   if (args.size() != 1) {
     if (root()) std::fprintf(stderr, "wingbeat %s: FLUSI's run takes the parameter file alone\n", first.c_str());
     return with_return_file(2);
   }
-  return with_return_file(run_command({"run", first}));
+  return with_return_file(run_command({"run", first, "--force"}));
 }
 
 }  // namespace wingbeat::app

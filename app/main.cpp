@@ -3,6 +3,7 @@
 // errors, its options and its dispatch come from it (post's commands: post_commands.cpp).
 #include <mpi.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <exception>
@@ -45,17 +46,21 @@ int post_form(const Args& args) { return post_command(Args(args.begin() + 1, arg
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
-      {{"run"}, "run PARAMS.ini [--strict] [--restart FILE|auto] [--dry-run]",
+      {{"run"}, "run PARAMS.ini [--strict] [--restart FILE|auto] [--dry-run] [--force]",
        "a case: mpirun -np N wingbeat run PARAMS.ini",
        "  Writes its outputs in the current folder (FLUSI's file names), params_used.ini first.\n"
        "  --strict         refuse keys Wingbeat does not read (else each is a warning)\n"
        "  --restart FILE   resume from a checkpoint; auto: the newest complete one in this folder\n"
-       "  --dry-run        draw the solids (masks) at the tsave times only, as FLUSI's --dry-run\n",
-       {{"--strict", 0}, {"--restart", 1}, {"--dry-run", 0}}, run_command, true, false},
-      {{"check"}, "check PARAMS.ini [--strict]", "validate a parameter file and print the effective parameters",
+       "  --dry-run        draw the solids (masks) at the tsave times only, as FLUSI's --dry-run\n"
+       "  --force          replace an earlier run's outputs in this folder (without it: exit 2)\n",
+       {{"--strict", 0}, {"--restart", 1}, {"--dry-run", 0}, {"--force", 0}}, run_command, true, false},
+      {{"check"}, "check PARAMS.ini [--strict] [--ranks N]", "validate a parameter file and print the effective parameters",
        "  Every key with its value and where it came from (the file or the default); exit 2 on bad input.\n"
-       "  --strict   refuse keys Wingbeat does not read\n",
-       {{"--strict", 0}}, run_command, true, false},
+       "  Then the memory per rank and the time step the run will take (estimates from measured constants,\n"
+       "  docs/results/performance.md), and warnings where the grid is too coarse for an insect.\n"
+       "  --strict   refuse keys Wingbeat does not read\n"
+       "  --ranks N  the rank count of the memory estimate (default: this launch's)\n",
+       {{"--strict", 0}, {"--ranks", 1}}, run_command, true, false},
       {{"schema"}, "schema", "the parameter table (Markdown; docs/reference/parameters.md holds it)", "", {}, print_schema, true, false},
       {{"post"}, "post COMMAND [ARGS...]", "post-processing of a run's files (wingbeat post --help lists them)", "",
        {}, post_form, true, false},
@@ -67,15 +72,17 @@ const std::vector<Command>& commands() {
        "  --task ID  run one task (what the launchers start)\n"
        "  --stats    only the statistics and figures\n",
        {{"--dry-run", 0}, {"--task", 1}, {"--stats", 0}}, campaign_command, false, false},
-      {{"case"}, "case BASE.ini --resolution N [--out FILE] [--force]",
+      {{"case"}, "case BASE.ini --resolution N [--beats B] [--out FILE] [--force] [--ranks N]",
        "a bee case at another grid, dx = R/N, by the project's rules",
        "  Writes BASE_rN.ini (or FILE): nx ny nz for dx = R/N, C_eta = (0.0739 dx)^2 / nu (the paper's\n"
        "  2.5e-4 at R/192), the sponge and the inlet layer at their thickness in R; lengths in dx follow.\n"
-       "  Runs nothing: wingbeat check gives the new case's memory, wingbeat run runs it.\n"
+       "  Runs nothing; prints the new case's memory per rank (at 1 rank and at --ranks) and its time step.\n"
        "  --resolution N  grid points per wing length R\n"
+       "  --beats B       the run's length in wing beats, Tmax = B (default: the base's Tmax)\n"
        "  --out FILE      the new case's name (default BASE_rN.ini in the current folder)\n"
-       "  --force         replace FILE if it exists\n",
-       {{"--resolution", 1}, {"--out", 1}, {"--force", 0}}, case_command, false, false},
+       "  --force         replace FILE if it exists\n"
+       "  --ranks N       the rank count of the memory estimate (default 2)\n",
+       {{"--resolution", 1}, {"--beats", 1}, {"--out", 1}, {"--force", 0}, {"--ranks", 1}}, case_command, false, false},
       {{"help", "--help", "-h"}, "help [COMMAND [POST_COMMAND]]", "this list, or a command's usage", "", {},
        print_help, false, false},
       {{"--version"}, "--version", "the version and the git commit it was built from", "", {}, print_version, false,
@@ -196,6 +203,12 @@ int run_command(const Args& args) {
     options.strict = o.has("--strict");
     options.dry_run = o.has("--dry-run");
     options.restart = o.text("--restart", "");
+    options.replace_outputs = o.has("--force");
+    if (o.has("--ranks")) {
+      const double r = o.real("--ranks");
+      if (r < 1 || r != std::floor(r) || r > 1e6) throw std::invalid_argument("--ranks: allowed a whole number >= 1");
+      options.ranks = static_cast<int>(r);
+    }
   } catch (const std::invalid_argument& e) {
     if (root()) std::fprintf(stderr, "wingbeat %s: %s\n%s", command.c_str(), e.what(), command_usage_hint(command).c_str());
     return 2;

@@ -54,6 +54,7 @@ int post_cycle_average(const std::vector<std::string>& args) {
     if (!(period > 0.0)) throw std::invalid_argument("--period " + std::to_string(period) + ": must be > 0");
     if (out.empty()) out = (file.size() > 2 && file.substr(file.size() - 2) == ".t" ? file.substr(0, file.size() - 2) : file) + "_cycles.t";
 
+    refuse_to_replace({out}, o);
     const post::TimeSeries series = post::read_time_series(file);
     const auto cycles = post::cycle_means(series, period, t0);
     const std::size_t n = series.rows.front().size();

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "campaign/campaign_plan.hpp"
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "io/ini_file.hpp"
@@ -107,20 +108,59 @@ void write_tables(const std::vector<State>& states, const fs::path& out, int fir
   if (!beats || !table || !md) throw std::runtime_error("cannot write the tables in " + out.string());
 }
 
+/// What the campaign folder says about its statistics (written by `wingbeat campaign`), else the
+/// paper's beats 3-6 and last cycles 7-8.
+struct CampaignDefaults {
+  std::pair<int, int> beats{3, 6}, last_cycles{7, 8};
+  std::string source;  ///< the file they came from, "" for the paper's defaults
+};
+
+CampaignDefaults campaign_defaults(const std::string& dir) {
+  CampaignDefaults d;
+  const fs::path path = fs::path(dir) / campaign::kStatisticsFile;
+  if (!fs::exists(path)) return d;
+  const io::IniFile ini = io::IniFile::read(path.string());
+  const auto read_pair = [&](const char* key, std::pair<int, int>& into) {
+    const io::IniEntry* e = ini.find("Statistics", key);
+    if (!e) return;
+    int a = 0, b = 0;
+    char extra = 0;
+    if (std::sscanf(e->value.c_str(), "%d %d %c", &a, &b, &extra) != 2 || a < 1 || b < a)
+      throw io::InputError(io::where(path.string(), *e) + "allowed: two beats FIRST LAST, 1 <= FIRST <= LAST");
+    into = {a, b};
+  };
+  read_pair("beats", d.beats);
+  read_pair("last_cycles", d.last_cycles);
+  d.source = path.string();
+  return d;
+}
+
+/// The data rows of an earlier beats.csv (0 if there is none).
+std::size_t rows_in(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += !line.empty();
+  return n > 0 ? n - 1 : 0;
+}
+
 int campaign_stats(const std::vector<std::string>& args) {
   const Options o = parse(args, post_command_named("campaign-stats").options);
   if (o.positional.size() > 1) throw std::invalid_argument("unexpected argument '" + o.positional[1] + "'");
   const std::string dir = o.positional.empty() ? "" : o.positional[0];
   std::string out = o.text("--out", "");
-  const auto pair = [&](const char* key, int a, int b) {
-    if (!o.has(key)) return std::make_pair(a, b);
+  if (dir.empty()) throw std::invalid_argument("no campaign folder given");
+  const CampaignDefaults defaults = campaign_defaults(dir);
+  const auto pair = [&](const char* key, std::pair<int, int> fallback) {
+    if (!o.has(key)) return fallback;
     const auto& v = o.values.at(key);
     return std::make_pair(static_cast<int>(number(key, v[0])), static_cast<int>(number(key, v[1])));
   };
-  const auto [first, last] = pair("--beats", 3, 6);
-  const auto [last_first, last_last] = pair("--last-cycles", 7, 8);
+  const auto [first, last] = pair("--beats", defaults.beats);
+  const auto [last_first, last_last] = pair("--last-cycles", defaults.last_cycles);
   const double period = o.real("--period", 1.0);
-  if (dir.empty()) throw std::invalid_argument("no campaign folder given");
+  if (!defaults.source.empty() && (!o.has("--beats") || !o.has("--last-cycles")))
+    std::printf("beats %d-%d, last cycles %d-%d (from %s unless given)\n", first, last, last_first, last_last,
+                defaults.source.c_str());
   if (first < 1 || last < first) throw std::invalid_argument("--beats FIRST LAST: allowed 1 <= FIRST <= LAST");
   if (last_first < 1 || last_last < last_first)
     throw std::invalid_argument("--last-cycles FIRST LAST: allowed 1 <= FIRST <= LAST");
@@ -168,6 +208,16 @@ int campaign_stats(const std::vector<std::string>& args) {
                 s.series.c_str(), s.intensity, s.integral, s.runs.size(), s.beats.size());
     states.push_back(std::move(s));
   }
+  std::size_t rows = 0;
+  for (const State& s : states) rows += s.beats.size();
+  if (rows == 0)
+    throw io::InputError(dir + ": no run has beats " + std::to_string(first) + "-" + std::to_string(last) +
+                         " (see the lines above); nothing written");
+  const std::size_t before = rows_in(fs::path(out) / "beats.csv");
+  if (rows < before && !o.has("--force"))
+    throw io::InputError(out + "/beats.csv holds " + std::to_string(before) + " beat rows, these statistics only " +
+                         std::to_string(rows) + " (beats " + std::to_string(first) + "-" + std::to_string(last) +
+                         "): not replaced; --force replaces them, --out writes elsewhere");
   write_tables(states, out, first, last);
   free_flight_tables(groups, last_first, last_last, period, out);
   std::printf("wrote %s/beats.csv, states.csv, states.md (beats %d-%d)%s\n", out.c_str(), first, last,

@@ -57,6 +57,20 @@ struct VelocityInput {
 
 }  // namespace
 
+namespace {
+
+/// The files a velocity-derived command writes: --out or beside the ux file with its number.
+std::vector<std::string> outputs_of(const std::string& command, const Options& o, const std::string& ux) {
+  if (command == "vorticity") {
+    const std::string x = o.text("--out", derived_file(ux, "vorx"));
+    return {x, derived_file(x, "vory"), derived_file(x, "vorz")};
+  }
+  const std::string prefix = command == "vorabs" ? "vorabs" : command == "divergence" ? "divu" : "Q";
+  return {o.text("--out", derived_file(ux, prefix))};
+}
+
+}  // namespace
+
 int post_velocity_derived(const std::vector<std::string>& args) {
   VelocityInput v(args);
   const Options& o = v.options;
@@ -67,33 +81,31 @@ int post_velocity_derived(const std::vector<std::string>& args) {
   const fft::VectorField& uhat = v.uhat;
   const std::string how = "wingbeat post " + args[0] + " of " + ux;
   const std::string& command = args[0];
+  refuse_to_replace(outputs_of(command, o, ux), o);  // the run's own vorabs_NNNNNN.h5 among them
   if (command == "vorticity" || command == "vorabs") {
     fft::VectorField omega = fft::make_vector_field(g);
     post::vorticity(g, fft, uhat, omega);
     if (command == "vorticity") {
-      const std::string x = o.text("--out", derived_file(ux, "vorx"));
+      const std::vector<std::string> files = outputs_of(command, o, ux);
       const char* names[3] = {"vorx", "vory", "vorz"};
-      for (int c = 0; c < 3; ++c) {
-        const std::string file = c == 0 ? x : derived_file(x, names[c]);
-        write_derived(g, omega[c], file, names[c], in.shape, how);
-      }
+      for (int c = 0; c < 3; ++c) write_derived(g, omega[c], files[c], names[c], in.shape, how);
       return 0;
     }
     fft::Field out(g);
     post::magnitude(g, omega, out);
-    write_derived(g, out, o.text("--out", derived_file(ux, "vorabs")), "vorabs", in.shape, how);
+    write_derived(g, out, outputs_of(command, o, ux)[0], "vorabs", in.shape, how);
     return 0;
   }
   fft::Field out(g);
   if (command == "divergence") {
     post::divergence(g, fft, uhat, out);
-    write_derived(g, out, o.text("--out", derived_file(ux, "divu")), "divu", in.shape, how);
+    write_derived(g, out, outputs_of(command, o, ux)[0], "divu", in.shape, how);
     return 0;
   }
   fft::Field a(g), b(g);
   post::q_criterion(g, fft, uhat, out, a, b);
   const post::FieldStatistics s = post::statistics(g, out);
-  write_derived(g, out, o.text("--out", derived_file(ux, "Q")), "Q", in.shape, how);
+  write_derived(g, out, outputs_of(command, o, ux)[0], "Q", in.shape, how);
   if (root()) std::printf("Q: mean %.6e, std %.6e, min %.6e, max %.6e\n", s.mean, s.std, s.min, s.max);
   return 0;
 }
@@ -118,6 +130,7 @@ int post_stats(const std::vector<std::string>& args) {
 int post_difference(const std::vector<std::string>& args) {
   const Options o = parse(args, post_command_named(args[0]).options);
   if (o.positional.size() != 3) throw std::invalid_argument("needs A.h5 B.h5 OUT.h5");
+  refuse_to_replace({o.positional[2]}, o);
   const std::string &a_path = o.positional[0], &b_path = o.positional[1];
   const FieldInput in = field_input(a_path);
   const grid::Grid g(in.box, MPI_COMM_WORLD);
@@ -134,6 +147,7 @@ int post_difference(const std::vector<std::string>& args) {
 int post_time_average(const std::vector<std::string>& args) {
   const Options o = parse(args, post_command_named(args[0]).options);
   if (o.positional.empty() || !o.has("--out")) throw std::invalid_argument("needs field files and --out OUT.h5");
+  refuse_to_replace({o.values.at("--out").front()}, o);
   const FieldInput in = field_input(o.positional.front());
   const grid::Grid g(in.box, MPI_COMM_WORLD);
   fft::Field f(g), mean(g);
@@ -156,6 +170,7 @@ int post_spectrum(const std::vector<std::string>& args) {
   std::string path = derived_file(v.ux, "spectrum");
   if (path.ends_with(".h5")) path.resize(path.size() - 3);
   path = v.options.text("--out", path + ".t");
+  refuse_to_replace({path}, v.options);
   if (!root()) return 0;
   double energy = 0;
   io::TimeSeriesFile out(path, {"k", "E(k)", "shell"});

@@ -77,10 +77,11 @@ int post_pressure(const std::vector<std::string>& args) {
     for (int k = 0; k < 3; ++k) io::read_field(run.g, component_file(source, k), "", u[k]);  // another grid: InputError
     run.ns.set_velocity(std::move(u), shape.time);
   }
-  fft::Field out(run.g);
-  run.ns.pressure(out);
   const double t = run.ns.time();
   const std::string path = o.text("--out", io::field_file_name("p", std::lround(1000.0 * t)));
+  refuse_to_replace({path}, o);  // the run's own p_NNNNNN.h5 (iSavePress) among them
+  fft::Field out(run.g);
+  run.ns.pressure(out);
   io::FieldAttributes a;
   a.time = t;
   a.viscosity = run.c.fluid.nu;
@@ -116,6 +117,8 @@ int post_to_body_frame(const std::vector<std::string>& args) {
   const insect::BodyPose& pose = insects[k - 1]->insect().pose();
   const post::Frame frame{pose.centre, pose.body};
 
+  const std::string out_path = o.text("--out", derived_file(field, shape.dataset + "_body"));
+  refuse_to_replace({out_path}, o);
   const grid::Box from = box_of_file(shape, field);
   grid::Box to = from;
   for (int a = 0; a < 3; ++a) {
@@ -126,7 +129,7 @@ int post_to_body_frame(const std::vector<std::string>& args) {
   fft::Field f(g), out(target);
   io::read_field(g, field, shape.dataset, f);
   post::resample_to_frame(g, f, frame, target, out);
-  write_derived(target, out, o.text("--out", derived_file(field, shape.dataset + "_body")), shape.dataset, shape,
+  write_derived(target, out, out_path, shape.dataset, shape,
                 "wingbeat post to-body-frame of " + field + " (insect " + std::to_string(k) +
                     "; x_b = M_body (x - x_c), box centred on x_c)");
   if (root())

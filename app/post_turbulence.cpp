@@ -54,6 +54,7 @@ int post_hit_plan(const std::vector<std::string>& args) {
   const int saves = static_cast<int>(o.real("--saves", 3));
   if (saves < 1) throw std::invalid_argument("--saves must be >= 1");
   const std::string out = o.has("--out") ? o.values.at("--out").front() : "hit_precursor.ini";
+  refuse_to_replace({out}, o);
   const turbulence::PrecursorPlan p = turbulence::plan_precursor(t);
   if (!root()) return 0;
   std::printf("precursor: %d^3 in a 2pi box, u_rms = 1 (omega1 = %g), kaneda forcing at kf = %.4g, nu = %.6g\n", t.n,
@@ -132,6 +133,7 @@ int post_upsample(const std::vector<std::string>& args) {
     sources[c] = component_file(in, c), targets[c] = component_file(out, c);
     shapes[c] = io::field_shape(sources[c], "", MPI_COMM_WORLD);
   }
+  refuse_to_replace({targets.begin(), targets.end()}, o);
   fft::Field f(from), t(to);
   double energy_in = 0, energy_out = 0, nyquist = 0;
   for (int c = 0; c < 3; ++c) {

@@ -4,8 +4,10 @@
 #include <mpi.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +17,7 @@
 #include "io/parameters.hpp"
 #include "io/progress.hpp"
 #include "io/run_config.hpp"
+#include "io/run_estimate.hpp"
 #include "io/run_control.hpp"
 #include "io/run_folder.hpp"
 #include "io/run_outputs.hpp"
@@ -84,16 +87,49 @@ bool due(double t, double next, double interval) { return t >= next - 1e-9 * int
 
 }  // namespace
 
+std::string estimate_text(const io::RunConfig& c, std::vector<int> ranks) {
+  std::sort(ranks.begin(), ranks.end());
+  ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
+  std::string text;
+  char b[400];
+  for (int r : ranks) {
+    if (r < 1 || r > c.box.n[2]) continue;
+    const io::RunEstimate e = io::estimate_run(c, r);
+    std::snprintf(b, sizeof b, "; memory: %.1f MB per rank at %d rank(s) (the largest slab: %ld z planes, %.0f B per point, + %.0f MB)\n",
+                  e.bytes_per_rank / 1e6, r, e.largest_slab_planes, io::bytes_per_slab_point(r), io::kBaseBytesPerRank / 1e6);
+    text += b;
+  }
+  const io::RunEstimate e = io::estimate_run(c, 1);
+  if (e.dt <= 0) return text + "; time step: not known before the run (no mean flow, no insect, no dt_fixed)\n";
+  std::string bound = e.dt_bound;
+  if (bound == "CFL") {
+    std::snprintf(b, sizeof b, "CFL = %g at max|u| = %g (%s)", c.cfl, e.u_max,
+                  c.physics.insects.empty() ? "the mean flow" : "a bee's, measured at R/32");
+    bound = b;
+  }
+  std::snprintf(b, sizeof b, "; time step: dt = %.4g from %s: %.0f steps per unit time (a wing beat at f = 1)", e.dt,
+                bound.c_str(), std::ceil(1.0 / e.dt));
+  text += b;
+  if (e.steps > 0) text += ", about " + std::to_string(static_cast<long>(e.steps)) + " in all";
+  return text + "\n";
+}
+
 int check(const RunOptions& o) {
   const io::Parameters p = io::Parameters::load(o.params, o.strict);
   const io::RunConfig c = io::RunConfig::from(p);
   const grid::Grid g = io::make_grid(c, p, MPI_COMM_WORLD);
   io::check_initial_condition(c, p, g);
+  for (const auto& w : io::resolution_warnings(c)) say("warning: " + w);
   for (const auto& w : p.warnings()) say("warning: " + w);
   for (const auto& k : p.not_supported_yet()) say("not supported yet (no effect): " + k);
   for (const auto& k : p.ignored()) say("ignored (changes nothing in Wingbeat): " + k);
   for (const auto& n : p.not_read()) say(n);
   say(p.effective_ini());
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  std::string estimate = estimate_text(c, {o.ranks > 0 ? o.ranks : size});
+  if (!estimate.empty() && estimate.back() == '\n') estimate.pop_back();
+  say(estimate);
   say(o.params + ": OK");
   return 0;
 }
@@ -114,6 +150,14 @@ int run(const RunOptions& o) {
                            ": give one of them");
     restart = c.backup;
   }
+  if (restart.empty() && std::filesystem::exists(io::RunOutputs::parameters_used_name())) {
+    if (!o.replace_outputs)
+      throw io::InputError(std::string(io::RunOutputs::parameters_used_name()) +
+                           ": this folder holds an earlier run's outputs, which a new run would replace; "
+                           "--restart auto continues that run, --force replaces its outputs, or run in another folder");
+    say("note: replacing the outputs of an earlier run in this folder (" +
+        std::string(io::RunOutputs::parameters_used_name()) + " is there)");
+  }
   if (restart == "auto") {
     std::vector<std::string> skipped;
     restart = io::newest_checkpoint(io::RunOutputs::checkpoint_names(), MPI_COMM_WORLD, &skipped);
@@ -130,6 +174,7 @@ int run(const RunOptions& o) {
     io::initial_velocity(c, g, fft, u);
     ns.set_velocity(std::move(u));
   } else {
+    const double read_start = MPI_Wtime();
     resumed = io::read_checkpoint(restart, ns,
                                   physics.scalars ? physics.scalars->checkpoint_fields() : std::vector<io::CheckpointField>{});
     // Every term with state of its own (the penalization's backward differences, a free
@@ -139,8 +184,10 @@ int run(const RunOptions& o) {
     } catch (const std::invalid_argument& e) {
       throw io::InputError(restart + ": " + e.what());
     }
+    char read_time[64];
+    std::snprintf(read_time, sizeof read_time, " (read in %.2f s)", MPI_Wtime() - read_start);
     say("restarting from " + restart + " at step " + std::to_string(ns.step_count()) + ", t = " +
-        std::to_string(ns.time()));
+        std::to_string(ns.time()) + read_time);
   }
   report_setup(p, g, ns);
   report_fft(fft);

@@ -51,7 +51,7 @@ target_link_libraries(wingbeat_all INTERFACE wingbeat::inflow)
 
 wingbeat_layer(io SOURCES io/time_series.cpp io/ini_file.cpp io/schema.cpp io/parameters.cpp
                io/hdf5_handle.cpp io/field_file.cpp io/checkpoint.cpp io/xdmf.cpp io/progress.cpp
-               io/run_control.cpp io/run_config.cpp io/insect_config.cpp io/scalar_config.cpp io/run_outputs.cpp io/kinematics_file.cpp io/inlet_files.cpp io/run_folder.cpp io/ini_edit.cpp io/atomic_file.cpp
+               io/run_control.cpp io/run_config.cpp io/insect_config.cpp io/scalar_config.cpp io/run_outputs.cpp io/kinematics_file.cpp io/inlet_files.cpp io/run_folder.cpp io/ini_edit.cpp io/atomic_file.cpp io/run_estimate.cpp io/nearest_name.cpp
                DEPS wingbeat::sponge wingbeat::scalar wingbeat::insect wingbeat::turbulence wingbeat::inflow HDF5::HDF5)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::io)
 

@@ -34,15 +34,9 @@ std::string number(double v) {
 /// runs start in their own folders, where the base's relative names would not resolve.
 std::vector<io::IniOverride> absolute_references(const io::IniFile& base, const fs::path& base_dir) {
   std::vector<io::IniOverride> out;
-  for (const auto& e : base.entries()) {
-    const bool motion = e.value.rfind("from_file::", 0) == 0;
-    const std::string name = motion ? e.value.substr(11) : e.value;
-    if (name.empty() || name.find_first_of(" \t") != std::string::npos || fs::path(name).is_absolute()) continue;
-    std::error_code ec;
-    const fs::path beside = base_dir / name;
-    if (!fs::is_regular_file(beside, ec)) continue;
-    out.push_back({e.section, e.key, (motion ? "from_file::" : "") + fs::absolute(beside).lexically_normal().string()});
-  }
+  for (const auto& e : base.entries())
+    if (const std::string absolute = io::file_reference_beside(e.value, base_dir.string()); !absolute.empty())
+      out.push_back({e.section, e.key, absolute});
   return out;
 }
 
@@ -62,6 +56,12 @@ double points(const std::array<long, 3>& n) { return static_cast<double>(n[0]) *
 std::string state_file_text(const StateSpec& s) {
   return "; written by `wingbeat campaign` (docs/campaigns.md)\n[State]\nseries=" + s.series + ";\nintensity=" +
          number(s.intensity) + ";\nintegral_scale=" + number(s.integral) + ";\n";
+}
+
+std::string statistics_file_text(const CampaignConfig& c) {
+  return "; written by `wingbeat campaign " + c.file + "`: what `wingbeat post campaign-stats` uses by default\n"
+         "[Statistics]\nbeats=" + std::to_string(c.stats_beats[0]) + " " + std::to_string(c.stats_beats[1]) +
+         ";\nlast_cycles=" + std::to_string(c.last_cycles[0]) + " " + std::to_string(c.last_cycles[1]) + ";\n";
 }
 
 CampaignPlan plan_campaign(const CampaignConfig& c) {

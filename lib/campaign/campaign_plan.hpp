@@ -50,6 +50,11 @@ CampaignPlan plan_campaign(const CampaignConfig& c);
 /// The text of a state's state.ini (what `wingbeat post campaign-stats` reads).
 std::string state_file_text(const StateSpec& s);
 
+/// The campaign's statistics settings, kept in the campaign folder (kStatisticsFile) so that
+/// `wingbeat post campaign-stats DIR` run by hand uses the campaign's beats, not its defaults.
+inline constexpr const char* kStatisticsFile = "statistics.ini";
+std::string statistics_file_text(const CampaignConfig& c);
+
 /// The file names the inlet of a realization reads, in its folder.
 inline constexpr std::array<const char*, 3> kInflowFiles{"ux_turb.h5", "uy_turb.h5", "uz_turb.h5"};
 

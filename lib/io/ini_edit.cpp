@@ -1,5 +1,6 @@
 #include "io/ini_edit.hpp"
 
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -84,6 +85,18 @@ std::string ini_with_overrides(const std::string& text, const std::vector<IniOve
     out << assignment(*o) << '\n';
   }
   return out.str();
+}
+
+std::string file_reference_beside(const std::string& value, const std::string& base_dir) {
+  namespace fs = std::filesystem;
+  const std::size_t colons = value.find("::");
+  const std::string prefix = colons == std::string::npos ? "" : value.substr(0, colons + 2);
+  const std::string name = value.substr(prefix.size());
+  if (name.empty() || name.find_first_of(" \t") != std::string::npos || fs::path(name).is_absolute()) return "";
+  std::error_code ec;
+  const fs::path beside = fs::path(base_dir) / name;
+  if (!fs::is_regular_file(beside, ec)) return "";
+  return prefix + fs::absolute(beside).lexically_normal().string();
 }
 
 }  // namespace wingbeat::io

@@ -20,4 +20,10 @@ struct IniOverride {
 std::string ini_with_overrides(const std::string& text, const std::vector<IniOverride>& overrides,
                                const std::string& name);
 
+/// A value that names a file (FILE, or NAME::FILE as FlappingMotion's from_file::FILE) which a
+/// run finds beside its parameter file in `base_dir`, not by its name alone: that value with the
+/// file's absolute path, for a file read from another folder (a campaign's runs, the run's
+/// params_used.ini). "" for any other value.
+std::string file_reference_beside(const std::string& value, const std::string& base_dir);
+
 }  // namespace wingbeat::io

@@ -4,7 +4,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
+
+#include "io/ini_edit.hpp"
+#include "io/nearest_name.hpp"
 
 namespace wingbeat::io {
 
@@ -100,6 +104,33 @@ std::string not_read_because(const IniFile& ini, const IniEntry& e) {
     if (std::strtol(n.c_str(), nullptr, 10) < scalar) return "n_scalars=" + n;
   }
   return "";
+}
+
+bool known_section(const std::string& section) {
+  if (extra_insect_number(section) >= 2 || scalar_number(section) > 0) return true;
+  for (const auto& s : schema())
+    if (s.section == section) return true;
+  return false;
+}
+
+/// " (did you mean ...?)" for a key the schema does not have: the key of that section spelt
+/// alike (or alike but for case), or for a section no key has, the section spelt alike.
+std::string unknown_key_hint(const std::string& section, const std::string& key) {
+  std::vector<std::string> names;
+  if (!known_section(section)) {
+    for (const auto& s : schema())
+      if (std::find(names.begin(), names.end(), s.section) == names.end()) names.push_back(s.section);
+    const std::string near = nearest_name(section, names);
+    return near.empty() ? "" : " (did you mean [" + near + "]?)";
+  }
+  const std::string in = extra_insect_number(section) >= 2 ? "Insects" : scalar_number(section) > 0 ? "Scalar1" : section;
+  for (const auto& s : schema()) {
+    if (s.section != in) continue;
+    if (lower(s.key) == lower(key)) return " (did you mean '" + s.key + "'?)";
+    names.push_back(s.key);
+  }
+  const std::string near = nearest_name(key, names);
+  return near.empty() ? "" : " (did you mean '" + near + "'?)";
 }
 
 }  // namespace
@@ -210,13 +241,11 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
       continue;
     }
     if (spec == nullptr) {
-      std::string hint;
-      for (const auto& s : schema())
-        if (s.section == e.section && lower(s.key) == lower(e.key)) hint = " (did you mean '" + s.key + "'?)";
+      std::string hint = unknown_key_hint(e.section, e.key);
       // FLUSI's scalar files of before 2015 gave these here; FLUSI reads them from [Scalar1] .. now.
       if (e.section == "PassiveScalar" && (e.key == "kappa" || e.key == "eps_scalar" || e.key == "inicond_scalar"))
         hint = " (FLUSI does not read it either: a scalar's kappa, eps and inicond are keys of its [Scalar1] .. [Scalar9])";
-      const std::string msg = io::where(p.file_, e) + "unknown key" + hint;
+      const std::string msg = io::where(p.file_, e) + (known_section(e.section) ? "unknown key" : "unknown section") + hint;
       (strict ? errors : p.warnings_).push_back(msg);
       continue;
     }
@@ -350,6 +379,9 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
   if (!errors.empty()) {
     std::string all;
     for (const auto& m : errors) all += (all.empty() ? "" : "\n") + m;
+    // A misspelt section or key is only a warning, but it is often why a required key is missing.
+    if (!p.warnings_.empty()) all += "\nwarnings, which may explain it:";
+    for (const auto& w : p.warnings_) all += "\n  " + w;
     throw InputError(all);
   }
   return p;
@@ -385,6 +417,14 @@ std::string Parameters::where(const std::string& section, const std::string& key
 }
 
 std::string Parameters::effective_ini() const {
+  // A file the run found beside the parameter file (not in the working folder) by its absolute
+  // path: params_used.ini, read from the run's folder by `wingbeat post`, names the same file.
+  const auto as_found = [this](const std::string& value) {
+    const std::size_t colons = value.find("::");
+    if (std::filesystem::exists(colons == std::string::npos ? value : value.substr(colons + 2))) return value;
+    const std::string beside = file_reference_beside(value, std::filesystem::path(file_).parent_path().string());
+    return beside.empty() ? value : beside;
+  };
   std::ostringstream o;
   o << "; Effective parameters of this run (Wingbeat), FLUSI dialect. Source: " << file_ << "\n";
   std::string section;
@@ -393,7 +433,7 @@ std::string Parameters::effective_ini() const {
     if (s.section != section) o << (section.empty() ? "" : "\n") << "[" << s.section << "]\n";
     section = s.section;
     const auto it = text_.find(id(s.section, s.key));
-    o << s.key << "=" << (it == text_.end() ? "" : it->second) << ";\n";
+    o << s.key << "=" << (it == text_.end() ? "" : as_found(it->second)) << ";\n";
   }
   for (int k = 1; k < insect_sections(); ++k) {
     const std::string name = insect_section(k);
@@ -401,7 +441,7 @@ std::string Parameters::effective_ini() const {
     for (const auto& s : schema()) {
       if (!s.supported || s.section != "Insects") continue;
       const auto it = text_.find(id(name, s.key));
-      o << s.key << "=" << (it == text_.end() ? "" : it->second) << ";\n";
+      o << s.key << "=" << (it == text_.end() ? "" : as_found(it->second)) << ";\n";
     }
   }
   for (int k = 1; k < scalar_sections(); ++k) {
@@ -410,7 +450,7 @@ std::string Parameters::effective_ini() const {
     for (const auto& s : schema()) {
       if (!s.supported || s.section != "Scalar1") continue;
       const auto it = text_.find(id(name, s.key));
-      o << s.key << "=" << (it == text_.end() ? "" : it->second) << ";\n";
+      o << s.key << "=" << (it == text_.end() ? "" : as_found(it->second)) << ";\n";
     }
   }
   return o.str();

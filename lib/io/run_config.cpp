@@ -27,6 +27,20 @@ bool PhysicsConfig::free_flight() const {
 }
 
 RunConfig RunConfig::from(const Parameters& p) {
+  try {
+    return from_checked(p);
+  } catch (const InputError& e) {
+    // A misspelt section or key is only a warning, but it is often why a key is missing here
+    // ([Insect] for [Insects]: "FlappingMotion needs a kinematics file").
+    if (p.warnings().empty()) throw;
+    std::string all = e.what();
+    all += "\nwarnings, which may explain it:";
+    for (const auto& w : p.warnings()) all += "\n  " + w;
+    throw InputError(all);
+  }
+}
+
+RunConfig RunConfig::from_checked(const Parameters& p) {
   RunConfig c;
   c.source = p.file();
   c.box.n = {static_cast<int>(p.integer("Resolution", "nx")), static_cast<int>(p.integer("Resolution", "ny")),

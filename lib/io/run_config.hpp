@@ -88,6 +88,9 @@ struct RunConfig {
 
   time::DtRule dt_rule() const;
   static RunConfig from(const Parameters& p);
+
+ private:
+  static RunConfig from_checked(const Parameters& p);
 };
 
 /// The grid of a run on comm; a box the decomposition cannot take becomes an InputError naming

@@ -54,7 +54,7 @@ RunOutputs::RunOutputs(const RunConfig& c, const std::string& effective_params, 
   dt_ = open_series("dt.t", {"time", "dt", "CFL", "dt*nu/dx^2", "dt/C_eta"}, restarted, t_restart, r);
   divu_ = open_series("divu.t", {"time", "max_div", "max_div_fluid"}, restarted, t_restart, r);
   steps_ = open_series("timesteps_info.t", {"time", "sec_per_step", "step", "dt", "ncpu"}, restarted, t_restart, r);
-  if (r == 0) std::ofstream("params_used.ini") << params_;
+  if (r == 0) std::ofstream(parameters_used_name()) << params_;
   if (c.turbulence.statistics)
     turbulence_ = open_series("turbulence.t", turbulence::statistics_columns(), restarted, t_restart, r);
   if (penalization_ && c.physics.forces) {

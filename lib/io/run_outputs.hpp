@@ -74,6 +74,8 @@ class RunOutputs {
   /// buffer it borrows), also used by the progress line.
   double max_divergence(solver::NavierStokes& ns);
 
+  /// The file a run writes first, so its presence marks a folder that holds a run.
+  static constexpr const char* parameters_used_name() { return "params_used.ini"; }
   static std::vector<std::string> checkpoint_names() { return {"runtime_backup0.h5", "runtime_backup1.h5"}; }
   /// After a restart from `file`: the next checkpoint goes to the other name, so the state the
   /// run restarted from survives until a newer one is complete.

@@ -5,8 +5,9 @@
 # (the trapezoidal rule integrates the line exactly and the sine to round-off). Checks: every
 # beat's Fz/mg in beats.csv; every state's box statistics in states.csv equal numpy's (percentiles
 # by linear interpolation, sample σ) on those beats, with the one planted beat (+2 mg) as the
-# outlier; a run cut short is left out and reported; plot_campaign.py draws both series; a bad
-# state.ini is exit 2 naming the file and key.
+# outlier; a run cut short is left out and reported; plot_campaign.py draws both series; the
+# campaign's statistics.ini gives the default beats; fewer beats (or none) do not replace the
+# tables without --force; a bad state.ini is exit 2 naming the file and key.
 # Usage: campaign_stats_test.sh WINGBEAT PYTHON
 set -euo pipefail
 exe=$1 python=$2
@@ -110,6 +111,26 @@ PY
 [ -s "$c/stats/campaign_A.png" ] && [ -s "$c/stats/campaign_B.png" ] && [ -s "$c/stats/states.md" ] &&
   [ -s "$c/stats/free_flight_omega.png" ] && [ -s "$c/stats/free_flight_last_cycles.png" ] && [ -s "$c/stats/free_flight.md" ] ||
   { ls "$c/stats"; echo "FAIL: figures or Markdown table missing"; exit 1; }
+# The campaign's own beats (statistics.ini, written by `wingbeat campaign`) are the default, and
+# tables with fewer beats never replace the ones there unasked (the data loss of issue 31).
+before=$(wc -l < "$c/stats/beats.csv")
+printf '[Statistics]\nbeats=1 2;\nlast_cycles=7 8;\n' > "$c/statistics.ini"
+"$exe" post campaign-stats "$c" --out "$work/own" > "$work/own.log"
+grep -q "beats 1-2, last cycles 7-8 (from $c/statistics.ini" "$work/own.log" &&
+  [ "$(cut -d, -f3 "$work/own/beats.csv" | sort -u | tr '\n' ' ')" = "1 2 beat " ] ||
+  { cat "$work/own.log"; head -3 "$work/own/beats.csv"; echo "FAIL: the campaign's stats_beats"; exit 1; }
+set +e
+"$exe" post campaign-stats "$c" > "$work/fewer.log" 2>&1; fewer=$?
+"$exe" post campaign-stats "$c" --beats 9 10 > "$work/none.log" 2>&1; none=$?
+set -e
+[ "$fewer" -eq 2 ] && grep -q "holds $((before - 1)) beat rows, these statistics only" "$work/fewer.log" &&
+  [ "$(wc -l < "$c/stats/beats.csv")" -eq "$before" ] ||
+  { cat "$work/fewer.log"; echo "FAIL: fewer beats replaced the tables (exit $fewer)"; exit 1; }
+[ "$none" -eq 2 ] && grep -q "no run has beats 9-10" "$work/none.log" && [ "$(wc -l < "$c/stats/beats.csv")" -eq "$before" ] ||
+  { cat "$work/none.log"; echo "FAIL: no beat at all (exit $none)"; exit 1; }
+"$exe" post campaign-stats "$c" --force > /dev/null
+[ "$(wc -l < "$c/stats/beats.csv")" -lt "$before" ] || { echo "FAIL: --force did not replace the tables"; exit 1; }
+rm "$c/statistics.ini"
 sed -i 's/^intensity=0.16;/intensity=abc;/' "$c/A_I016/state.ini"
 set +e
 "$exe" post campaign-stats "$c" > "$work/bad.log" 2>&1

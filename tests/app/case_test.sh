@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# `wingbeat case`: the demo's tunnel (R/16) at R/32 is the hand-made R/32 case
-# (bumblebee_tethered_coarse.ini) in every key the rules set: nx ny nz, C_eta (2.5e-4 (1152/nx)^2),
-# the sponge's points; the written file is a valid case (wingbeat check); an existing file is kept
-# without --force; a box that holds no whole number of points (2 pi) is refused with exit 2.
+# `wingbeat case`: the demo's tunnel (R/16) at R/32, R/48 and R/192 is the hand-made case of that
+# grid (bumblebee_tethered_coarse, _medium, _paper.ini) in every key the rules set: nx ny nz, C_eta
+# (2.5e-4 (1152/nx)^2), the sponge's points (and Tmax with --beats 3); the written file is a valid case (wingbeat check); case and check print the
+# memory per rank and the time step, and warn about a bee too coarse to mean anything (R/4); an
+# existing file is kept without --force; a box that holds no whole number of points (2 pi) is
+# refused with exit 2.
 # Usage: case_test.sh WINGBEAT CASES_DIR
 set -euo pipefail
 exe=$1 cases=$2
@@ -19,6 +21,29 @@ for key in nx ny nz eps sponge_thickness; do
     fail "$key = $a, the hand-made R/32 case has $b"
 done
 "$exe" check bumblebee_tethered_demo_r32.ini > check.log 2>&1 || { cat check.log; fail "the written case does not check"; }
+# The other hand-made grids: R/48 (_medium) and the paper's R/192 (_paper), with their 3 beats.
+for pair in "48 medium" "192 paper"; do
+  set -- $pair
+  "$exe" case "$cases/bumblebee_tethered_demo.ini" --resolution "$1" --beats 3 > "r$1.log" || { cat "r$1.log"; fail "R/$1"; }
+  for key in nx ny nz eps sponge_thickness Tmax; do
+    a=$(value "bumblebee_tethered_demo_r$1.ini" "$key") b=$(value "$cases/bumblebee_tethered_$2.ini" "$key")
+    /usr/bin/python3 -c "import sys; sys.exit(0 if abs(float('$a') - float('$b')) <= 1e-12 * abs(float('$b')) else 1)" ||
+      fail "R/$1: $key = $a, the hand-made _$2 case has $b"
+  done
+done
+# The memory per rank (the largest slab: 128 z planes at 1 rank, 64 at 2) and the time step are printed.
+grep -q "^; memory: .* MB per rank at 1 rank(s) (the largest slab: 128 z planes" case.log &&
+  grep -q "^; memory: .* MB per rank at 2 rank(s) (the largest slab: 64 z planes" case.log &&
+  grep -q "^; time step: dt = .* steps per unit time" case.log || { cat case.log; fail "no estimate from case"; }
+! grep -q "^warning" case.log || { cat case.log; fail "R/32 warned as too coarse"; }
+# A bee at R/4 (wing 1 R thick) runs, but says what its numbers are worth; check at 3 ranks: 6 planes.
+"$exe" case "$cases/bumblebee_tethered_demo.ini" --resolution 4 --out r4.ini > r4.log 2>&1 || { cat r4.log; fail "R/4"; }
+"$exe" check r4.ini --ranks 3 > r4_check.log 2>&1 || { cat r4_check.log; fail "check R/4"; }
+for log in r4.log r4_check.log; do
+  grep -q "warning: insect 1: its wing is 1 R thick" $log && grep -q "warning: dx = R/4 is coarser than" $log ||
+    { cat $log; fail "no warning for the R/4 bee in $log"; }
+done
+grep -q "MB per rank at 3 rank(s) (the largest slab: 6 z planes" r4_check.log || { cat r4_check.log; fail "check --ranks 3"; }
 code=0
 "$exe" case "$cases/bumblebee_tethered_demo.ini" --resolution 32 > again.log 2>&1 || code=$?
 [ "$code" = 2 ] && grep -q "exists (--force replaces it)" again.log || { cat again.log; fail "an existing file: exit $code"; }

@@ -9,7 +9,8 @@
 #     9 digits; compare-keys and compare-timeseries pass on equal files and exit 1 on a value
 #     changed by 2e-4;
 #   - bad input (a missing file, a field of another grid, an HDF5 file without the one field
-#     dataset, a file that is not HDF5) exits 2 naming the file, writing nothing.
+#     dataset, a file that is not HDF5, an output that exists without --force) exits 2 naming
+#     the file, writing nothing.
 # Usage: post_fields_test.sh WINGBEAT RANKS MPIEXEC PYTHON
 set -euo pipefail
 exe=$1 ranks=$2 mpiexec=$3 python=$4
@@ -119,4 +120,8 @@ expect_bad "another grid" "small/ux_000000.h5" difference ux_000000.h5 small/ux_
 expect_bad "no single dataset" "runtime_backup0.h5" stats runtime_backup0.h5
 expect_bad "not HDF5" "bad/not_hdf5.h5" keyvalues bad/not_hdf5.h5
 expect_bad "missing key file" "missing.key" compare-keys missing.key post/ux_copy_000000.key
+# A post command does not replace a run's own output (nor an earlier post's) unasked.
+expect_bad "the run's own vorabs" "vorabs_000000.h5 exists" vorabs ux_000000.h5
+expect_bad "an earlier output" "post/du.h5 exists" difference "$last" ux_000000.h5 post/du.h5
+post vorabs ux_000000.h5 --out post/vorabs_000000.h5 --force > /dev/null
 echo "post field commands passed at $ranks rank(s)"

@@ -25,12 +25,16 @@ awk 'NR > 1 && ($20 < 0.999999 || $20 > 1.000001) { bad = 1 } END { exit bad }' 
   { cat forces_cycles.t; echo "FAIL: Fz/mg is not 1"; exit 1; }
 set +e
 "$exe" post cycle-average missing.t > out 2>&1; code1=$?
-"$exe" post cycle-average forces.t --period 5 > out2 2>&1; code2=$?
+"$exe" post cycle-average forces.t --period 5 --out p5_cycles.t > out2 2>&1; code2=$?
 "$exe" post nothing > out3 2>&1; code3=$?
+"$exe" post cycle-average forces.t > out4 2>&1; code4=$?  # forces_cycles.t is there
 set -e
 [ $code1 -eq 2 ] && grep -q "missing.t: cannot be read" out && [ $code2 -eq 2 ] && grep -q "no complete period" out2 &&
-  [ $code3 -eq 2 ] && grep -q "unknown post command" out3 || { cat out out2 out3; echo "FAIL: bad calls"; exit 1; }
-echo "post cycle-average: 4 passed"
+  [ $code3 -eq 2 ] && grep -q "unknown post command" out3 && [ $code4 -eq 2 ] &&
+  grep -q "forces_cycles.t exists (a run's output or an earlier one's): not replaced; --force" out4 ||
+  { cat out out2 out3 out4; echo "FAIL: bad calls"; exit 1; }
+"$exe" post cycle-average forces.t --force > /dev/null || { echo "FAIL: --force"; exit 1; }
+echo "post cycle-average: 5 passed"
 
 # bee-units: the paper's bee as FLUSI's keys (MODEL.md §5.6: 62.11, 8.820 8.515 2.322 at 1.225; 63.20 at 1.204).
 "$exe" post bee-units > units

@@ -6,6 +6,7 @@
 #  3. 1. with the tethered bumblebee, forces.t and forces_partN.t included;
 #  4. 1. with the bumblebee in free flight (the body's state and AB2 history in the checkpoint);
 #  5. 4. with two free bees in one tunnel (each insect's state under its own name).
+#  6. a second run in a finished run's folder is exit 2 without --force, its outputs untouched.
 # Usage: restart_test.sh WINGBEAT RANKS MPIEXEC PYTHON
 set -euo pipefail
 exe=$1 ranks=$2 mpiexec=$3 python=$4
@@ -83,4 +84,14 @@ with h5py.File(f"{run}/runtime_backup0.h5") as f:
 print("checkpoint layers:", layers)
 sys.exit(0 if min(moved) > 1e-8 and {"free_flight", "free_flight_insect2"} <= set(layers) else 1)
 PY
-echo "restart test at $ranks ranks: 5 passed, 0 failed"
+# 6. A second run in a run's folder does not replace its outputs unasked: exit 2 naming the way on.
+before=$(md5sum "$work/full/forces.t" 2>/dev/null || md5sum "$work/full/energy.t")
+code=0
+(cd "$work/full" && run case.ini > again.log 2>&1) || code=$?
+[ "$code" -eq 2 ] && grep -q "params_used.ini: this folder holds an earlier run's outputs" "$work/full/again.log" &&
+  grep -q -- "--force replaces its outputs" "$work/full/again.log" &&
+  [ "$(md5sum "$work/full/forces.t" 2>/dev/null || md5sum "$work/full/energy.t")" = "$before" ] ||
+  { cat "$work/full/again.log"; echo "FAIL: a second run in the folder (exit $code)"; exit 1; }
+(cd "$work/full" && run case.ini --force > forced.log 2>&1) && grep -q "note: replacing the outputs of an earlier run" "$work/full/forced.log" ||
+  { cat "$work/full/forced.log"; echo "FAIL: --force"; exit 1; }
+echo "restart test at $ranks ranks: 6 passed, 0 failed"

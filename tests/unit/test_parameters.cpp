@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -9,6 +10,7 @@
 #include "io/ini_file.hpp"
 #include "io/parameters.hpp"
 #include "io/run_config.hpp"
+#include "io/run_estimate.hpp"
 #include "io/schema.hpp"
 #include "shared_data.hpp"
 
@@ -351,4 +353,65 @@ TEST(FlusiFiles, EveryIniUnderSharedBumblebeeParses) {
   }
   EXPECT_GE(files, 8);
   EXPECT_GE(parameter_files, 5);
+}
+
+TEST(Parameters, AMisspeltSectionOrKeyNamesTheNearestOne) {
+  const Parameters p = parse(std::string(kMinimal) + "[Tme]\nCFL=0.2;\n[Time]\nCLF=0.2;\n");
+  ASSERT_EQ(p.warnings().size(), 2u);
+  EXPECT_NE(p.warnings()[0].find("unknown section (did you mean [Time]?)"), std::string::npos) << p.warnings()[0];
+  EXPECT_NE(p.warnings()[1].find("unknown key (did you mean 'CFL'?)"), std::string::npos) << p.warnings()[1];
+}
+
+TEST(Parameters, AnErrorCarriesTheWarningsThatMayExplainIt) {
+  // [Insect] for [Insects]: its keys are unknown, and the insect then lacks its kinematics.
+  const std::string text = std::string(kMinimal) +
+                           "[Penalization]\niPenalization=1;\niMask=Insect;\n"
+                           "[Insect]\nFlappingMotion_left=from_file::kinematics.ini;\n";
+  try {
+    RunConfig::from(parse(text));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("warnings, which may explain it:"), std::string::npos) << m;
+    EXPECT_NE(m.find("[Insect] FlappingMotion_left = 'from_file::kinematics.ini': unknown section (did you mean "
+                     "[Insects]?)"),
+              std::string::npos)
+        << m;
+  }
+}
+
+TEST(RunEstimate, MemoryOfTheLargestSlabAndTheStepOfTheRules) {
+  // 32 x 16 x 8 in a 2 pi box: 3 ranks get slabs of 3, 3, 2 z planes (FFTW-MPI's blocks).
+  const RunConfig c = RunConfig::from(parse(std::string(kMinimal) + "[MeanFlow]\nux=2.0;\n[Time]\nCFL=0.2;\n"));
+  const RunEstimate one = estimate_run(c, 1), three = estimate_run(c, 3);
+  EXPECT_EQ(one.points, 32L * 16 * 8);
+  EXPECT_EQ(one.largest_slab_planes, 8);
+  EXPECT_EQ(three.largest_slab_planes, 3);
+  EXPECT_DOUBLE_EQ(one.bytes_per_rank, kBytesPerSlabPointOneRank * 8 * 16 * 32 + kBaseBytesPerRank);
+  EXPECT_DOUBLE_EQ(three.bytes_per_rank, kBytesPerSlabPointRanks * 3 * 16 * 32 + kBaseBytesPerRank);
+  // No insect: the CFL rule at the mean flow's |u| = 2, dx = 2 pi / 32; Tmax = 1.5.
+  const double dt = 0.2 * (2 * 3.141592653589793 / 32) / 2.0;
+  EXPECT_EQ(one.dt_bound, "CFL");
+  EXPECT_NEAR(one.dt, dt, 1e-15);
+  EXPECT_EQ(one.steps, std::ceil(1.5 / dt));
+  // dt_max below it binds; a fixed step is the step.
+  const RunConfig capped = RunConfig::from(parse(std::string(kMinimal) + "[MeanFlow]\nux=2.0;\n[Time]\ndt_max=1e-3;\n"));
+  EXPECT_EQ(estimate_run(capped, 1).dt_bound, "dt_max");
+  EXPECT_DOUBLE_EQ(estimate_run(capped, 1).dt, 1e-3);
+  const RunConfig fixed = RunConfig::from(parse(std::string(kMinimal) + "[Time]\ndt_fixed=0.01;\nnt=7;\n"));
+  EXPECT_EQ(estimate_run(fixed, 1).dt_bound, "dt_fixed");
+  EXPECT_EQ(estimate_run(fixed, 1).steps, 7.0);  // nt stops it before Tmax
+}
+
+TEST(RunEstimate, ABeeTooCoarseToMeanAnythingIsSaidSo) {
+  const std::string base = std::string(WINGBEAT_SOURCE_DIR) + "/tests/app/campaign/tiny_bee.ini";  // 48 x 32 x 32
+  const RunConfig c = RunConfig::from(Parameters::load(base));
+  const std::vector<std::string> w = resolution_warnings(c);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NE(w[0].find("insect 1: its wing is 0.5 R thick"), std::string::npos) << w[0];
+  EXPECT_NE(w[1].find("dx = R/8 is coarser than"), std::string::npos) << w[1];
+  const RunEstimate e = estimate_run(c, 2);
+  EXPECT_EQ(e.u_max, kBeeMaxVelocity);  // a bee's measured max|u|, not its mean flow
+  const RunConfig demo = RunConfig::from(Parameters::load(std::string(WINGBEAT_SOURCE_DIR) + "/app/cases/bumblebee_tethered_demo.ini"));
+  EXPECT_TRUE(resolution_warnings(demo).empty());  // R/16, 0.25 R: the coarsest the project uses
 }
