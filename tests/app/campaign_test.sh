@@ -33,7 +33,7 @@ grep -q 'core-hours for the whole campaign' <(tr -s ' ' < "$work/dry.log") || gr
 [ ! -e "$work/ref" ] || fail "dry run wrote the campaign folder"
 echo "dry run: $(grep 'task(s)' "$work/dry.log")"
 # The reproduction's campaign files (docs/results/reproduction.md) stay valid.
-for f in campaign_reduced_tethered:17 campaign_reduced_free:5; do
+for f in campaign_reduced_tethered:17 campaign_reduced_free:5 campaign_r32_tethered:17; do
   "$exe" campaign "$here/../../app/cases/${f%:*}.ini" --dry-run > "$work/${f%:*}.log" 2>&1 ||
     { cat "$work/${f%:*}.log"; fail "app/cases/${f%:*}.ini does not plan"; }
   grep -q "^${f#*:} task(s)" "$work/${f%:*}.log" || { cat "$work/${f%:*}.log"; fail "${f%:*}: not ${f#*:} tasks"; }
@@ -44,6 +44,9 @@ done
 for t in laminar A_I033/precursor A_I033/r01 A_I033/r02 B_L032/precursor B_L032/r01 B_L032/r02; do
   [ -f "$work/ref/$t/campaign_done.txt" ] || fail "ref: task $t is not done"
 done
+# The campaign's statistics settings stay with its folder, for a later `post campaign-stats` by hand.
+grep -q "^beats=$(sed -n 's/^stats_beats=\([0-9]* [0-9]*\).*/\1/p' "$work/ref.ini");" "$work/ref/statistics.ini" ||
+  { cat "$work/ref/statistics.ini"; fail "statistics.ini does not hold the campaign's stats_beats"; }
 [ "$(grep -c '^laminar\|^A_I033\|^B_L032' "$work/ref/stats/beats.csv")" -eq 5 ] || fail "ref: beats.csv should hold 5 beats"
 "$exe" campaign "$work/ref.ini" > "$work/again.log" 2>&1 || fail "the finished campaign, started again, failed"
 ! grep -q 'starting\|resuming' "$work/again.log" || fail "a finished campaign started a run again"
