@@ -14,4 +14,5 @@ add_dependencies(wingbeat wingbeat_git_commit)
 target_include_directories(wingbeat PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wingbeat PRIVATE wingbeat::all wingbeat_warnings)
 target_compile_definitions(wingbeat PRIVATE WINGBEAT_VERSION="${PROJECT_VERSION}")
-target_compile_definitions(wingbeat PRIVATE WINGBEAT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/app/scripts")
+target_compile_definitions(wingbeat PRIVATE WINGBEAT_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/app/scripts"
+                                            WINGBEAT_CASES_DIR="${PROJECT_SOURCE_DIR}/app/cases")

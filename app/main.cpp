@@ -72,17 +72,25 @@ const std::vector<Command>& commands() {
        "  --task ID  run one task (what the launchers start)\n"
        "  --stats    only the statistics and figures\n",
        {{"--dry-run", 0}, {"--task", 1}, {"--stats", 0}}, campaign_command, false, false},
-      {{"case"}, "case BASE.ini --resolution N [--beats B] [--out FILE] [--force] [--ranks N]",
+      {{"case"}, "case (BASE.ini | NAME) (--resolution N | --dx R/N) [--beats B] [--free] [--insects 4] "
+                 "[--turbulent UX.h5] [--out FILE] [--force] [--ranks N]",
        "a bee case at another grid, dx = R/N, by the project's rules",
        "  Writes BASE_rN.ini (or FILE): nx ny nz for dx = R/N, C_eta = (0.0739 dx)^2 / nu (the paper's\n"
        "  2.5e-4 at R/192), the sponge and the inlet layer at their thickness in R; lengths in dx follow.\n"
        "  Runs nothing; prints the new case's memory per rank (at 1 rank and at --ranks) and its time step.\n"
-       "  --resolution N  grid points per wing length R\n"
+       "  NAME: bumblebee-tunnel (the tethered bee, app/cases/bumblebee_tethered_demo.ini), bumblebee-free\n"
+       "  (bumblebee_free_demo.ini), bumblebee-four (four tethered bees, bumblebee_four_tethered_coarse.ini).\n"
+       "  --resolution N  grid points per wing length R (or --dx R/N)\n"
        "  --beats B       the run's length in wing beats, Tmax = B (default: the base's Tmax)\n"
+       "  --free          with bumblebee-tunnel: the free-flying bee (bumblebee-free)\n"
+       "  --insects 4     with bumblebee-tunnel: the four-bee tunnel (bumblebee-four)\n"
+       "  --turbulent UX.h5  a turbulent inlet (0.25 R of columns) fed by UX.h5 and its uy, uz; rescale 1\n"
        "  --out FILE      the new case's name (default BASE_rN.ini in the current folder)\n"
        "  --force         replace FILE if it exists\n"
        "  --ranks N       the rank count of the memory estimate (default 2)\n",
-       {{"--resolution", 1}, {"--beats", 1}, {"--out", 1}, {"--force", 0}, {"--ranks", 1}}, case_command, false, false},
+       {{"--resolution", 1}, {"--dx", 1}, {"--beats", 1}, {"--free", 0}, {"--insects", 1}, {"--turbulent", 1},
+        {"--out", 1}, {"--force", 0}, {"--ranks", 1}},
+       case_command, false, false},
       {{"help", "--help", "-h"}, "help [COMMAND [POST_COMMAND]]", "this list, or a command's usage", "", {},
        print_help, false, false},
       {{"--version"}, "--version", "the version and the git commit it was built from", "", {}, print_version, false,

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `wingbeat case`: the demo's tunnel (R/16) at R/32, R/48 and R/192 is the hand-made case of that
 # grid (bumblebee_tethered_coarse, _medium, _paper.ini) in every key the rules set: nx ny nz, C_eta
-# (2.5e-4 (1152/nx)^2), the sponge's points (and Tmax with --beats 3); the written file is a valid case (wingbeat check); case and check print the
+# (2.5e-4 (1152/nx)^2), the sponge's points (and Tmax with --beats 3); so are the named cases
+# (bumblebee-free at R/32, bumblebee-four at R/192); --turbulent adds the inlet; the written file is a valid case (wingbeat check); case and check print the
 # memory per rank and the time step, and warn about a bee too coarse to mean anything (R/4); an
 # existing file is kept without --force; a box that holds no whole number of points (2 pi) is
 # refused with exit 2.
@@ -31,6 +32,24 @@ for pair in "48 medium" "192 paper"; do
       fail "R/$1: $key = $a, the hand-made _$2 case has $b"
   done
 done
+# Named cases: the free bee at R/32 is bumblebee_free_coarse.ini, the four-bee tunnel at R/192 the
+# hand-made paper grid; --turbulent adds the paper's inlet (0.25 R: 8 columns at R/32).
+"$exe" case bumblebee-tunnel --free --dx R/32 > free.log || { cat free.log; fail "bumblebee-tunnel --free"; }
+"$exe" case bumblebee-tunnel --insects 4 --dx R/192 --beats 3 > four.log || { cat four.log; fail "--insects 4"; }
+for pair in "bumblebee_free_demo_r32 bumblebee_free_coarse" "bumblebee_four_tethered_coarse_r192 bumblebee_four_tethered_paper"; do
+  set -- $pair
+  for key in nx ny nz eps sponge_thickness Tmax; do
+    a=$(value "$1.ini" "$key") b=$(value "$cases/$2.ini" "$key")
+    /usr/bin/python3 -c "import sys; sys.exit(0 if abs(float('$a') - float('$b')) <= 1e-12 * abs(float('$b')) else 1)" ||
+      fail "$1: $key = $a, the hand-made $2 has $b"
+  done
+done
+"$exe" case bumblebee-tunnel --dx R/32 --turbulent "$PWD/ux_turb.h5" --out turbulent.ini > turbulent.log || { cat turbulent.log; fail "--turbulent"; }
+[ "$(value turbulent.ini inlet_thickness)" = 8 ] && [ "$(value turbulent.ini file_uz)" = "$PWD/uz_turb.h5" ] &&
+  [ "$(value turbulent.ini use_turbulent_inlet)" = yes ] || { cat turbulent.ini; fail "--turbulent: the inlet keys"; }
+code=0
+"$exe" case bumblebee-tunel --dx R/32 > named.log 2>&1 || code=$?
+[ "$code" = 2 ] && grep -q "did you mean 'bumblebee-tunnel'" named.log || { cat named.log; fail "a misspelt name: exit $code"; }
 # The memory per rank (the largest slab: 128 z planes at 1 rank, 64 at 2) and the time step are printed.
 grep -q "^; memory: .* MB per rank at 1 rank(s) (the largest slab: 128 z planes" case.log &&
   grep -q "^; memory: .* MB per rank at 2 rank(s) (the largest slab: 64 z planes" case.log &&
