@@ -16,34 +16,29 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$exe" case "$cases/bumblebee_tethered_demo.ini" --resolution 32 > case.log || { cat case.log; fail "wingbeat case"; }
 [ -f bumblebee_tethered_demo_r32.ini ] || fail "no bumblebee_tethered_demo_r32.ini"
 value() { grep -E "^$2 *=" "$1" | head -1 | sed -E 's/^[^=]*= *([^;]*);.*/\1/'; }
-for key in nx ny nz eps sponge_thickness; do
-  a=$(value bumblebee_tethered_demo_r32.ini "$key") b=$(value "$cases/bumblebee_tethered_coarse.ini" "$key")
-  /usr/bin/python3 -c "import sys; sys.exit(0 if abs(float('$a') - float('$b')) <= 1e-12 * abs(float('$b')) else 1)" ||
-    fail "$key = $a, the hand-made R/32 case has $b"
-done
+same_values() {  # same_values MADE.ini HAND_MADE.ini KEY...: each KEY equal to 1e-12
+  local made=$1 hand=$2 key a b
+  shift 2
+  for key in "$@"; do
+    a=$(value "$made" "$key") b=$(value "$hand" "$key")
+    /usr/bin/python3 -c "import sys; sys.exit(0 if abs(float('$a') - float('$b')) <= 1e-12 * abs(float('$b')) else 1)" ||
+      fail "$made: $key = $a, the hand-made $hand has $b"
+  done
+}
+same_values bumblebee_tethered_demo_r32.ini "$cases/bumblebee_tethered_coarse.ini" nx ny nz eps sponge_thickness
 "$exe" check bumblebee_tethered_demo_r32.ini > check.log 2>&1 || { cat check.log; fail "the written case does not check"; }
 # The other hand-made grids: R/48 (_medium) and the paper's R/192 (_paper), with their 3 beats.
 for pair in "48 medium" "192 paper"; do
   set -- $pair
   "$exe" case "$cases/bumblebee_tethered_demo.ini" --resolution "$1" --beats 3 > "r$1.log" || { cat "r$1.log"; fail "R/$1"; }
-  for key in nx ny nz eps sponge_thickness Tmax; do
-    a=$(value "bumblebee_tethered_demo_r$1.ini" "$key") b=$(value "$cases/bumblebee_tethered_$2.ini" "$key")
-    /usr/bin/python3 -c "import sys; sys.exit(0 if abs(float('$a') - float('$b')) <= 1e-12 * abs(float('$b')) else 1)" ||
-      fail "R/$1: $key = $a, the hand-made _$2 case has $b"
-  done
+  same_values "bumblebee_tethered_demo_r$1.ini" "$cases/bumblebee_tethered_$2.ini" nx ny nz eps sponge_thickness Tmax
 done
 # Named cases: the free bee at R/32 is bumblebee_free_coarse.ini, the four-bee tunnel at R/192 the
 # hand-made paper grid; --turbulent adds the paper's inlet (0.25 R: 8 columns at R/32).
 "$exe" case bumblebee-tunnel --free --dx R/32 > free.log || { cat free.log; fail "bumblebee-tunnel --free"; }
 "$exe" case bumblebee-tunnel --insects 4 --dx R/192 --beats 3 > four.log || { cat four.log; fail "--insects 4"; }
-for pair in "bumblebee_free_demo_r32 bumblebee_free_coarse" "bumblebee_four_tethered_coarse_r192 bumblebee_four_tethered_paper"; do
-  set -- $pair
-  for key in nx ny nz eps sponge_thickness Tmax; do
-    a=$(value "$1.ini" "$key") b=$(value "$cases/$2.ini" "$key")
-    /usr/bin/python3 -c "import sys; sys.exit(0 if abs(float('$a') - float('$b')) <= 1e-12 * abs(float('$b')) else 1)" ||
-      fail "$1: $key = $a, the hand-made $2 has $b"
-  done
-done
+same_values bumblebee_free_demo_r32.ini "$cases/bumblebee_free_coarse.ini" nx ny nz eps sponge_thickness Tmax
+same_values bumblebee_four_tethered_coarse_r192.ini "$cases/bumblebee_four_tethered_paper.ini" nx ny nz eps sponge_thickness Tmax
 "$exe" case bumblebee-tunnel --dx R/32 --turbulent "$PWD/ux_turb.h5" --out turbulent.ini > turbulent.log || { cat turbulent.log; fail "--turbulent"; }
 [ "$(value turbulent.ini inlet_thickness)" = 8 ] && [ "$(value turbulent.ini file_uz)" = "$PWD/uz_turb.h5" ] &&
   [ "$(value turbulent.ini use_turbulent_inlet)" = yes ] || { cat turbulent.ini; fail "--turbulent: the inlet keys"; }
