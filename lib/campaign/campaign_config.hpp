@@ -1,6 +1,6 @@
 #pragma once
 /// \file campaign_config.hpp
-/// A campaign file (docs/campaigns.md): one base run, the states of inflow turbulence (the
+/// A campaign file (docs/guide/campaigns.md): one base run, the states of inflow turbulence (the
 /// paper's Table I rows), N_R realizations each, the laminar reference, the launcher. Read and
 /// checked as a whole before anything runs: every error names the file, line, key and what is
 /// allowed, including what only the base file reveals (a grid the launcher cannot split).
@@ -30,7 +30,7 @@ struct LauncherSpec {
 };
 
 struct CostModel {
-  /// Core-seconds per grid point and time step, measured (docs/campaigns.md): the coarse
+  /// Core-seconds per grid point and time step, measured (docs/results/campaigns.md): the coarse
   /// tethered bee at 2 ranks and the 128³ precursor at 2 ranks on the project's 2-core machine.
   double run = 8.7e-8, precursor = 1.0e-7;
   /// The largest velocity the CFL rule sees, for the step count: the coarse bee's (R f) and the

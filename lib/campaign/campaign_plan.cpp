@@ -54,7 +54,7 @@ double points(const std::array<long, 3>& n) { return static_cast<double>(n[0]) *
 }  // namespace
 
 std::string state_file_text(const StateSpec& s) {
-  return "; written by `wingbeat campaign` (docs/campaigns.md)\n[State]\nseries=" + s.series + ";\nintensity=" +
+  return "; written by `wingbeat campaign` (docs/guide/campaigns.md)\n[State]\nseries=" + s.series + ";\nintensity=" +
          number(s.intensity) + ";\nintegral_scale=" + number(s.integral) + ";\n";
 }
 

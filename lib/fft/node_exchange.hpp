@@ -7,7 +7,7 @@
 /// Here the sender packs straight into the receiver's shared window, so the pack is the only
 /// copy, and the exchange is a barrier. On the project's 2-core machine a transform's pack,
 /// exchange and read of 3 MB blocks took 0.73 ms this way against 1.31 ms through
-/// MPI_Alltoallv (benchmarks/bench_exchange.cpp; docs/performance.md, "Transposes through
+/// MPI_Alltoallv (benchmarks/bench_exchange.cpp; docs/design/performance.md, "Transposes through
 /// shared memory"). Where the ranks are not all on one node it falls back to MPI_Alltoallv of
 /// the same blocks, with the same results bit for bit.
 ///

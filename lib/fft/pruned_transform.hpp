@@ -12,7 +12,7 @@
 /// its zeroing, packing or unpacking for the transpose and its 1-D transforms follow each other
 /// while it is in cache. With separate passes over the field for each, a 2-rank step spent a
 /// quarter of its time in memcpy and memset; fusing them made the coarse tunnel step 8 % and the
-/// Taylor–Green 128³ step 9 % faster (docs/performance.md).
+/// Taylor–Green 128³ step 9 % faster (docs/design/performance.md).
 ///
 /// Bit-for-bit: every line is transformed by the same 1-D plan (same length, count and strides)
 /// whether pruning is on or off and whatever the rank count, so the kept modes are identical in

@@ -57,7 +57,7 @@ struct PhysicsConfig {
   bool free_flight() const;
 };
 
-/// Homogeneous isotropic turbulence: the forcing and the statistics (docs/turbulence.md).
+/// Homogeneous isotropic turbulence: the forcing and the statistics (docs/guide/hit_precursor.md).
 struct TurbulenceConfig {
   std::optional<turbulence::ForcingParameters> forcing;  ///< [Forcing] forcing_type != none
   turbulence::RogalloParameters rogallo;                 ///< inicond=turbulence_rogallo

@@ -93,7 +93,7 @@ class RunOutputs {
   const fft::Transform& fft_;
   RunSchedule schedule_;
   std::unique_ptr<TimeSeriesFile> ekin_, meanflow_, energy_, dt_, divu_, steps_;
-  std::unique_ptr<TimeSeriesFile> turbulence_;  // HIT statistics (docs/turbulence.md)
+  std::unique_ptr<TimeSeriesFile> turbulence_;  // HIT statistics (docs/guide/hit_precursor.md)
   const penal::MaskStore* mask_;
   const penal::Penalization* penalization_;
   std::unique_ptr<TimeSeriesFile> forces_, residual_, volume_;

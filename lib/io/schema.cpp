@@ -116,7 +116,7 @@ std::vector<KeySpec> build() {
       choice("InitialCondition", "inicond", "quiescent",
              {"quiescent", "MeanFlow", "taylor_green_2d", "taylor_green_3d", "infile", "turbulence_rogallo", "VortexRing",
               "backup", "backup::*"},
-             "initial velocity (MeanFlow: uniform [MeanFlow] ux uy uz; infile: file_ux/uy/uz; turbulence_rogallo: random HIT field of energy omega1, docs/turbulence.md; "
+             "initial velocity (MeanFlow: uniform [MeanFlow] ux uy uz; infile: file_ux/uy/uz; turbulence_rogallo: random HIT field of energy omega1, docs/guide/hit_precursor.md; "
              "VortexRing: FLUSI's ring of radius [Geometry] Size about the x axis through x0 y0 z0, circulation omega1; "
              "backup::FILE: continue from the checkpoint FILE, backup: from the newer of runtime_backup0.h5 and runtime_backup1.h5, as wingbeat run --restart FILE|auto)",
              {"turbulence", "random-given-spectrum", "turbulence-meanflow", "couette", "infile_inlet", "infile_perturbed",
@@ -155,7 +155,7 @@ std::vector<KeySpec> build() {
       boolean("FFT", "prune", "1", "skip the lines the 2/3 rule makes zero in the step's transforms; 0 gives bit-identical results more slowly (Wingbeat)"),
       boolean("Penalization", "iPenalization", "0", "volume penalization of solids"),
       choice("Penalization", "iMask", "none", {"none", "sphere", "cylinder", "cylinder_x", "Insect"},
-             "obstacle: sphere (diameter Size at x0 y0 z0), cylinder or cylinder_x (FLUSI's names of one shape: axis x through y0 z0), or the insects of [Insects] (and [Insects2], [Insects3], ...: docs/several_insects.md)",
+             "obstacle: sphere (diameter Size at x0 y0 z0), cylinder or cylinder_x (FLUSI's names of one shape: axis x through y0 z0), or the insects of [Insects] (and [Insects2], [Insects3], ...: docs/guide/several_insects.md)",
              {"Flapper", "moving_cylinder", "turek_wan", "noncircular_cylinder", "Flexibility",
               "couette", "romain_open_cavity", "from_file", "from_file::*", "Flexible_wing", "plate",
               "moving_cylinder_x", "cylinder_asym_z", "oscillating_cylinder_2D", "rotating_cylinder", "active_grid",
@@ -190,7 +190,7 @@ std::vector<KeySpec> build() {
       boolean("TurbulentInlet", "laminar_inlet", "no", "penalize the first inlet_thickness columns to [MeanFlow] ux uy uz (Wingbeat)"),
       integer("TurbulentInlet", "inlet_thickness", "48", 1, 1 << 16, "inlet layer thickness in grid points"),
       boolean("TurbulentInlet", "use_turbulent_inlet", "no",
-              "penalize the first inlet_thickness columns to u_inf + u', a frozen field carried by the mean flow (FLUSI; docs/turbulence.md)"),
+              "penalize the first inlet_thickness columns to u_inf + u', a frozen field carried by the mean flow (FLUSI; docs/guide/turbulent_bee.md)"),
       real("TurbulentInlet", "rescale", "1", "", 0, false, inf, "factor on the frozen field u' (FLUSI)"),
       text("TurbulentInlet", "file_ux", "ux_turb.h5", "HDF5 file of the frozen field's ux (FLUSI's fixed name; Wingbeat)"),
       text("TurbulentInlet", "file_uy", "uy_turb.h5", "HDF5 file of uy (Wingbeat)"),
@@ -229,7 +229,7 @@ std::vector<KeySpec> build() {
       with_unit(base("Insects", "x0", Kind::vector3, "", "body centre (default: the box centre)"), "R"),
       with_unit(base("Insects", "yawpitchroll_0", Kind::vector3, "0 0 0", "body yaw, pitch, roll (free flight: initial)"), "deg"),
       with_unit(base("Insects", "v0", Kind::vector3, "0 0 0", "free flight: initial velocity of the body centre"), "R f"),
-      real("Insects", "mass", "1", "rho R^3", 0, true, inf, "free flight: body mass (FLUSI stores it nondimensional; docs/free_flight.md converts the bee's)"),
+      real("Insects", "mass", "1", "rho R^3", 0, true, inf, "free flight: body mass (FLUSI stores it nondimensional; docs/guide/free_flight.md converts the bee's)"),
       real("Insects", "gravity", "0", "R f^2", -inf, false, inf, "free flight: acceleration along +z (FLUSI's sign: negative falls)"),
       with_unit(base("Insects", "J_body_yawpitchroll", Kind::vector3, "1 1 1", "free flight: principal body inertia, in the order yaw, pitch, roll (FLUSI), each > 0"), "rho R^5"),
       text("Insects", "DoF", "111111", "free flight: 6 characters 0/1 for x, y, z, yaw, pitch, roll (0 holds that degree of freedom)"),

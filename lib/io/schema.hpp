@@ -2,7 +2,7 @@
 /// \file schema.hpp
 /// The one table of parameter keys: section, key, type, default, unit, allowed range and a
 /// one-line doc. It drives parsing, defaults, validation, `wingbeat check` and the parameter
-/// table of docs/usage.md (generated from it, so the two cannot drift). FLUSI keys that
+/// table of docs/reference/parameters.md (generated from it, so the two cannot drift). FLUSI keys that
 /// Wingbeat does not support yet are in the table too, so they are reported, never dropped.
 
 #include <limits>
@@ -51,7 +51,7 @@ const KeySpec* find_spec(const std::string& section, const std::string& key);
 std::string allowed_text(const KeySpec& spec);
 std::string kind_name(Kind k);
 
-/// The docs/usage.md parameter table (Markdown), generated from the schema.
+/// The docs/reference/parameters.md parameter table (Markdown), generated from the schema.
 std::string schema_markdown();
 
 }  // namespace wingbeat::io

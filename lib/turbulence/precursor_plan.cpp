@@ -71,7 +71,7 @@ std::string precursor_parameter_file(const InflowTarget& t, const PrecursorPlan&
   char text[4096];
   std::snprintf(text, sizeof text,
                 "; HIT precursor planned by `wingbeat post hit-plan --I %g --Lambda %g --u-inf %g --nu %g --n %d --L %g`\n"
-                "; for the inflow I = %g, Lambda = %g R at the tunnel's nu = %g (docs/turbulence.md).\n"
+                "; for the inflow I = %g, Lambda = %g R at the tunnel's nu = %g (docs/guide/hit_precursor.md).\n"
                 "; Model expectation in these units: T0 = %.4g, Re_lambda = %.4g, kmax*eta = %.3g; rescaled by\n"
                 "; [TurbulentInlet] rescale=%.6g into a %g R box. Fields every %g (>= %g T0) after a spin-up of as\n"
                 "; long; measure them with `wingbeat post turbulence`.\n"

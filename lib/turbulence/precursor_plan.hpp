@@ -9,7 +9,7 @@
 ///
 /// Two model relations, stated so that a measured row can prove them wrong:
 ///  - Λ·k_f = c_Λ in the 2π box (kaneda forcing on k_f − 0.5 <= |k| <= k_f + 1.5), c_Λ = 1.38
-///    measured by the project's 64³ run (docs/turbulence.md); k_f below 1 would force the box
+///    measured by the project's 64³ run (docs/results/turbulence.md); k_f below 1 would force the box
 ///    mode itself, so Λ is capped at c_Λ in the 2π box (c_Λ L/2π in R);
 ///  - the dissipation ε = C_ε u_rms³/Λ with C_ε(Re_λ) = A (1 + sqrt(1 + (B/Re_λ)²)), A = 0.2,
 ///    B = 92 (Donzis, Sreenivasan & Yeung 2005, J. Fluid Mech. 532:199, their fit to forced DNS;
