@@ -9,7 +9,9 @@ The model is f(dx) = f0 + C dx^p. With the three finest grids it is solved exact
 the three values); with all grids (four or more) it is fitted by least squares with p free. The
 extrapolation is the three-grid f0; its uncertainty is the larger of |f0(3 grids) - f0(all grids)|
 and Roache's grid convergence index on the two finest grids (safety factor 1.25).
-Usage: resolution_study.py [--beats FIRST LAST] RUN_DIR... > table.md"""
+The grids come from one base by `wingbeat case BASE.ini --resolution N --beats 3` (the rules the
+study's runs follow: C_eta ~ dx^2, the sponge at its thickness in R, wing 4 dx), each run in its folder.
+Usage: resolution_study.py [--beats FIRST LAST] RUN_DIR... > table.md
 import math
 import os
 import sys

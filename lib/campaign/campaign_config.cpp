@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "campaign/case_resolution.hpp"
 #include "io/ini_file.hpp"
 #include "io/parameters.hpp"
 #include "io/run_config.hpp"
@@ -138,6 +139,10 @@ void read_base(CampaignConfig& c, const io::IniEntry& where, std::vector<std::st
     const io::Parameters p = io::Parameters::load(c.base.path);
     const io::RunConfig r = io::RunConfig::from(p);
     for (int a = 0; a < 3; ++a) c.base.n[a] = c.grid ? (*c.grid)[a] : r.box.n[a], c.base.length[a] = r.box.length[a];
+    if (c.resolution > 0) {  // `wingbeat case`'s rules: the grid, C_eta, the sponge's and inlet's points
+      c.resolution_overrides = case_at_resolution(p, c.resolution).overrides;
+      for (int a = 0; a < 3; ++a) c.base.n[a] = std::lround(c.resolution * r.box.length[a]);
+    }
     c.base.nu = r.fluid.nu;
     c.base.u_inf = r.mean_flow[0];
     c.base.cfl = r.cfl;
@@ -212,6 +217,10 @@ CampaignConfig read_campaign(const std::string& path) {
   c.realizations = static_cast<int>(camp.integer("realizations", 3, 1, 99));
   c.beats = camp.real("beats", 6.0, 0.01, 1000.0);
   if (auto g = camp.integers("grid", 3, 4, 100000)) c.grid = std::array<long, 3>{(*g)[0], (*g)[1], (*g)[2]};
+  c.resolution = static_cast<int>(camp.integer("resolution", 0, 1, 4096));
+  if (c.grid && c.resolution > 0)
+    errors.push_back(c.file + ": [Campaign] grid and resolution: give one (resolution = N moves the base to dx = R/N "
+                              "by wingbeat case's rules; grid takes the base's C_eta and sponge as they are)");
   c.ranks_per_run = static_cast<int>(camp.integer("ranks_per_run", 1, 1, 100000));
   if (auto s = camp.integers("stats_beats", 2, 1, 1000)) c.stats_beats = {static_cast<int>((*s)[0]), static_cast<int>((*s)[1])};
   if (auto s = camp.integers("last_cycles", 2, 1, 1000)) c.last_cycles = {static_cast<int>((*s)[0]), static_cast<int>((*s)[1])};

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "io/ini_edit.hpp"
+
 namespace wingbeat::campaign {
 
 struct StateSpec {
@@ -55,6 +57,8 @@ struct CampaignConfig {
   int realizations = 3;             ///< N_R
   double beats = 6.0;               ///< Tmax of every run, in wing beats
   std::optional<std::array<long, 3>> grid;
+  int resolution = 0;  ///< [Campaign] resolution = N: the base moved to dx = R/N by wingbeat case's rules (0: none)
+  std::vector<io::IniOverride> resolution_overrides;  ///< what those rules change in the base
   int ranks_per_run = 1;
   std::array<int, 2> stats_beats{3, 6};
   std::array<int, 2> last_cycles{7, 8};  ///< free flight: the beats whose mean |Ω_b| is reported

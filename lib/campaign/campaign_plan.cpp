@@ -72,6 +72,7 @@ CampaignPlan plan_campaign(const CampaignConfig& c) {
   std::vector<io::IniOverride> common = absolute_references(base_ini, fs::path(c.base.path).parent_path());
   if (c.grid)
     for (int a = 0; a < 3; ++a) common.push_back({"Resolution", std::string("n") + "xyz"[a], std::to_string((*c.grid)[a])});
+  common.insert(common.end(), c.resolution_overrides.begin(), c.resolution_overrides.end());
   common.push_back({"Time", "Tmax", number(c.beats)});
   if (c.checkpoint_every > 0) common.push_back({"Saving", "it_checkpoint", std::to_string(c.checkpoint_every)});
 

@@ -120,6 +120,24 @@ TEST_F(CampaignFile, PlansPrecursorsRunsAndTheirParameters) {
   EXPECT_NEAR(plan.core_hours, sum, 1e-15);
 }
 
+TEST_F(CampaignFile, AResolutionMovesTheBaseByTheCaseRules) {
+  // tiny_bee.ini is R/8 (48 x 32 x 32, C_eta 3.614e-2, sponge 6 points); at R/16 `wingbeat case`'s
+  // rules give the demo's grid: 96 x 64 x 64, C_eta = 2.5e-4 (1152/96)^2 = 0.036, 12 sponge points.
+  const campaign::CampaignConfig c = campaign::read_campaign(write(campaign("resolution=16;\n")));
+  EXPECT_EQ(c.base.n[0], 96);
+  EXPECT_EQ(c.base.n[2], 64);
+  EXPECT_EQ(c.inlet_thickness, 4);  // 0.25 R at dx = R/16
+  const campaign::CampaignPlan plan = campaign::plan_campaign(c);
+  for (int k : {2, 3}) {  // the laminar run and a realization
+    const io::IniFile run = io::IniFile::parse(plan.tasks[static_cast<std::size_t>(k)].parameters, "run");
+    EXPECT_EQ(value(run, "Resolution", "nx"), "96");
+    EXPECT_EQ(value(run, "Resolution", "nz"), "64");
+    EXPECT_NEAR(std::stod(value(run, "Penalization", "eps")), 2.5e-4 * 12.0 * 12.0, 1e-12);
+    EXPECT_EQ(value(run, "Sponge", "sponge_thickness"), "12");
+  }
+  EXPECT_NE(error_of(campaign("resolution=16;\ngrid=96 64 64;\n")).find("grid and resolution: give one"), std::string::npos);
+}
+
 TEST_F(CampaignFile, BadFilesNameTheKeyAndWhatIsAllowed) {
   EXPECT_NE(error_of(campaign("", "[State X]\nserie=A;\nintensity=0.1;\nintegral_scale=0.5;\n")).find("[State X] serie = 'A': unknown key"),
             std::string::npos);
