@@ -35,7 +35,7 @@ run_dir=$(mktemp -d)
 cp tests/app/restart_free_case.ini app/cases/bumblebee_kinematics.ini "$run_dir/"
 mpi_env=(OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
 for ranks in 1 2; do
-  (cd "$run_dir" && rm -f ./*.t ./*.h5 &&
+  (cd "$run_dir" && rm -f ./*.t ./*.h5 ./params_used.ini &&
    env "${mpi_env[@]}" mpirun -np "$ranks" --oversubscribe -x OMP_NUM_THREADS=2 -x OMP_TOOL_LIBRARIES \
      -x TSAN_OPTIONS "$root/$tsan/app/wingbeat" run restart_free_case.ini > "run_np$ranks.log" 2>&1) ||
     { cat "$run_dir/run_np$ranks.log"; echo "tsan: wingbeat run fails under ThreadSanitizer ($ranks ranks x 2 threads)"; exit 1; }
