@@ -21,7 +21,7 @@ wingbeat_add_gtest(NAME test_rigidbody SOURCES unit/test_rigidbody.cpp LIBS wing
 wingbeat_add_gtest(NAME test_turbulence MPI SOURCES unit/test_turbulence.cpp LIBS wingbeat::turbulence)
 wingbeat_add_gtest(NAME test_inflow MPI SOURCES unit/test_inflow.cpp LIBS wingbeat::inflow wingbeat::turbulence)
 wingbeat_add_gtest(NAME test_insect SOURCES unit/test_insect.cpp LIBS wingbeat::insect)
-wingbeat_add_gtest(NAME test_insect_shapes SOURCES unit/test_insect_shapes.cpp LIBS wingbeat::insect wingbeat::io)
+wingbeat_add_gtest(NAME test_insect_shapes SOURCES unit/test_insect_shapes.cpp unit/test_kinematics_loader.cpp LIBS wingbeat::insect wingbeat::io)
 wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp unit/test_run_folder.cpp LIBS wingbeat::io)
 wingbeat_add_gtest(NAME test_campaign SOURCES unit/test_campaign.cpp LIBS wingbeat::campaign)
 wingbeat_add_gtest(NAME test_post SOURCES unit/test_post.cpp LIBS wingbeat::post)
@@ -159,7 +159,7 @@ set(flusi_suite_expectations
   "insects_mask_BB_tethered|sad:mask_000250.key,mask_000500.key,mask_000750.key,mask_001000.key,usy_000750.key,usz_000750.key"
   "insects_mask_FF_tethered|sad:mask_000250.key,mask_000500.key,mask_000750.key,usy_000000.key,usy_000500.key,usy_001000.key"
   "insects_mask_FF_tethered_bodyrotated|sad:mask_000500.key,mask_000750.key,usy_000750.key"
-  "insects_mask_FF_tethered_kineloader|refused:FlappingMotion_left"
+  "insects_mask_FF_tethered_kineloader|sad:mask_002250.key,mask_003000.key,usx_000750.key,usx_003000.key,usy_000750.key,usz_000750.key"
   "insects_mask_FF_moving_rotation|sad:usy_000500.key"
   "insects_mask_FF_moving_rotationtranslation|pass"
   "insects_mask_jerry|refused:BodyType"

@@ -38,6 +38,7 @@ const std::vector<WingMotionEntry>& wing_motions() {
   static const std::vector<WingMotionEntry> list = {
       {"from_file", true, [](const FourierKinematics& k) { return fourier_motion(k); },
        "Fourier coefficients from a kinematics file (type=fourier): from_file::FILE, or from_file with infile"},
+      {"kinematics_loader", true, nullptr, "angles and rates as a time series (data_kin.dat), Hermite-interpolated, not periodic", kinematics_loader_motion},
       {"none", false, [](const FourierKinematics&) { return wing_at_rest(); },
        "at rest: phi = theta = 0, alpha = 45 deg (FLUSI's default)"},
   };

@@ -10,6 +10,7 @@
 
 #include "insect/bumblebee.hpp"
 #include "insect/kinematics.hpp"
+#include "insect/kinematics_loader.hpp"
 #include "insect/shapes.hpp"
 
 namespace wingbeat::insect {
@@ -35,9 +36,12 @@ struct WingShapeEntry {
 /// FlappingMotion_left/right: `name`, or `name::FILE` where the entry reads a file.
 struct WingMotionEntry {
   std::string name;
-  bool reads_file;  ///< from_file::FILE (or the key infile with plain from_file)
+  bool reads_file;  ///< name::FILE (or the key infile with the plain name)
   WingMotionPtr (*make)(const FourierKinematics& from_file);
   std::string doc;
+  /// Set where the file is FLUSI's time series of the angles (kinematics_loader), not a Fourier
+  /// file: the motion is made from its table and `make` is not used.
+  WingMotionPtr (*make_from_table)(const AngleTable& table) = nullptr;
 };
 struct BodyMotionEntry {
   std::string name;  ///< FLUSI's BodyMotion

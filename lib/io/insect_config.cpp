@@ -39,8 +39,9 @@ std::optional<insect::FreeFlightParameters> free_flight(const Parameters& p, con
 }
 
 /// The motion of one wing: FlappingMotion_left/right = one of insect::wing_motions(), a file's
-/// as name::FILE (from_file::FILE) or with the key infile (plain from_file). FLUSI reads the
-/// file relative to the working folder; so do we, then beside the parameter file.
+/// as name::FILE (from_file::FILE, kinematics_loader::FILE) or with the key infile (the plain
+/// name). FLUSI reads the file relative to the working folder; so do we, then beside the
+/// parameter file.
 insect::WingMotionPtr wing_motion(const Parameters& p, const std::string& sec, const std::string& key) {
   const std::string motion = p.text(sec, key);
   const std::size_t colons = motion.find("::");
@@ -65,7 +66,14 @@ insect::WingMotionPtr wing_motion(const Parameters& p, const std::string& sec, c
     file = beside.string();
   }
   try {
-    return entry->make(read_kinematics_file(file));
+    if (entry->make_from_table == nullptr) return entry->make(read_kinematics_file(file));
+    const insect::AngleTable table = read_kinematics_loader_file(file);
+    // FLUSI stops on a time past the table's end; refuse that run before it starts.
+    const double tmax = p.real("Time", "Tmax");
+    if (!(tmax < table.t.back()))
+      throw InputError(file + ": the table ends at t = " + std::to_string(table.t.back()) +
+                       " (t / t_period), [Time] Tmax = " + std::to_string(tmax) + " must be less (it is not periodic)");
+    return entry->make_from_table(table);
   } catch (const InputError& e) {
     throw InputError(p.where(sec, key) + e.what());
   }

@@ -1,6 +1,8 @@
 #include "io/kinematics_file.hpp"
 
+#include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "io/ini_file.hpp"
@@ -50,7 +52,69 @@ insect::FourierSeries series(const IniFile& f, const std::string& angle) {
   return s;
 }
 
+/// The numbers of one line of a Fortran list-directed file (blanks or commas between them).
+std::vector<double> line_numbers(const std::string& path, int line_no, const std::string& line) {
+  std::string text = line;
+  for (char& c : text)
+    if (c == ',') c = ' ';
+  KeySpec real;
+  real.kind = Kind::real;
+  std::vector<double> out;
+  std::istringstream in(text);
+  for (std::string w; in >> w;) {
+    try {
+      out.push_back(std::get<double>(parse_value(real, w)));
+    } catch (const InputError& err) {
+      throw InputError(path + ":" + std::to_string(line_no) + ": " + err.what());
+    }
+  }
+  return out;
+}
+
 }  // namespace
+
+insect::AngleTable read_kinematics_loader_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot be read");
+  int line_no = 0;
+  std::string line;
+  // The first number of the next line (FLUSI's read(10,*) x ignores the rest of the line).
+  auto header = [&](const char* what) {
+    ++line_no;
+    if (!std::getline(in, line)) throw InputError(path + ":" + std::to_string(line_no) + ": missing " + what);
+    const auto v = line_numbers(path, line_no, line);
+    if (v.empty()) throw InputError(path + ":" + std::to_string(line_no) + ": missing " + what);
+    return v[0];
+  };
+  const double t_period = header("t_period (the stroke period in s)");
+  if (!(t_period > 0.0)) throw InputError(path + ":1: t_period must be > 0");
+  header("r_wing (the wing length in mm)");  // normalises only the body's columns, unused
+  const double count = header("nk (the number of rows)");
+  constexpr int kMaxRows = 10000;  // FLUSI's nhrmt_max
+  if (count != std::floor(count) || count < 2 || count > kMaxRows)
+    throw InputError(path + ":3: nk must be an integer in [2, " + std::to_string(kMaxRows) + "]");
+  const int nk = static_cast<int>(count);
+  insect::AngleTable k;
+  for (int j = 0; j < nk; ++j) {
+    ++line_no;
+    if (!std::getline(in, line))
+      throw InputError(path + ":" + std::to_string(line_no) + ": missing row " + std::to_string(j + 1) + " of nk = " +
+                       std::to_string(nk));
+    const auto v = line_numbers(path, line_no, line);
+    if (v.size() != 13)
+      throw InputError(path + ":" + std::to_string(line_no) + ": " + std::to_string(v.size()) +
+                       " numbers, a row has 13 (t phi alpha theta pitch vert horz and their six rates)");
+    k.t.push_back(v[0] / t_period);
+    k.phi.push_back(v[1]), k.alpha.push_back(v[2]), k.theta.push_back(v[3]);
+    k.dphi.push_back(v[7] * t_period), k.dalpha.push_back(v[8] * t_period), k.dtheta.push_back(v[9] * t_period);
+  }
+  const double dt = k.t[1] - k.t[0];
+  for (int j = 0; j < nk; ++j)
+    if (!(dt > 0.0) || std::abs(k.t[j] - j * dt) > 1e-6 * dt)
+      throw InputError(path + ":" + std::to_string(4 + j) +
+                       ": the times must be t_k = k dt from t = 0 (FLUSI's interpolation assumes that grid)");
+  return k;
+}
 
 insect::FourierKinematics read_kinematics_file(const std::string& path) {
   const IniFile f = IniFile::read(path);

@@ -162,5 +162,11 @@ TEST(Registry, TheSchemaAllowsExactlyTheRegisteredNames) {
   for (const auto& e : body_shapes()) EXPECT_EQ(e.make(o)->name(), e.name);
   for (const auto& e : wing_shapes()) EXPECT_EQ(e.make(o)->name(), e.name);
   for (const auto& e : body_motions()) EXPECT_EQ(e.make({})->name(), e.name);
-  for (const auto& e : wing_motions()) EXPECT_EQ(e.make({})->name(), e.name);
+  AngleTable two_samples;  // the least table a time-series motion takes
+  for (auto* c : {&two_samples.phi, &two_samples.alpha, &two_samples.theta, &two_samples.dphi, &two_samples.dalpha,
+                  &two_samples.dtheta})
+    *c = {0.0, 0.0};
+  two_samples.t = {0.0, 1.0};
+  for (const auto& e : wing_motions())
+    EXPECT_EQ((e.make_from_table ? e.make_from_table(two_samples) : e.make({}))->name(), e.name);
 }
