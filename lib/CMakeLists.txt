@@ -35,7 +35,7 @@ wingbeat_layer(rigidbody SOURCES rigidbody/rotation.cpp rigidbody/rigid_body.cpp
                DEPS wingbeat::time Eigen3::Eigen)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::rigidbody)
 
-wingbeat_layer(insect SOURCES insect/kinematics.cpp insect/bumblebee.cpp insect/fourier_wing.cpp insect/drosophila.cpp insect/two_ellipses.cpp insect/body_shapes.cpp insect/body_motion.cpp insect/registry.cpp insect/bee_units.cpp insect/insect.cpp insect/insect_term.cpp DEPS wingbeat::rigidbody wingbeat::penalization)
+wingbeat_layer(insect SOURCES insect/kinematics.cpp insect/bumblebee.cpp insect/fourier_wing.cpp insect/drosophila.cpp insect/two_ellipses.cpp insect/body_shapes.cpp insect/body_motion.cpp insect/registry.cpp insect/jerry.cpp insect/flapper_dickinson.cpp insect/drosophila_hovering_fry.cpp insect/bee_units.cpp insect/insect.cpp insect/insect_term.cpp DEPS wingbeat::rigidbody wingbeat::penalization)
 target_link_libraries(wingbeat_all INTERFACE wingbeat::insect)
 
 # Homogeneous isotropic turbulence: forcing, random initial field, spectra and statistics.

@@ -22,6 +22,7 @@ wingbeat_add_gtest(NAME test_turbulence MPI SOURCES unit/test_turbulence.cpp LIB
 wingbeat_add_gtest(NAME test_inflow MPI SOURCES unit/test_inflow.cpp LIBS wingbeat::inflow wingbeat::turbulence)
 wingbeat_add_gtest(NAME test_insect SOURCES unit/test_insect.cpp LIBS wingbeat::insect)
 wingbeat_add_gtest(NAME test_insect_shapes SOURCES unit/test_insect_shapes.cpp LIBS wingbeat::insect wingbeat::io)
+wingbeat_add_gtest(NAME test_insect_jerry SOURCES unit/test_insect_jerry.cpp LIBS wingbeat::insect wingbeat::io)
 wingbeat_add_gtest(NAME test_io SOURCES unit/test_time_series.cpp unit/test_run_folder.cpp LIBS wingbeat::io)
 wingbeat_add_gtest(NAME test_campaign SOURCES unit/test_campaign.cpp LIBS wingbeat::campaign)
 wingbeat_add_gtest(NAME test_post SOURCES unit/test_post.cpp LIBS wingbeat::post)
@@ -162,7 +163,7 @@ set(flusi_suite_expectations
   "insects_mask_FF_tethered_kineloader|refused:FlappingMotion_left"
   "insects_mask_FF_moving_rotation|sad:usy_000500.key"
   "insects_mask_FF_moving_rotationtranslation|pass"
-  "insects_mask_jerry|refused:BodyType"
+  "insects_mask_jerry|pass"
   "insects_mask_corrugation|refused:save_only_one_period"
   "insects_flow_FF_tethered|sad:energy.t,forces.t,forces_part1.t,forces_part2.t,forces_part3.t,mask_000750.key,mask_001000.key,usy_000000.key,usy_001000.key,vorabs_000250.key,vorabs_000500.key,vorabs_000750.key,vorabs_001000.key"
   "insects_flow_FF_freeflight|sad:energy.t,forces.t,forces_part1.t,forces_part2.t,forces_part3.t,rigidsolidsolver.t,vorabs_000250.key,vorabs_000500.key,vorabs_000750.key,vorabs_001000.key"

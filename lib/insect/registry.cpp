@@ -3,6 +3,9 @@
 #include "insect/body_motion.hpp"
 #include "insect/body_shapes.hpp"
 #include "insect/drosophila.hpp"
+#include "insect/drosophila_hovering_fry.hpp"
+#include "insect/flapper_dickinson.hpp"
+#include "insect/jerry.hpp"
 #include "insect/two_ellipses.hpp"
 
 namespace wingbeat::insect {
@@ -16,6 +19,8 @@ const std::vector<BodyShapeEntry>& body_shapes() {
       {"coin", {"WingThickness"}, [](const ShapeOptions&) { return make_coin_body(); },
        "FLUSI's flat disc: diameter 1, thickness WingThickness, axis z_b"},
       {"nobody", {}, [](const ShapeOptions&) { return make_no_body(); }, "no body: wings only"},
+      {"jerry", {}, [](const ShapeOptions&) { return make_jerry_body(); },
+       "FLUSI's model insect: ellipsoid (length 1, radius 0.1), head and two eyes; fixes the hinges (0.05, +-0.2165, 0)"},
   };
   return list;
 }
@@ -40,6 +45,10 @@ const std::vector<WingMotionEntry>& wing_motions() {
        "Fourier coefficients from a kinematics file (type=fourier): from_file::FILE, or from_file with infile"},
       {"none", false, [](const FourierKinematics&) { return wing_at_rest(); },
        "at rest: phi = theta = 0, alpha = 45 deg (FLUSI's default)"},
+      {"flapper_dickinson", false, [](const FourierKinematics&) { return make_flapper_dickinson(); },
+       "Dickinson, Lehmann & Sane (1999)'s robotic wing: closed-form phi, alpha (advanced rotation), theta = 0"},
+      {"Drosophila_hovering_fry", false, [](const FourierKinematics&) { return make_drosophila_hovering_fry(); },
+       "hovering fruit fly after Fry et al. (2005): 10-harmonic Fourier series of phi, alpha, theta"},
   };
   return list;
 }

@@ -6,6 +6,7 @@
 /// interfaces; which names exist is said once, in registry.hpp.
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "rigidbody/rotation.hpp"
@@ -24,6 +25,11 @@ struct DrawScale {
   double wing_thickness = 0.0;
 };
 
+/// The wing hinges in the body frame.
+struct Hinges {
+  Vec3 left, right;
+};
+
 /// A body shape: χ at a point of the body frame, and the radius about the body centre within
 /// which χ can be > 0 (before the smoothing margins; 0: no body is drawn).
 class BodyShape {
@@ -32,6 +38,8 @@ class BodyShape {
   virtual std::string name() const = 0;
   virtual double chi(const Vec3& x_body, const DrawScale& s) const = 0;
   virtual double extent(const DrawScale& s) const = 0;
+  /// Hinges the shape imposes whatever x_pivot_l/r say (FLUSI's jerry), or none.
+  virtual std::optional<Hinges> fixed_hinges() const { return std::nullopt; }
 };
 
 /// The box of a wing's outline in its wing plane (x chordwise, y spanwise), about the hinge.

@@ -1,5 +1,6 @@
 #include "io/insect_config.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <stdexcept>
@@ -83,6 +84,24 @@ const Entry& registered(const Parameters& p, const std::string& sec, const std::
   throw InputError(p.where(sec, key) + "'" + name + "' is not supported yet by Wingbeat (allowed: " + allowed + ")");
 }
 
+/// A body that fixes the hinges (FLUSI's jerry) overwrites x_pivot_l/r when FLUSI first draws
+/// it, after its first wings were placed at the file's hinges: a file that gives other hinges
+/// would run with two, so it is refused; one that gives the same (or none) runs.
+void use_fixed_hinges(const Parameters& p, const std::string& sec, const insect::Hinges& h, insect::InsectParameters& ip) {
+  for (const auto& [key, hinge] : {std::pair{"x_pivot_l", h.left}, std::pair{"x_pivot_r", h.right}}) {
+    if (!p.in_file(sec, key)) continue;
+    const auto v = p.vector3(sec, key);
+    if (v[0] != hinge[0] || v[1] != hinge[1] || v[2] != hinge[2]) {
+      char fixed[96];
+      std::snprintf(fixed, sizeof fixed, "%.10g %.10g %.10g", hinge[0], hinge[1], hinge[2]);
+      throw InputError(p.where(sec, key) + "BodyType=" + ip.body->name() + " fixes this hinge at (" + fixed +
+                       "); FLUSI would place the first step's wings at the file's hinge and every later one at the "
+                       "body's: give those values or leave the key out");
+    }
+  }
+  ip.pivot_left = h.left, ip.pivot_right = h.right;
+}
+
 }  // namespace
 
 InsectConfig read_insect(const Parameters& p, int k, const grid::Box& box) {
@@ -110,6 +129,7 @@ InsectConfig read_insect(const Parameters& p, int k, const grid::Box& box) {
                 : details == "antennae_proboscis" ? insect::BodyDetails::antennae_proboscis
                                                   : insect::BodyDetails::none;
   ip.body = registered(p, sec, "BodyType", insect::body_shapes()).make(shape);
+  if (const auto hinges = ip.body->fixed_hinges()) use_fixed_hinges(p, sec, *hinges, ip);
   ip.left_wing = p.boolean(sec, "LeftWing");
   ip.right_wing = p.boolean(sec, "RightWing");
   // The wing outline matters only where a wing is drawn (FLUSI's coin names one it never draws).

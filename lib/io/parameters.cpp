@@ -391,6 +391,10 @@ bool Parameters::given(const std::string& section, const std::string& key) const
   return values_.count(id(section, key)) > 0;
 }
 
+bool Parameters::in_file(const std::string& section, const std::string& key) const {
+  return lines_.count(id(section, key)) > 0;
+}
+
 const Value& Parameters::get(const std::string& section, const std::string& key) const {
   const auto it = values_.find(id(section, key));
   if (it == values_.end()) throw std::logic_error("parameter [" + section + "] " + key + " is not in the schema");

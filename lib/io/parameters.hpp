@@ -45,6 +45,8 @@ class Parameters {
   Length length(const std::string& section, const std::string& key) const;
   /// False for an optional key without default that the file does not give.
   bool given(const std::string& section, const std::string& key) const;
+  /// True where the file itself gives the key (not a default).
+  bool in_file(const std::string& section, const std::string& key) const;
   /// How many insect sections the file has: 1 + the number of [InsectsK] (K >= 2).
   int insect_sections() const { return 1 + extra_insects_; }
   /// The section of insect k (0-based): "Insects", "Insects2", …
