@@ -177,7 +177,7 @@ set(flusi_suite_expectations
   "sphere|pass"
   "sphere_restart|pass"
   "sphere_sponge_RK2|sad:forces.t,p_002010.key,p_003010.key,ux_002010.key,ux_003010.key,uy_002010.key,uy_003010.key,uz_002010.key,uz_003010.key,vorx_002010.key,vorx_003010.key,vory_002010.key,vory_003010.key,vorz_002010.key,vorz_003010.key"
-  "striding|refused:striding"
+  "striding|pass"
   "scalar|sad:scalar1_000250.key,scalar1_000501.key,scalar1_000750.key,scalar1_001000.key")
 foreach(entry ${flusi_suite_expectations})
   string(REPLACE "|" ";" parts "${entry}")

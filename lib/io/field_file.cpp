@@ -1,5 +1,6 @@
 #include "io/field_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -102,20 +103,42 @@ h5::Handle open_input(const std::string& path, MPI_Comm comm) {
   }
 }
 
-/// Writes the local slab `data`, packed (nz_local, ny, nx) in the file precision, as dataset
-/// `name` of a new file `path` (collective), with the attributes.
+/// The points kept by a stride s: 0, s, 2s, … < n, so ceil(n/s) of them (FLUSI's
+/// save_field_hdf5_strided); the local slab's kept planes [first, first + count) in that index.
+struct Strided {
+  std::array<hsize_t, 3> dims;  ///< (nz, ny, nx) of the file
+  hsize_t first = 0, count = 0;
+};
+Strided strided(const grid::Grid& g, int s) {
+  auto kept = [s](int n) { return static_cast<hsize_t>((n + s - 1) / s); };
+  Strided out{{kept(g.n(grid::Z)), kept(g.n(grid::Y)), kept(g.n(grid::X))}};
+  out.first = kept(g.z_begin());  // the first multiple of s at or after z_begin
+  out.count = kept(g.z_begin() + g.z_count()) - out.first;
+  return out;
+}
+
+/// Writes the local slab `data`, packed (kept local planes, ny/s, nx/s rounded up) in the file
+/// precision, as dataset `name` of a new file `path` (collective), with the attributes. nxyz is
+/// FLUSI's (nx, ny, nz) / stride, rounded down as its integer division does.
 void write_packed(const grid::Grid& g, const void* data, const std::string& path, const std::string& name,
-                  const FieldAttributes& a, Precision precision) {
-  const int nz = g.z_count();
+                  const FieldAttributes& a, Precision precision, int stride) {
+  const Strided st = strided(g, stride);
   const hid_t type = precision == Precision::single ? H5T_NATIVE_FLOAT : H5T_NATIVE_DOUBLE;
   h5::Handle file = h5::create_file(path, g.comm());
-  const auto dims = file_dims(g);
+  const auto& dims = st.dims;
   h5::Handle space(h5::check_id(H5Screate_simple(3, dims.data(), nullptr), "file space"), H5Sclose);
   h5::Handle dataset(h5::check_id(H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT,
                                              H5P_DEFAULT), "dataset " + name + " in " + path), H5Dclose);
-  h5::Handle selection = slab_selection(g);
-  const hsize_t mem_dims[3] = {static_cast<hsize_t>(nz), dims[1], dims[2]};
+  h5::Handle selection(h5::check_id(H5Screate_simple(3, dims.data(), nullptr), "file space"), H5Sclose);
+  const hsize_t start[3] = {st.first, 0, 0}, count[3] = {st.count, dims[1], dims[2]};
+  const hsize_t mem_dims[3] = {std::max<hsize_t>(st.count, 1), dims[1], dims[2]};
   h5::Handle memory(h5::check_id(H5Screate_simple(3, mem_dims, nullptr), "memory space"), H5Sclose);
+  if (st.count > 0) {
+    h5::check(H5Sselect_hyperslab(selection, H5S_SELECT_SET, start, nullptr, count, nullptr), "hyperslab");
+  } else {  // a stride that skips all of this rank's planes: it writes nothing, collectively
+    h5::check(H5Sselect_none(selection), "empty selection");
+    h5::check(H5Sselect_none(memory), "empty selection");
+  }
   h5::Handle xfer = h5::collective_transfer();
   h5::check(H5Dwrite(dataset, type, memory, selection, xfer, data), "write " + path);
 
@@ -125,7 +148,8 @@ void write_packed(const grid::Grid& g, const void* data, const std::string& path
   h5::write_attribute(dataset, "domain_size",
                       std::vector<double>{g.length(grid::X), g.length(grid::Y), g.length(grid::Z)});
   h5::write_attribute(dataset, "origin", std::vector<double>{0.0, 0.0, 0.0});
-  h5::write_attribute(dataset, "nxyz", std::vector<int>{g.n(grid::X), g.n(grid::Y), g.n(grid::Z)});
+  h5::write_attribute(dataset, "nxyz",
+                      std::vector<int>{g.n(grid::X) / stride, g.n(grid::Y) / stride, g.n(grid::Z) / stride});
   h5::write_attribute(dataset, "params", a.params);
 }
 
@@ -134,13 +158,14 @@ void write_packed(const grid::Grid& g, const void* data, const std::string& path
 /// `to` may be `from` itself: point p moves from index physical_index(p) >= p to p, forward,
 /// so no value is overwritten before it is read. Bytes are moved with memcpy (the buffer holds
 /// doubles and then floats).
-void pack(const grid::Grid& g, const double* from, unsigned char* to, Precision precision) {
-  const int nx = g.n(grid::X), ny = g.n(grid::Y), nz = g.z_count();
+/// With a stride s, only the points whose global indices are multiples of s are packed.
+void pack(const grid::Grid& g, const double* from, unsigned char* to, Precision precision, int s) {
+  const int nx = g.n(grid::X), ny = g.n(grid::Y), nz = g.z_count(), z0 = g.z_begin();
   const auto* source = reinterpret_cast<const unsigned char*>(from);
   std::size_t p = 0;
-  for (int z = 0; z < nz; ++z)
-    for (int y = 0; y < ny; ++y)
-      for (int x = 0; x < nx; ++x, ++p) {
+  for (int z = (s - z0 % s) % s; z < nz; z += s)  // the first local plane whose global index s divides
+    for (int y = 0; y < ny; y += s)
+      for (int x = 0; x < nx; x += s, ++p) {
         double v;
         std::memcpy(&v, source + sizeof(double) * g.physical_index(z, y, x), sizeof v);
         if (precision == Precision::single) {
@@ -155,18 +180,18 @@ void pack(const grid::Grid& g, const double* from, unsigned char* to, Precision 
 }  // namespace
 
 void write_field(const grid::Grid& g, const fft::Field& f, const std::string& path,
-                 const std::string& name, const FieldAttributes& a, Precision precision) {
+                 const std::string& name, const FieldAttributes& a, Precision precision, int stride) {
   const std::size_t local = static_cast<std::size_t>(g.z_count()) * g.n(grid::Y) * g.n(grid::X);
   std::vector<unsigned char> packed(local * (precision == Precision::single ? sizeof(float) : sizeof(double)));
-  pack(g, f.real(), packed.data(), precision);
-  write_packed(g, packed.data(), path, name, a, precision);
+  pack(g, f.real(), packed.data(), precision, stride);
+  write_packed(g, packed.data(), path, name, a, precision, stride);
 }
 
 void write_field_in_place(const grid::Grid& g, fft::Field& f, const std::string& path, const std::string& name,
-                          const FieldAttributes& a, Precision precision) {
+                          const FieldAttributes& a, Precision precision, int stride) {
   unsigned char* buffer = reinterpret_cast<unsigned char*>(f.real());
-  pack(g, f.real(), buffer, precision);
-  write_packed(g, buffer, path, name, a, precision);
+  pack(g, f.real(), buffer, precision, stride);
+  write_packed(g, buffer, path, name, a, precision, stride);
 }
 
 void check_field_file(const grid::Grid& g, const std::string& path, const std::string& name) {
@@ -190,6 +215,15 @@ void read_field(const grid::Grid& g, const std::string& path, const std::string&
     for (int y = 0; y < ny; ++y)
       for (int x = 0; x < nx; ++x)
         f.real()[g.physical_index(z, y, x)] = packed[(static_cast<std::size_t>(z) * ny + y) * nx + x];
+}
+
+grid::Box strided_box(const grid::Box& box, int stride) {
+  grid::Box out = box;
+  for (int d = 0; d < 3; ++d) {
+    out.n[d] = (box.n[d] + stride - 1) / stride;
+    out.length[d] = box.length[d] / box.n[d] * stride * out.n[d];  // spacing stride dx
+  }
+  return out;
 }
 
 FieldShape field_shape(const std::string& path, const std::string& name, MPI_Comm comm) {

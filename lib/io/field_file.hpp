@@ -26,13 +26,17 @@ enum class Precision { single, double_ };
 /// FLUSI's file name: prefix + "_" + number zero-padded to 6 digits + extension.
 std::string field_file_name(const std::string& prefix, long number, const std::string& extension = ".h5");
 
-/// Writes the physical field f as dataset `name` of a new file `path` (collective).
+/// Writes the physical field f as dataset `name` of a new file `path` (collective). A stride
+/// s > 1 keeps every s-th point in each direction, from index 0 (FLUSI's [Saving] striding):
+/// dims ceil(n/s), attribute nxyz n/s rounded down, domain_size the box's, as FLUSI writes them.
 void write_field(const grid::Grid& g, const fft::Field& f, const std::string& path,
-                 const std::string& name, const FieldAttributes& a, Precision precision);
+                 const std::string& name, const FieldAttributes& a, Precision precision, int stride = 1);
 /// The same, packing the values in f's own storage instead of a buffer of 4 or 8 B per point
 /// (a snapshot's peak memory): f's values are lost (a work field, filled for this write only).
 void write_field_in_place(const grid::Grid& g, fft::Field& f, const std::string& path, const std::string& name,
-                          const FieldAttributes& a, Precision precision);
+                          const FieldAttributes& a, Precision precision, int stride = 1);
+/// The box a strided file describes: ceil(n/s) points, spacing s times the run's (its XDMF).
+grid::Box strided_box(const grid::Box& box, int stride);
 
 /// Reads a field file into the physical field f (collective). The dataset is `name` if given,
 /// else the file's only dataset. Throws InputError naming the file when it is not HDF5, has no

@@ -103,6 +103,7 @@ RunConfig RunConfig::from_checked(const Parameters& p) {
   s.vorticity = p.boolean("Saving", "iSaveVorticity");
   s.vorticity_magnitude = p.boolean("Saving", "iSaveMagVorticity");
   s.xmf = p.boolean("Saving", "iSaveXMF");
+  s.striding = static_cast<int>(p.integer("Saving", "striding"));
   s.it_log = p.integer("Saving", "it_log");
   s.it_checkpoint = p.integer("Saving", "it_checkpoint");
   s.it_flush = p.integer("Saving", "it_flush");

@@ -30,6 +30,7 @@ struct SavingConfig {
   Precision precision = Precision::single;
   bool backups = true, velocity = false, vorticity = false, vorticity_magnitude = false, xmf = true;
   bool pressure = false, mask = false, solid_velocity = false;
+  int striding = 1;  ///< fields keep every striding-th point per direction
   long it_log = 10, it_checkpoint = 0, it_flush = 50, itdrag = 1;
 };
 

@@ -191,7 +191,7 @@ void RunOutputs::write_solid_snapshot(double t, long number) {
   const FieldAttributes attributes{t, c_.fluid.nu, c_.physics.c_eta, params_};
   auto save = [&](fft::Field& f, const std::string& name) {  // f: the work field, packed in place
     const std::string file = field_file_name(name, number);
-    write_field_in_place(g_, f, file, name, attributes, c_.saving.precision);
+    write_field_in_place(g_, f, file, name, attributes, c_.saving.precision, c_.saving.striding);
     snapshot.fields.push_back({name, file, name});
   };
   fft::Field work(g_);  // a dry run has no solver to borrow from, and takes no step
@@ -269,7 +269,7 @@ void RunOutputs::write_snapshot(solver::NavierStokes& ns) {
   XdmfSnapshot snapshot{t, {}};
   auto save = [&](fft::Field& f, const std::string& name) {  // f: the work field, packed in place
     const std::string file = field_file_name(name, number);
-    write_field_in_place(g_, f, file, name, attributes, c_.saving.precision);
+    write_field_in_place(g_, f, file, name, attributes, c_.saving.precision, c_.saving.striding);
     snapshot.fields.push_back({name, file, name});
   };
   // One component at a time in the solver's buffer lent as the work field, and |ω| computed in
@@ -329,7 +329,8 @@ void RunOutputs::record_snapshot(const XdmfSnapshot& snapshot, long number) {
   schedule_.snapshot_numbers.push_back(static_cast<double>(number));
   if (!c_.saving.xmf || snapshot.fields.empty()) return;
   const int bytes = c_.saving.precision == Precision::single ? 4 : 8;
-  write_snapshot_xmf(field_file_name("fields", number, ".xmf"), g_.box(), snapshot, bytes, g_.rank());
+  const grid::Box files = strided_box(g_.box(), c_.saving.striding);  // the grid the field files hold
+  write_snapshot_xmf(field_file_name("fields", number, ".xmf"), files, snapshot, bytes, g_.rank());
   // The series: every snapshot so far, with this snapshot's set of fields.
   std::vector<XdmfSnapshot> series;
   for (std::size_t k = 0; k < schedule_.snapshot_times.size(); ++k) {
@@ -338,7 +339,7 @@ void RunOutputs::record_snapshot(const XdmfSnapshot& snapshot, long number) {
       s.fields.push_back({f.name, field_file_name(f.name, std::lround(schedule_.snapshot_numbers[k])), f.dataset});
     series.push_back(std::move(s));
   }
-  write_series_xmf("fields.xmf", g_.box(), series, bytes, g_.rank());
+  write_series_xmf("fields.xmf", files, series, bytes, g_.rank());
 }
 
 void RunOutputs::flush() {

@@ -147,6 +147,8 @@ std::vector<KeySpec> build() {
       boolean("Saving", "iSaveVorticity", "0", "save vorx vory vorz"),
       boolean("Saving", "iSaveMagVorticity", "0", "save vorabs = |vorticity|"),
       boolean("Saving", "iSaveXMF", "1", "write .xmf files for ParaView"),
+      integer("Saving", "striding", "1", 1, 1 << 16,
+              "save every n-th point of each direction, from index 0 (FLUSI): ceil(N/n) points, nxyz = N/n rounded down"),
       integer("Saving", "it_log", "10", 1, 2e9, "progress line every N steps (Wingbeat)"),
       integer("Saving", "it_checkpoint", "0", 0, 2e9, "checkpoint every N steps, 0: off (Wingbeat)"),
       integer("Saving", "it_flush", "50", 1, 2e9, "flush .t files every N steps (Wingbeat)"),
@@ -254,7 +256,6 @@ std::vector<KeySpec> build() {
       not_yet("Penalization", "us_fixed", {"*"}, "solid velocity of a mask from file"),
       not_yet("Geometry", "alpha", {"*"}, "generic obstacle angle"),
       not_yet("Saving", "save_only_one_period", {"no", "0"}, "keep only one period of snapshots"),
-      not_yet("Saving", "striding", {"1"}, "save every n-th point"),
       not_yet("Saving", "tsave_period", {"*"}, "period of save_only_one_period"),
       not_yet("Saving", "itbeam", {"*"}, "beam output every N steps (flexible wings)"),
       // FLUSI's passive scalars (docs/flusi.md): [PassiveScalar], then one section per scalar.

@@ -8,11 +8,13 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
 #include "fft/field.hpp"
 #include "io/field_file.hpp"
+#include "io/hdf5_handle.hpp"
 #include "test_fields.hpp"
 
 using namespace wingbeat;
@@ -57,6 +59,46 @@ TEST(FieldFile, WritingInPlaceGivesTheBufferedWritersValuesInBothPrecisions) {
     EXPECT_EQ(counts[1], 0) << (single ? "single" : "double");
     MPI_Barrier(g.comm());
     if (g.rank() == 0) std::remove(buffered.c_str()), std::remove(in_place.c_str());
+  }
+}
+
+TEST(FieldFile, AStrideKeepsEverySthPointFromIndexZeroAsFlusi) {
+  // FLUSI's [Saving] striding: the points 0, s, 2s, … of each direction, so ceil(n/s) of them,
+  // and the attribute nxyz = n/s rounded down (its integer division). nz = 4 on 2 ranks: with
+  // s = 4, rank 1's planes 2, 3 hold no kept point, and it still takes part in the write.
+  grid::Grid g({{10, 6, 4}, {10.0, 6.0, 4.0}}, MPI_COMM_WORLD);
+  for (const int s : {2, 3, 4}) {
+    fft::Field f(g);
+    // Spacing 1: each point's value is its indices, exactly (no rounding to differ in).
+    auto indices = [](double x, double y, double z) { return x + 100.0 * y + 10000.0 * z; };
+    test_fields::fill(g, f, indices);
+    const std::string path = "field_stride" + std::to_string(s) + "_np" + std::to_string(g.ranks()) + ".h5";
+    io::write_field_in_place(g, f, path, "mask", {0.5, 1e-3, 1e-2, ""}, io::Precision::double_, s);
+    MPI_Barrier(g.comm());
+    if (g.rank() == 0) {
+      io::h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+      io::h5::Handle dataset(H5Dopen2(file, "mask", H5P_DEFAULT), H5Dclose);
+      const auto dims = io::h5::dataset_dims(dataset);
+      const std::vector<hsize_t> kept{static_cast<hsize_t>((4 + s - 1) / s), static_cast<hsize_t>((6 + s - 1) / s),
+                                      static_cast<hsize_t>((10 + s - 1) / s)};
+      EXPECT_EQ(dims, kept) << "s = " << s;
+      EXPECT_EQ(io::h5::read_integer_attribute(dataset, "nxyz"), (std::vector<long long>{10 / s, 6 / s, 4 / s}));
+      EXPECT_EQ(io::h5::read_double_attribute(dataset, "domain_size"), (std::vector<double>{10.0, 6.0, 4.0}));
+      std::vector<double> v(kept[0] * kept[1] * kept[2]);
+      io::h5::check(H5Dread(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "read");
+      long wrong = 0;
+      for (hsize_t z = 0; z < kept[0]; ++z)
+        for (hsize_t y = 0; y < kept[1]; ++y)
+          for (hsize_t x = 0; x < kept[2]; ++x)
+            wrong += v[(z * kept[1] + y) * kept[2] + x] != indices(double(s * x), double(s * y), double(s * z));
+      EXPECT_EQ(wrong, 0) << "s = " << s;
+      // The XDMF's grid: the kept points at s times the spacing.
+      const grid::Box b = io::strided_box(g.box(), s);
+      EXPECT_EQ(b.n[0], static_cast<int>(kept[2]));
+      EXPECT_DOUBLE_EQ(b.length[0] / b.n[0], s * 1.0);
+      std::remove(path.c_str());
+    }
+    MPI_Barrier(g.comm());
   }
 }
 
