@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
+#include "insect/registry.hpp"
 #include "io/ini_edit.hpp"
 #include "io/nearest_name.hpp"
 
@@ -384,7 +386,29 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
     for (const auto& w : p.warnings_) all += "\n  " + w;
     throw InputError(all);
   }
+  p.take_fixed_hinges();
   return p;
+}
+
+void Parameters::take_fixed_hinges() {
+  for (int k = 0; k < insect_sections(); ++k) {
+    const std::string sec = insect_section(k);
+    if (!given(sec, "BodyType")) continue;
+    const insect::BodyShapeEntry* entry = insect::find_body_shape(text(sec, "BodyType"));
+    const auto hinges = entry ? entry->make({})->fixed_hinges() : std::nullopt;
+    if (!hinges) continue;
+    for (const auto& [key, h] : {std::pair{"x_pivot_l", hinges->left}, std::pair{"x_pivot_r", hinges->right}}) {
+      if (in_file(sec, key)) continue;  // read_insect refuses other values than the body's
+      std::string text;
+      for (int c = 0; c < 3; ++c) {
+        char buffer[32];
+        const auto end = std::to_chars(buffer, buffer + sizeof buffer, h[c]).ptr;  // shortest exact form
+        text += (c ? " " : "") + std::string(buffer, end);
+      }
+      values_[id(sec, key)] = std::array<double, 3>{h[0], h[1], h[2]};
+      text_[id(sec, key)] = text;
+    }
+  }
 }
 
 bool Parameters::given(const std::string& section, const std::string& key) const {

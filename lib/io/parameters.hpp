@@ -81,6 +81,9 @@ class Parameters {
 
  private:
   const Value& get(const std::string& section, const std::string& key) const;
+  /// Where an insect's body fixes its hinges (FLUSI's jerry) and the file leaves x_pivot_l/r
+  /// out, they take the body's values, so params_used.ini names the hinges drawn.
+  void take_fixed_hinges();
 
   std::string file_;
   std::map<std::string, Value> values_;        // "Section/key"

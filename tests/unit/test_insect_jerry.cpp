@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -199,6 +200,15 @@ TEST(Jerry, TheFileMayRepeatItsHingesButNotMoveThem) {
     return wingbeat::io::read_insect(p, 0, {{32, 16, 16}, {2.0, 1.0, 1.0}}).parameters;
   };
   const auto none = read("");
+  {  // params_used.ini names jerry's hinges, and reads back
+    const std::string text = "[Resolution]\nnx=32;\nny=16;\nnz=16;\n[Time]\nTmax=1;\n[ReynoldsNumber]\nnu=1e-2;\n"
+                             "[Penalization]\niPenalization=1;\niMask=Insect;\n[Insects]\nBodyType=jerry;\n";
+    const auto p = wingbeat::io::Parameters::from_ini(wingbeat::io::IniFile::parse(text, "jerry.ini"));
+    const std::string used = p.effective_ini();
+    EXPECT_NE(used.find("x_pivot_l=0.05 0.2165 0;"), std::string::npos) << used;
+    const auto again = wingbeat::io::Parameters::from_ini(wingbeat::io::IniFile::parse(used, "params_used.ini"));
+    EXPECT_EQ(again.vector3("Insects", "x_pivot_r"), (std::array<double, 3>{0.05, -0.2165, 0.0}));
+  }
   EXPECT_EQ(none.pivot_left, Vec3(0.05, 0.2165, 0.0));
   EXPECT_EQ(none.pivot_right, Vec3(0.05, -0.2165, 0.0));
   EXPECT_EQ(read("x_pivot_r=0.05 -0.2165 0.0;\n").pivot_right, Vec3(0.05, -0.2165, 0.0));
