@@ -415,3 +415,21 @@ TEST(RunEstimate, ABeeTooCoarseToMeanAnythingIsSaidSo) {
   const RunConfig demo = RunConfig::from(Parameters::load(std::string(WINGBEAT_SOURCE_DIR) + "/app/cases/bumblebee_tethered_demo.ini"));
   EXPECT_TRUE(resolution_warnings(demo).empty());  // R/16, 0.25 R: the coarsest the project uses
 }
+
+TEST(Parameters, TheEffectiveFileNamesFilesWhereTheRunFoundThem) {
+  // A case in another folder names its kinematics beside it; params_used.ini, written in the
+  // run's folder and read from there by `wingbeat post`, must name the same file.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("wingbeat_effective_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "kin.ini") << "; not read here\n";
+  const std::string text = std::string(kMinimal) + "[Penalization]\niPenalization=1;\niMask=Insect;\n"
+                           "[Insects]\nFlappingMotion_left=from_file::kin.ini;\n";
+  std::ofstream(dir / "case.ini") << text;
+  const Parameters p = Parameters::load((dir / "case.ini").string());
+  const std::string absolute = fs::absolute(dir / "kin.ini").lexically_normal().string();
+  EXPECT_NE(p.effective_ini().find("FlappingMotion_left=from_file::" + absolute + ";"), std::string::npos)
+      << p.effective_ini();
+  EXPECT_NE(p.effective_ini().find("FlappingMotion_right=none;"), std::string::npos);  // not a file: as it was
+  fs::remove_all(dir);
+}
