@@ -103,6 +103,11 @@ set_tests_properties(docs_links PROPERTIES LABELS "unit")
 add_test(NAME docs_guide_commands COMMAND ${WINGBEAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/guide_commands_test.py
          $<TARGET_FILE:wingbeat> ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs_guide_commands PROPERTIES LABELS "app")
+# The first guide's run and plot blocks, taken from the page and run as written (the demo case,
+# one beat, about 10 s).
+add_test(NAME docs_first_guide COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/first_guide_test.sh $<TARGET_FILE:wingbeat>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_first_guide PROPERTIES LABELS "app;mpi")
 
 # FLUSI regression (label regression): reads FLUSI's references in ../shared in place.
 add_executable(test_flusi_regression regression/test_flusi_kinematics.cpp)
