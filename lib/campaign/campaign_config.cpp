@@ -173,14 +173,15 @@ void check_against_base(CampaignConfig& c, std::vector<std::string>& errors) {
   if (b.n[1] != b.n[2] || std::abs(b.length[1] - b.length[2]) > 1e-12 * b.length[1])
     errors.push_back(f + "a turbulent inlet takes a cube of HIT: the tunnel needs ny = nz and yl = zl (has " +
                      std::to_string(b.n[1]) + ", " + std::to_string(b.n[2]) + ")");
-  const long n = c.precursor_n > 0 ? c.precursor_n : b.n[1];
+  // A precursor finer than the tunnel (for k_max eta at a high intensity) has its fields
+  // truncated spectrally to the tunnel's ny, a coarser one's are zero-padded.
   const int ranks = c.precursor_ranks > 0 ? c.precursor_ranks : c.ranks_per_run;
-  if (ranks > n)
-    errors.push_back(f + "[Precursor] ranks = " + std::to_string(ranks) + ": the launcher cannot split the precursor's " +
-                     std::to_string(n) + "^3 grid (allowed 1 .. " + std::to_string(n) + ")");
-  if (n > b.n[1])
-    errors.push_back(f + "[Precursor] n = " + std::to_string(n) + " is finer than the tunnel's ny = " +
-                     std::to_string(b.n[1]) + " (its field is upsampled, never truncated)");
+  for (const StateSpec& s : c.states) {
+    const long n = c.precursor_grid(s);
+    if (ranks > n)
+      errors.push_back(f + "[Precursor] ranks = " + std::to_string(ranks) + ": the launcher cannot split state " + s.name +
+                       "'s " + std::to_string(n) + "^3 precursor (allowed 1 .. " + std::to_string(n) + ")");
+  }
   const double dx = b.length[1] / static_cast<double>(b.n[1]);
   if (c.inlet_thickness == 0) c.inlet_thickness = std::max(2, static_cast<int>(std::lround(0.25 / dx)));
   if (c.inlet_thickness >= b.n[0] / 2)
@@ -280,6 +281,7 @@ CampaignConfig read_campaign(const std::string& path) {
     s.intensity = st.real("intensity", 0.0, 1e-6, 10.0, true);
     s.integral = st.real("integral_scale", 0.0, 1e-6, 1e3, true);
     s.fields = st.text("fields", "");
+    s.precursor_n = static_cast<int>(st.integer("precursor_n", 0, 16, 100000));
     st.refuse_unknown_keys();
     if (!s.fields.empty()) {
       s.fields = (dir / s.fields).lexically_normal().string();

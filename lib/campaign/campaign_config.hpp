@@ -21,6 +21,7 @@ struct StateSpec {
   double integral = 0.0;      ///< Λ in R
   std::string fields;         ///< a finished precursor's folder to take the fields from ("": plan one)
   std::vector<std::string> field_files;  ///< fields: its ux_*.h5 after t = 0, in time order
+  int precursor_n = 0;        ///< [State] precursor_n: this state's precursor grid (0: [Precursor] n)
   int line = 0;               ///< of the section header, for messages
 };
 
@@ -66,6 +67,10 @@ struct CampaignConfig {
   int inlet_thickness = 0;          ///< grid columns; 0: 0.25 R as the paper's 48 points at R/192
   long checkpoint_every = 0;        ///< it_checkpoint of the runs; 0: the base's
   int precursor_n = 0;              ///< 0: the tunnel's ny
+  /// A state's precursor grid: its own precursor_n, else [Precursor] n, else the tunnel's ny.
+  long precursor_grid(const StateSpec& s) const {
+    return s.precursor_n > 0 ? s.precursor_n : precursor_n > 0 ? precursor_n : base.n[1];
+  }
   int precursor_ranks = 0;          ///< 0: ranks_per_run
   double saves_apart = 10.0;        ///< turnover times between the fields of one precursor
   int seed = 2019;

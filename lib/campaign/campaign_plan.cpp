@@ -103,7 +103,7 @@ CampaignPlan plan_campaign(const CampaignConfig& c) {
     target.integral = s.integral;
     target.u_inf = c.base.u_inf;
     target.nu = c.base.nu;
-    target.n = c.precursor_n > 0 ? c.precursor_n : static_cast<int>(c.base.n[1]);
+    target.n = static_cast<int>(c.precursor_grid(s));
     target.box = c.base.length[1];
     const turbulence::PrecursorPlan p = turbulence::plan_precursor(target);
     if (p.integral_capped && s.fields.empty())

@@ -138,6 +138,23 @@ TEST_F(CampaignFile, AResolutionMovesTheBaseByTheCaseRules) {
   EXPECT_NE(error_of(campaign("resolution=16;\ngrid=96 64 64;\n")).find("grid and resolution: give one"), std::string::npos);
 }
 
+TEST_F(CampaignFile, AStateMayHaveAPrecursorFinerThanTheTunnel) {
+  // B_L032 (the last section, which `more` extends) at 64^3, as a strong state's k_max eta needs,
+  // in a tunnel of ny = 32: its fields are truncated spectrally to 32^3.
+  const campaign::CampaignConfig c = campaign::read_campaign(write(campaign("", "precursor_n=64;\n")));
+  const campaign::CampaignPlan plan = campaign::plan_campaign(c);
+  ASSERT_EQ(plan.tasks.size(), 7u);
+  EXPECT_EQ(plan.tasks[0].n[0], 16);  // A_I033: [Precursor] n
+  EXPECT_EQ(plan.tasks[1].id, "B_L032/precursor");
+  EXPECT_EQ(plan.tasks[1].n[0], 64);
+  const campaign::Task& r = plan.tasks[5];
+  EXPECT_EQ(r.id, "B_L032/r01");
+  EXPECT_EQ(r.precursor_n, 64);
+  EXPECT_EQ(r.field_n, 32);
+  EXPECT_NE(error_of(campaign("", "precursor_n=8;\n")).find("precursor_n = '8'"), std::string::npos)
+      << error_of(campaign("", "precursor_n=8;\n"));
+}
+
 TEST_F(CampaignFile, BadFilesNameTheKeyAndWhatIsAllowed) {
   EXPECT_NE(error_of(campaign("", "[State X]\nserie=A;\nintensity=0.1;\nintegral_scale=0.5;\n")).find("[State X] serie = 'A': unknown key"),
             std::string::npos);
