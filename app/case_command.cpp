@@ -19,6 +19,7 @@
 #include "io/parameters.hpp"
 #include "io/run_config.hpp"
 #include "io/run_estimate.hpp"
+#include "post_files.hpp"
 #include "run.hpp"
 
 namespace wingbeat::app {
@@ -106,12 +107,8 @@ int points_per_r(const Options& o) {
 std::vector<io::IniOverride> turbulent_inlet(const std::string& given, int n) {
   // By its absolute path where it exists: the case may be written to, and run in, another folder.
   const std::string ux = std::filesystem::exists(given) ? std::filesystem::absolute(given).string() : given;
-  const auto at = ux.rfind("ux");
-  if (at == std::string::npos) throw std::invalid_argument("--turbulent " + ux + ": the file name must contain 'ux'");
-  std::string uy = ux, uz = ux;
-  uy[at + 1] = 'y', uz[at + 1] = 'z';
   return {{"TurbulentInlet", "use_turbulent_inlet", "yes"}, {"TurbulentInlet", "file_ux", ux},
-          {"TurbulentInlet", "file_uy", uy},                {"TurbulentInlet", "file_uz", uz},
+          {"TurbulentInlet", "file_uy", component_file(ux, 1)}, {"TurbulentInlet", "file_uz", component_file(ux, 2)},
           {"TurbulentInlet", "inlet_thickness", std::to_string(std::max(1, (n + 2) / 4))},
           {"TurbulentInlet", "rescale", "1.0"}};
 }

@@ -140,8 +140,9 @@ void read_base(CampaignConfig& c, const io::IniEntry& where, std::vector<std::st
     const io::RunConfig r = io::RunConfig::from(p);
     for (int a = 0; a < 3; ++a) c.base.n[a] = c.grid ? (*c.grid)[a] : r.box.n[a], c.base.length[a] = r.box.length[a];
     if (c.resolution > 0) {  // `wingbeat case`'s rules: the grid, C_eta, the sponge's and inlet's points
-      c.resolution_overrides = case_at_resolution(p, c.resolution).overrides;
-      for (int a = 0; a < 3; ++a) c.base.n[a] = std::lround(c.resolution * r.box.length[a]);
+      const CaseAtResolution moved = case_at_resolution(p, c.resolution);
+      c.resolution_overrides = moved.overrides;
+      c.base.n = moved.n;
     }
     c.base.nu = r.fluid.nu;
     c.base.u_inf = r.mean_flow[0];

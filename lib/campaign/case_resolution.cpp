@@ -34,6 +34,7 @@ CaseAtResolution case_at_resolution(const io::Parameters& base, int points_per_R
       throw io::InputError(base.where("Geometry", lengths[a]) + "a box of " + number(L) + " R does not hold an even number of points at dx = R/" +
                            std::to_string(points_per_R) + " (" + number(n) + ")");
     c.overrides.push_back({"Resolution", axes[a], std::to_string(rounded)});
+    c.n[static_cast<std::size_t>(a)] = rounded;
     c.points *= rounded;
   }
   const double nu = base.real("ReynoldsNumber", "nu");

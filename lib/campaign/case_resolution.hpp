@@ -11,6 +11,7 @@
 ///   - the time step follows from CFL and CFL_eta·C_η, as in every run.
 /// A case whose file gives an inflow field must have that field resampled to the new ny × nz.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct CaseAtResolution {
   std::vector<io::IniOverride> overrides;  ///< what changes in the base file
   std::vector<std::string> notes;          ///< one line each: what changed, and what the user must still do
   long points = 0;                         ///< nx ny nz of the new case
+  std::array<long, 3> n{};                 ///< nx, ny, nz of the new case
 };
 
 /// The base case at dx = R/points_per_R. Throws io::InputError naming the key where the base's

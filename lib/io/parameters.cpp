@@ -197,6 +197,12 @@ Value parse_value(const KeySpec& s, const std::string& text) {
   throw InputError("unknown kind");
 }
 
+std::string with_warnings(std::string message, const std::vector<std::string>& warnings) {
+  if (!warnings.empty()) message += "\nwarnings, which may explain it:";
+  for (const auto& w : warnings) message += "\n  " + w;
+  return message;
+}
+
 Parameters Parameters::load(const std::string& path, bool strict) {
   return from_ini(IniFile::read(path), strict);
 }
@@ -381,10 +387,7 @@ Parameters Parameters::from_ini(const IniFile& ini, bool strict) {
   if (!errors.empty()) {
     std::string all;
     for (const auto& m : errors) all += (all.empty() ? "" : "\n") + m;
-    // A misspelt section or key is only a warning, but it is often why a required key is missing.
-    if (!p.warnings_.empty()) all += "\nwarnings, which may explain it:";
-    for (const auto& w : p.warnings_) all += "\n  " + w;
-    throw InputError(all);
+    throw InputError(with_warnings(all, p.warnings_));
   }
   p.take_fixed_hinges();
   return p;

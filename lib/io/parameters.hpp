@@ -22,6 +22,10 @@
 
 namespace wingbeat::io {
 
+/// `message` followed by the warnings (a misspelt section or key), which are often why a key is
+/// missing: what an InputError says when the file also drew warnings.
+std::string with_warnings(std::string message, const std::vector<std::string>& warnings);
+
 /// A length given as a number or as "N*dx" (resolved once the grid is known).
 struct Length {
   double value = 0.0;

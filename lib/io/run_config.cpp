@@ -33,10 +33,7 @@ RunConfig RunConfig::from(const Parameters& p) {
     // A misspelt section or key is only a warning, but it is often why a key is missing here
     // ([Insect] for [Insects]: "FlappingMotion needs a kinematics file").
     if (p.warnings().empty()) throw;
-    std::string all = e.what();
-    all += "\nwarnings, which may explain it:";
-    for (const auto& w : p.warnings()) all += "\n  " + w;
-    throw InputError(all);
+    throw InputError(with_warnings(e.what(), p.warnings()));
   }
 }
 
